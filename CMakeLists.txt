@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.25)
+project(rocket_mpc VERSION 0.1.0 LANGUAGES CXX)
+
+# Build options
+option(ROCKET_BUILD_HOST "Build the desktop simulator, Ipopt reference and tests" ON)
+option(ROCKET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+# Warnings for project code only (third-party headers come in as SYSTEM includes).
+add_library(rocket_warnings INTERFACE)
+target_compile_options(rocket_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
+  -Wdouble-promotion -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Wnull-dereference)
+
+if(ROCKET_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(firmware)
+
+if(ROCKET_BUILD_HOST)
+  enable_testing()
+  add_subdirectory(host_sim)
+  add_subdirectory(tests)
+endif()
