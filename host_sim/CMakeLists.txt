@@ -1,0 +1,1 @@
+# Desktop side: plant, scenarios, closed-loop simulator, the rocketsim command.

@@ -1,0 +1,17 @@
+# GoogleTest suites, one folder per area, run by CTest.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# rocket_add_test(NAME SOURCES a.cpp b.cpp [LIBS lib...])
+function(rocket_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE rocket_warnings rocket_firmware GTest::gtest GTest::gtest_main ${ARG_LIBS})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
+endfunction()
+
+foreach(area model qp mpc app sim codegen)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()
