@@ -26,6 +26,7 @@ add_subdirectory(firmware)
 
 if(ROCKET_BUILD_HOST)
   enable_testing()
+  add_subdirectory(codegen)
   add_subdirectory(host_sim)
   add_subdirectory(tests)
 endif()

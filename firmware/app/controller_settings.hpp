@@ -1,0 +1,28 @@
+#pragma once
+// Options of the fixed-tick flight controller (the app around the SQP).
+
+#include <cstdint>
+
+namespace rocket::app {
+
+enum class SolverMode : std::uint8_t {
+  RealTimeIteration,  // one QP per tick: feedback(x0), then shift + prepare for the next tick
+  FullSqp,            // SQP to convergence every tick, within the iteration cap and time budget
+};
+
+template <typename T>
+struct ControllerSettings {
+  SolverMode mode = SolverMode::RealTimeIteration;
+  T tick = T(0.02);                   // [s] control period (50 Hz)
+  std::uint64_t budget_ns = 0;        // full mode: stop iterating past this time per tick (0: no budget)
+  int init_sqp_iterations = 30;       // first tick: full-SQP iterations from the cold guess
+  int max_consecutive_failures = 5;   // failed ticks flown on the previous plan before the safe law
+  int recovery_ticks = 1;             // good ticks needed to leave the safe law
+  // Measurement plausibility limits (beyond: rejected, never passed to the solver).
+  T max_abs_position = T(1e5);        // [m]
+  T max_abs_attitude = T(3.2);        // [rad]
+  T max_abs_velocity = T(1e3);        // [m/s]
+  T max_abs_rate = T(50);             // [rad/s]
+};
+
+}  // namespace rocket::app

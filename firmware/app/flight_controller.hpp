@@ -1,0 +1,207 @@
+#pragma once
+// The fixed-tick flight controller: measurement in, bounded command + status + telemetry out.
+// Owns the tick logic (RTI split, deadline guard, fallbacks, recovery) around the pure-math SQP.
+// One statically sized object, no heap; time only through the injected clock.
+
+#include <cstdint>
+
+#include "firmware/app/controller_settings.hpp"
+#include "firmware/app/controller_status.hpp"
+#include "firmware/app/measurement_check.hpp"
+#include "firmware/common/clock.hpp"
+#include "firmware/model/rk4_integrator.hpp"
+#include "firmware/mpc/safe_law.hpp"
+#include "firmware/mpc/sqp_solver.hpp"
+
+namespace rocket::app {
+
+template <typename T>
+struct Command {
+  T thrust = T(0);  // [N] in [thrust_min, thrust_max]
+  T nozzle = T(0);  // [rad] in [-nozzle_max, nozzle_max]
+};
+
+template <typename T>
+struct Telemetry {
+  mpc::SqpStatus sqp_status = mpc::SqpStatus::NotPrepared;  // this tick's solve (if any)
+  qp::QpStatus qp_status = qp::QpStatus::InvalidInput;
+  MeasurementStatus measurement = MeasurementStatus::Valid;
+  int sqp_iterations = 0;
+  int qp_iterations = 0;
+  T kkt = T(0);                     // scaled KKT residual reported by the SQP
+  T cost = T(0);                    // NLP objective of the plan
+  model::State<T> predicted_next{}; // model prediction of the state one tick ahead under the command
+  std::uint64_t feedback_ns = 0;    // [ns] measurement -> command
+  std::uint64_t prepare_ns = 0;     // [ns] shift + linearization for the next tick (after the command)
+  std::uint64_t total_ns = 0;       // [ns] whole step()
+  int consecutive_failures = 0;     // ticks in a row without a usable solve
+};
+
+template <typename T>
+struct ControlOutput {
+  Command<T> command{};
+  ControllerStatus status = ControllerStatus::SafeLaw;
+  Telemetry<T> telemetry{};
+};
+
+template <typename T, typename Dims>
+class FlightController {
+ public:
+  using State = model::State<T>;
+  using Input = model::Input<T>;
+  using Solver = mpc::SqpSolver<T, Dims>;
+
+  void configure(const mpc::OcpConfig<T>& ocp, const mpc::SqpSettings<T>& sqp, const ControllerSettings<T>& settings,
+                 const MonotonicClock& clock) {
+    ocp_ = ocp;
+    settings_ = settings;
+    clock_ = clock;
+    solver_.configure(ocp, sqp);
+    params_ = model::model_parameters(ocp.vehicle);
+    reset();
+  }
+
+  // Forget the plan: the next step() starts cold.
+  void reset() {
+    initialized_ = false;
+    failures_ = 0;
+    good_ticks_ = 0;
+    in_safe_law_ = false;
+    plan_age_ = 0;
+  }
+
+  ControlOutput<T> step(const State& measurement) {
+    const std::uint64_t t_start = clock_.now();
+    ControlOutput<T> out;
+    out.telemetry.measurement = check_measurement(measurement, settings_);
+    if (out.telemetry.measurement != MeasurementStatus::Valid) {
+      out.status = ControllerStatus::InvalidMeasurement;
+      const Input u = (initialized_ && !in_safe_law_ && !plan_exhausted()) ? plan_input() : safe_input(last_valid_);
+      finish(out, u, last_valid_, t_start, t_start);
+      advance_plan();
+      return out;
+    }
+    last_valid_ = measurement;
+
+    mpc::SqpStatus st;
+    if (!initialized_) {
+      solver_.cold_start(measurement);
+      st = solver_.solve(measurement, settings_.init_sqp_iterations, deadline(t_start));
+      initialized_ = true;
+    } else if (settings_.mode == SolverMode::RealTimeIteration) {
+      st = prepared_ ? solver_.feedback(measurement) : prepare_then_feedback(measurement);
+    } else {
+      st = solver_.solve(measurement, -1, deadline(t_start));
+    }
+    const std::uint64_t t_feedback = clock_.now();
+    out.telemetry.sqp_status = st;
+
+    Input u;
+    if (mpc::usable(st) && command_finite()) {
+      failures_ = 0;
+      plan_age_ = 0;
+      u = solver_.inputs()[0];
+      if (in_safe_law_ && ++good_ticks_ < settings_.recovery_ticks) {
+        out.status = ControllerStatus::SafeLaw;
+        u = safe_input(measurement);
+      } else {
+        in_safe_law_ = false;
+        out.status = (st == mpc::SqpStatus::Solved) ? ControllerStatus::Optimal : ControllerStatus::SuboptimalSolve;
+      }
+    } else {
+      ++failures_;
+      good_ticks_ = 0;
+      if (failures_ > settings_.max_consecutive_failures || plan_exhausted() || in_safe_law_) {
+        in_safe_law_ = true;
+        out.status = ControllerStatus::SafeLaw;
+        u = safe_input(measurement);
+        initialized_ = false;  // re-initialize from the next good measurement
+      } else {
+        out.status = ControllerStatus::PreviousPlan;
+        u = plan_input();  // the last plan, already shifted to this tick
+      }
+    }
+    finish(out, u, measurement, t_start, t_feedback);
+
+    // Preparation for the next tick, off the measurement-to-command path.
+    const std::uint64_t t_prep = clock_.now();
+    advance_plan();
+    if (initialized_ && settings_.mode == SolverMode::RealTimeIteration) {
+      prepared_ = solver_.prepare() == mpc::SqpStatus::Solved;
+    }
+    out.telemetry.prepare_ns = clock_.now() - t_prep;
+    out.telemetry.total_ns = clock_.now() - t_start;
+    return out;
+  }
+
+  const Solver& solver() const { return solver_; }
+  const ControllerSettings<T>& settings() const { return settings_; }
+  const mpc::OcpConfig<T>& ocp() const { return ocp_; }
+
+ private:
+  Deadline deadline(std::uint64_t t_start) const {
+    Deadline d;
+    d.clock = clock_;
+    d.active = settings_.budget_ns > 0 && clock_.valid();
+    d.at_ns = t_start + settings_.budget_ns;
+    return d;
+  }
+
+  mpc::SqpStatus prepare_then_feedback(const State& x0) {
+    const mpc::SqpStatus p = solver_.prepare();
+    return p == mpc::SqpStatus::Solved ? solver_.feedback(x0) : p;
+  }
+
+  // The previous plan covers N h seconds from its solve.
+  bool plan_exhausted() const {
+    return static_cast<T>(plan_age_ + 1) * settings_.tick > static_cast<T>(Dims::horizon) * ocp_.interval;
+  }
+
+  bool command_finite() const { return solver_.inputs()[0].allFinite(); }
+
+  Input plan_input() const { return solver_.inputs()[0]; }
+
+  Input safe_input(const State& s) const { return mpc::safe_law(s, ocp_.vehicle, ocp_.pad_x(), mpc::SafeLawGains<T>{}); }
+
+  // The plan moves one tick forward whether or not this tick solved.
+  void advance_plan() {
+    if (!initialized_) return;
+    solver_.shift(settings_.tick);
+    ++plan_age_;
+    prepared_ = false;
+  }
+
+  // Clamp to the actuator box (a NaN becomes the hover command), fill telemetry.
+  void finish(ControlOutput<T>& out, Input u, const State& x, std::uint64_t t_start, std::uint64_t t_feedback) {
+    const auto& v = ocp_.vehicle;
+    if (!u.allFinite()) u << ocp_.hover_thrust(), T(0);
+    u[gen::kThrust] = mpc::clamp_to(u[gen::kThrust], v.thrust_min, v.thrust_max);
+    u[gen::kNozzle] = mpc::clamp_to(u[gen::kNozzle], -v.nozzle_max, v.nozzle_max);
+    out.command.thrust = u[gen::kThrust];
+    out.command.nozzle = u[gen::kNozzle];
+    const auto& stats = solver_.stats();
+    out.telemetry.sqp_iterations = stats.sqp_iterations;
+    out.telemetry.qp_iterations = stats.qp_iterations;
+    out.telemetry.qp_status = stats.qp_status;
+    out.telemetry.kkt = stats.kkt;
+    out.telemetry.cost = stats.objective;
+    out.telemetry.consecutive_failures = failures_;
+    out.telemetry.predicted_next = model::rk4_step<1>(x, u, params_, settings_.tick);
+    out.telemetry.feedback_ns = t_feedback - t_start;
+  }
+
+  Solver solver_{};
+  mpc::OcpConfig<T> ocp_{};
+  ControllerSettings<T> settings_{};
+  MonotonicClock clock_{};
+  model::ModelParams<T> params_ = model::ModelParams<T>::Zero();
+  State last_valid_ = State::Zero();
+  bool initialized_ = false;
+  bool prepared_ = false;
+  bool in_safe_law_ = false;
+  int failures_ = 0;
+  int good_ticks_ = 0;
+  int plan_age_ = 0;  // ticks since the last usable solve
+};
+
+}  // namespace rocket::app

@@ -1,0 +1,32 @@
+#pragma once
+// Compile-time sizes of one optimal-control formulation (one source of truth: the generated dims).
+
+#include "firmware/generated/rocket_dims.hpp"
+#include "firmware/qp/qp_dims.hpp"
+
+namespace rocket::mpc {
+
+// N intervals of M RK4 substeps each; NBX bounded state components; NG general rows per stage.
+template <int N, int M, int NBX, int NG>
+struct OcpDims {
+  static constexpr int nx = gen::ModelDims::nx;  // state size
+  static constexpr int nu = gen::ModelDims::nu;  // input size
+  static constexpr int np = gen::ModelDims::np;  // model parameter count
+  static constexpr int horizon = N;              // shooting intervals
+  static constexpr int substeps = M;             // RK4 substeps per interval
+  static constexpr int nbx = NBX;                // state bounds per stage
+  static constexpr int ng = NG;                  // general constraint rows per stage
+  using Qp = qp::OcpQpDims<nx, nu, N, NBX, NG>;
+  static_assert(N >= 1 && M >= 1, "horizon and substeps must be positive");
+};
+
+// Landing: bounds on height and attitude, rows for sink rate and the two glide-slope half-planes.
+inline constexpr int kLandingStateBounds = 2;   // y >= floor, |alpha| <= alpha_max
+inline constexpr int kLandingGeneralRows = 3;   // sink rate, cone left, cone right
+using LandingOcpDims = OcpDims<gen::LandingFormulationDims::horizon, gen::LandingFormulationDims::substeps,
+                               kLandingStateBounds, kLandingGeneralRows>;
+
+// The seed paper: input bounds only.
+using PaperOcpDims = OcpDims<gen::PaperFormulationDims::horizon, gen::PaperFormulationDims::substeps, 0, 0>;
+
+}  // namespace rocket::mpc

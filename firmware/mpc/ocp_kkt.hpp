@@ -1,0 +1,117 @@
+#pragma once
+// KKT residual of the nonlinear OCP at a primal point (x, u) with the multipliers of a QP solution.
+// The QP built at (x, u) has the NLP's gradients and constraint Jacobians there, so evaluating its
+// optimality conditions at d = 0 gives the NLP's (multiplier signs as in qp_solution.hpp):
+//   stationarity   grad f + J' multipliers, relative to max(1, |grad f|)
+//   equality       max |F(x_k, u_k) - x_{k+1}|, relative to max(1, |x|)
+//   inequality     largest violation of a hard side (soft sides are absorbed by optimal slacks)
+//   complementarity largest |lambda * gap| and slack sign condition, relative to max(1, |lambda|)
+
+#include <cmath>
+
+#include "firmware/qp/qp_data.hpp"
+#include "firmware/qp/qp_solution.hpp"
+
+namespace rocket::mpc {
+
+template <typename T>
+struct KktResidual {
+  T stationarity = T(0);
+  T equality = T(0);
+  T inequality = T(0);
+  T complementarity = T(0);
+  T max() const { return std::fmax(std::fmax(stationarity, equality), std::fmax(inequality, complementarity)); }
+};
+
+namespace detail {
+
+// One inequality side "value >= bound" (lower) with multiplier lam; soft sides have slack weights.
+template <typename T>
+void side_residual(T gap, T lam, bool soft, T z, T Z, T& max_viol, T& max_comp, T& max_lam) {
+  // gap = value - bound (lower) or bound - value (upper); absent sides have gap = +inf and lam = 0.
+  if (!std::isfinite(gap)) return;
+  max_lam = std::fmax(max_lam, std::fabs(lam));
+  max_comp = std::fmax(max_comp, std::fmax(T(0), -lam));  // dual feasibility lam >= 0
+  if (soft) {
+    const T s = std::fmax(T(0), -gap);                    // optimal slack for this primal point
+    // d/ds: z + Z s - lam - nu = 0 with nu >= 0, nu s = 0
+    const T nu = z + Z * s - lam;
+    max_comp = std::fmax(max_comp, s > T(0) ? std::fabs(nu) : std::fmax(T(0), -nu));
+    max_comp = std::fmax(max_comp, std::fabs(lam * (gap + s)));
+  } else {
+    max_viol = std::fmax(max_viol, std::fmax(T(0), -gap));
+    max_comp = std::fmax(max_comp, std::fabs(lam * gap));
+  }
+}
+
+}  // namespace detail
+
+template <typename T, typename Dims, typename XArray, typename UArray, typename DefectArray>
+KktResidual<T> ocp_kkt_residual(const qp::OcpQpData<T, typename Dims::Qp>& d, const XArray& x, const UArray& u,
+                                const DefectArray& defects,
+                                const qp::OcpQpSolution<T, typename Dims::Qp>& m) {
+  constexpr int N = Dims::horizon, NX = Dims::nx, NU = Dims::nu, NG = Dims::ng;
+  KktResidual<T> r;
+  T grad_scale = T(1), x_scale = T(1), max_viol = T(0), max_comp = T(0), max_lam = T(1), max_stat = T(0);
+  for (int k = 0; k <= N; ++k) {
+    const auto sk = static_cast<std::size_t>(k);
+    x_scale = std::fmax(x_scale, x[sk].cwiseAbs().maxCoeff());
+    // gradient of the Lagrangian with respect to x_k (k >= 1) and u_k (k < N)
+    Eigen::Matrix<T, NX, 1> gx = d.Q[sk] * x[sk] + d.q[sk];
+    if (k < N) gx += d.S[sk].transpose() * u[sk];
+    grad_scale = std::fmax(grad_scale, gx.cwiseAbs().maxCoeff());
+    if (k < N) gx += d.A[sk].transpose() * m.pi[sk];
+    if (k > 0) gx -= m.pi[sk - 1];
+    if (k > 0) {
+      for (int i = 0; i < Dims::nbx; ++i) {
+        const auto si = static_cast<std::size_t>(i);
+        const int idx = d.idxbx[si];
+        gx[idx] -= m.lam_lbx[sk][i] - m.lam_ubx[sk][i];
+        const T xi = x[sk][idx];
+        detail::side_residual(xi - d.lbx[sk][i], m.lam_lbx[sk][i], d.soft_bx[si], d.zl_bx[sk][i], d.Zl_bx[sk][i],
+                              max_viol, max_comp, max_lam);
+        detail::side_residual(d.ubx[sk][i] - xi, m.lam_ubx[sk][i], d.soft_bx[si], d.zu_bx[sk][i], d.Zu_bx[sk][i],
+                              max_viol, max_comp, max_lam);
+      }
+    }
+    Eigen::Matrix<T, NU, 1> gu = Eigen::Matrix<T, NU, 1>::Zero();
+    if (k < N) {
+      gu = d.R[sk] * u[sk] + d.S[sk] * x[sk] + d.r[sk];
+      grad_scale = std::fmax(grad_scale, gu.cwiseAbs().maxCoeff());
+      gu += d.B[sk].transpose() * m.pi[sk] - (m.lam_lbu[sk] - m.lam_ubu[sk]);
+      for (int i = 0; i < NU; ++i) {
+        detail::side_residual(u[sk][i] - d.lbu[sk][i], m.lam_lbu[sk][i], false, T(0), T(0), max_viol, max_comp,
+                              max_lam);
+        detail::side_residual(d.ubu[sk][i] - u[sk][i], m.lam_ubu[sk][i], false, T(0), T(0), max_viol, max_comp,
+                              max_lam);
+      }
+    }
+    if constexpr (NG > 0) {
+      if (k > 0) {
+        Eigen::Matrix<T, NG, 1> row = d.C[sk] * x[sk];
+        if (k < N) row += d.D[sk] * u[sk];
+        const Eigen::Matrix<T, NG, 1> net = m.lam_lg[sk] - m.lam_ug[sk];
+        gx -= d.C[sk].transpose() * net;
+        if (k < N) gu -= d.D[sk].transpose() * net;
+        for (int i = 0; i < NG; ++i) {
+          const auto si = static_cast<std::size_t>(i);
+          detail::side_residual(row[i] - d.lg[sk][i], m.lam_lg[sk][i], d.soft_g[si], d.zl_g[sk][i], d.Zl_g[sk][i],
+                                max_viol, max_comp, max_lam);
+          detail::side_residual(d.ug[sk][i] - row[i], m.lam_ug[sk][i], d.soft_g[si], d.zu_g[sk][i], d.Zu_g[sk][i],
+                                max_viol, max_comp, max_lam);
+        }
+      }
+    }
+    if (k > 0) max_stat = std::fmax(max_stat, gx.cwiseAbs().maxCoeff());
+    if (k < N) max_stat = std::fmax(max_stat, gu.cwiseAbs().maxCoeff());
+  }
+  T max_defect = T(0);
+  for (int k = 0; k < N; ++k) max_defect = std::fmax(max_defect, defects[static_cast<std::size_t>(k)].cwiseAbs().maxCoeff());
+  r.stationarity = max_stat / grad_scale;
+  r.equality = max_defect / x_scale;
+  r.inequality = max_viol / x_scale;
+  r.complementarity = max_comp / max_lam;
+  return r;
+}
+
+}  // namespace rocket::mpc

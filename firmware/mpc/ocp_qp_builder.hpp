@@ -1,0 +1,128 @@
+#pragma once
+// Builds the QP of one SQP iteration from the formulation (OcpConfig) and the current iterate.
+// The QP is written in absolute variables (its solution is the next iterate):
+//   x_{k+1} = A_k x_k + B_k u_k + b_k,   b_k = F(xbar_k, ubar_k) - A_k xbar_k - B_k ubar_k.
+// Cost and constraints are quadratic / linear in (x, u), so with a Gauss-Newton Hessian only the
+// dynamics change between iterations; set_constant_terms() runs once per configuration.
+
+#include <cmath>
+#include <limits>
+
+#include "firmware/generated/rocket_dims.hpp"
+#include "firmware/model/rk4_integrator.hpp"
+#include "firmware/mpc/ocp_config.hpp"
+#include "firmware/qp/qp_data.hpp"
+
+namespace rocket::mpc {
+
+// Cost J = sum_k (x_k - xr)'Q(x_k - xr) + (u_k - ur)'R(u_k - ur) + (x_N - xr)'Qf(x_N - xr),
+// written as 0.5 z'Hz + g'z (H = 2 diag(w)). Input bounds hard; state bounds and rows soft.
+template <typename T, typename Dims>
+void set_constant_terms(const OcpConfig<T>& c, qp::OcpQpData<T, typename Dims::Qp>& d) {
+  constexpr int N = Dims::horizon;
+  const T inf = std::numeric_limits<T>::infinity();
+  const auto& v = c.vehicle;
+  for (int k = 0; k <= N; ++k) {
+    const auto sk = static_cast<std::size_t>(k);
+    const auto& w = (k == N) ? c.terminal_state_weight : c.state_weight;
+    d.Q[sk] = (T(2) * w).asDiagonal();
+    d.q[sk] = -T(2) * w.cwiseProduct(c.state_reference);
+    if (k < N) {
+      d.R[sk] = (T(2) * c.input_weight).asDiagonal();
+      d.r[sk] = -T(2) * c.input_weight.cwiseProduct(c.input_reference);
+      d.S[sk].setZero();
+      d.lbu[sk] << v.thrust_min, -v.nozzle_max;
+      d.ubu[sk] << v.thrust_max, v.nozzle_max;
+    }
+  }
+
+  if constexpr (Dims::nbx == 2) {  // landing: y >= floor, |alpha| <= alpha_max
+    d.idxbx = {gen::kY, gen::kAlpha};
+    d.soft_bx = {true, true};
+    for (int k = 0; k <= N; ++k) {
+      const auto sk = static_cast<std::size_t>(k);
+      d.lbx[sk] << (c.ground_floor_enabled ? c.ground_floor : -inf), (c.alpha_bound_enabled ? -c.alpha_max : -inf);
+      d.ubx[sk] << inf, (c.alpha_bound_enabled ? c.alpha_max : inf);
+      d.Zl_bx[sk].setConstant(c.soft_l2);
+      d.Zu_bx[sk].setConstant(c.soft_l2);
+      d.zl_bx[sk].setConstant(c.soft_l1);
+      d.zu_bx[sk].setConstant(c.soft_l1);
+    }
+  } else {
+    static_assert(Dims::nbx == 0, "unknown state-bound layout");
+  }
+
+  if constexpr (Dims::ng == 3) {  // landing: sink rate, glide-slope cone (two half-planes)
+    d.soft_g = {true, true, true};
+    const T xp = c.pad_x();
+    for (int k = 0; k <= N; ++k) {
+      const auto sk = static_cast<std::size_t>(k);
+      d.C[sk].setZero();
+      if (k < N) d.D[sk].setZero();
+      // row 0: vy + gain * y >= -sink_rate_min
+      d.C[sk](0, gen::kVy) = T(1);
+      d.C[sk](0, gen::kY) = c.sink_rate_gain;
+      // rows 1, 2: +-(x - xp) - slope * y <= offset
+      d.C[sk](1, gen::kX) = T(1);
+      d.C[sk](1, gen::kY) = -c.glide_slope;
+      d.C[sk](2, gen::kX) = T(-1);
+      d.C[sk](2, gen::kY) = -c.glide_slope;
+      const bool active = k > 0;  // x_0 is data: no constraint can act on it
+      d.lg[sk] << (active && c.sink_rate_enabled ? -c.sink_rate_min : -inf), -inf, -inf;
+      d.ug[sk] << inf, (active && c.glide_slope_enabled ? c.glide_offset + xp : inf),
+          (active && c.glide_slope_enabled ? c.glide_offset - xp : inf);
+      d.Zl_g[sk].setConstant(c.soft_l2);
+      d.Zu_g[sk].setConstant(c.soft_l2);
+      d.zl_g[sk].setConstant(c.soft_l1);
+      d.zu_g[sk].setConstant(c.soft_l1);
+    }
+  } else {
+    static_assert(Dims::ng == 0, "unknown general-constraint layout");
+  }
+}
+
+// Linearizes the dynamics of interval k at (xbar, ubar); returns F(xbar, ubar) in s_next.
+template <typename T, typename Dims>
+void set_stage_dynamics(int k, const model::State<T>& xbar, const model::Input<T>& ubar,
+                        const model::ModelParams<T>& p, T h, qp::OcpQpData<T, typename Dims::Qp>& d,
+                        model::State<T>& s_next) {
+  const auto sk = static_cast<std::size_t>(k);
+  model::rk4_step_with_sensitivities<Dims::substeps>(xbar, ubar, p, h, s_next, d.A[sk], d.B[sk]);
+  d.b[sk] = s_next - d.A[sk] * xbar - d.B[sk] * ubar;
+}
+
+// Penalty of one soft side: violation v (> 0 means violated) costs z v + 0.5 Z v^2.
+template <typename T>
+T soft_penalty(T violation, T l1, T l2) {
+  return violation > T(0) ? violation * (l1 + T(0.5) * l2 * violation) : T(0);
+}
+
+// NLP objective at (x, u): the tracking cost plus the soft-constraint penalties at optimal slacks.
+// (Equal to the QP objective of the same point, so QP and NLP costs compare directly.)
+template <typename T, typename Dims, typename XArray, typename UArray>
+T ocp_objective(const qp::OcpQpData<T, typename Dims::Qp>& d, const XArray& x, const UArray& u) {
+  constexpr int N = Dims::horizon;
+  T J = T(0);
+  for (int k = 0; k <= N; ++k) {
+    const auto sk = static_cast<std::size_t>(k);
+    J += T(0.5) * x[sk].dot(d.Q[sk] * x[sk]) + d.q[sk].dot(x[sk]);
+    if (k < N) J += T(0.5) * u[sk].dot(d.R[sk] * u[sk]) + d.r[sk].dot(u[sk]) + u[sk].dot(d.S[sk] * x[sk]);
+    if (k == 0) continue;  // constraints never act on x_0
+    for (int i = 0; i < Dims::nbx; ++i) {
+      const T xi = x[sk][d.idxbx[static_cast<std::size_t>(i)]];
+      J += soft_penalty(d.lbx[sk][i] - xi, d.zl_bx[sk][i], d.Zl_bx[sk][i]);
+      J += soft_penalty(xi - d.ubx[sk][i], d.zu_bx[sk][i], d.Zu_bx[sk][i]);
+    }
+    if constexpr (Dims::ng > 0) {
+      Eigen::Matrix<T, Dims::ng, 1> row = d.C[sk] * x[sk];
+      if (k < N) row += d.D[sk] * u[sk];
+      for (int i = 0; i < Dims::ng; ++i) {
+        J += soft_penalty(d.lg[sk][i] - row[i], d.zl_g[sk][i], d.Zl_g[sk][i]);
+        J += soft_penalty(row[i] - d.ug[sk][i], d.zu_g[sk][i], d.Zu_g[sk][i]);
+      }
+    }
+  }
+  return J;
+}
+
+}  // namespace rocket::mpc

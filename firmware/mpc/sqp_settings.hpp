@@ -1,0 +1,23 @@
+#pragma once
+// Options of the SQP (both modes) and of the QP it calls.
+
+#include "firmware/qp/qp_settings.hpp"
+
+namespace rocket::mpc {
+
+template <typename T>
+struct SqpSettings {
+  static constexpr bool is_double = sizeof(T) >= 8;
+
+  int max_iterations = 50;                              // full mode: SQP iteration cap
+  T kkt_tolerance = is_double ? T(1e-8) : T(1e-4);      // full mode: scaled NLP KKT residual
+  T armijo = T(1e-4);                                   // sufficient-decrease fraction of the merit
+  T backtrack = T(0.5);                                 // step reduction per line-search trial
+  int max_backtracks = 20;                              // line-search trials per iteration
+  T merit_penalty_margin = T(1.1);                      // nu = margin * max |pi| (L1 merit on defects)
+  qp::OcpQpSettings<T> qp{};                            // settings of every QP solve
+  int rti_qp_max_iterations = 30;                       // RTI: QP iteration cap per tick
+  int cold_qp_max_iterations = 200;                     // first solve / after reset: cold-start cap
+};
+
+}  // namespace rocket::mpc

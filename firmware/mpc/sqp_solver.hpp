@@ -1,0 +1,287 @@
+#pragma once
+// Multiple-shooting SQP with a Gauss-Newton Hessian over the OCP of one formulation.
+//
+// Real-time iteration:  shift(dt) -> prepare() [linearize, before the measurement] -> feedback(x0)
+//                       [one warm-started QP, full step].
+// Full mode:            solve(x0) iterates prepare + QP + merit line search until the NLP KKT
+//                       residual is below settings.kkt_tolerance.
+// Heap-free: every array is a fixed-size member; one object holds the whole solver state.
+
+#include <array>
+#include <cmath>
+
+#include "firmware/common/clock.hpp"
+#include "firmware/model/rk4_integrator.hpp"
+#include "firmware/mpc/ocp_config.hpp"
+#include "firmware/mpc/ocp_kkt.hpp"
+#include "firmware/mpc/ocp_qp_builder.hpp"
+#include "firmware/mpc/safe_law.hpp"
+#include "firmware/mpc/sqp_settings.hpp"
+#include "firmware/mpc/sqp_status.hpp"
+#include "firmware/qp/ipm.hpp"
+
+namespace rocket::mpc {
+
+template <typename T>
+struct SqpStats {
+  int sqp_iterations = 0;    // SQP iterations of the last call (RTI: 1)
+  int qp_iterations = 0;     // IPM iterations summed over the last call
+  T kkt = T(0);              // scaled NLP KKT residual (full mode: at return; RTI: before the step)
+  T objective = T(0);        // NLP objective of the returned iterate
+  T max_defect = T(0);       // [state units] largest |F(x_k, u_k) - x_{k+1}| before the last step
+  T step = T(0);             // last line-search step length (1 for RTI)
+  qp::QpStatus qp_status = qp::QpStatus::InvalidInput;  // status of the last QP
+};
+
+template <typename T, typename Dims>
+class SqpSolver {
+ public:
+  static constexpr int N = Dims::horizon;
+  static constexpr int NX = Dims::nx;
+  static constexpr int NU = Dims::nu;
+  static constexpr std::size_t Ns = static_cast<std::size_t>(N);
+  using QpDims = typename Dims::Qp;
+  using State = model::State<T>;
+  using Input = model::Input<T>;
+  using QpData = qp::OcpQpData<T, QpDims>;
+  using QpSolution = qp::OcpQpSolution<T, QpDims>;
+  using StateTrajectory = std::array<State, Ns + 1>;  // nx x (N+1), node k at t0 + k h
+  using InputTrajectory = std::array<Input, Ns>;      // nu x N, held over interval k
+
+  // Sets the formulation; the next solve starts cold.
+  void configure(const OcpConfig<T>& config, const SqpSettings<T>& settings) {
+    config_ = config;
+    settings_ = settings;
+    params_ = model::model_parameters(config.vehicle);
+    data_.reset();
+    set_constant_terms<T, Dims>(config_, data_);
+    has_duals_ = false;
+    prepared_ = false;
+  }
+
+  // Dynamically consistent guess: roll the model out under a simple guidance law from x0; zero duals.
+  void cold_start(const State& x0) {
+    SafeLawGains<T> g;
+    g.lateral_gain = T(0.003);
+    g.lateral_rate_gain = T(0.05);
+    g.descent_gain = T(0.1);
+    g.descent_min = T(1);
+    x_[0] = x0;
+    for (std::size_t k = 0; k < Ns; ++k) {
+      u_[k] = safe_law(x_[k], config_.vehicle, config_.pad_x(), g);
+      x_[k + 1] = model::rk4_step<Dims::substeps>(x_[k], u_[k], params_, config_.interval);
+    }
+    qp_sol_.set_zero();
+    has_duals_ = false;
+    prepared_ = false;
+  }
+
+  // Receding horizon: moves the primal-dual iterate forward by dt [s] (linear interpolation of the
+  // states, piecewise-constant inputs, nearest-node duals); the tail repeats the last node.
+  void shift(T dt) {
+    const T h = config_.interval;
+    for (std::size_t k = 0; k <= Ns; ++k) {
+      const T tau = (static_cast<T>(k) * h + dt) / h;  // position in old intervals
+      std::size_t j = static_cast<std::size_t>(tau);
+      T f = tau - static_cast<T>(j);
+      if (j >= Ns) {
+        j = Ns;
+        f = T(0);
+      }
+      const std::size_t near = (f < T(0.5) || j == Ns) ? j : j + 1;
+      x_[k] = (f > T(0)) ? State(x_[j] + f * (x_[j + 1] - x_[j])) : x_[j];
+      shift_node_duals(k, near);
+      if (k < Ns) {
+        const std::size_t ju = j < Ns ? j : Ns - 1;
+        u_[k] = u_[ju];
+        const std::size_t nu_near = near < Ns ? near : Ns - 1;
+        qp_sol_.pi[k] = qp_sol_.pi[nu_near];
+        qp_sol_.lam_lbu[k] = qp_sol_.lam_lbu[nu_near];
+        qp_sol_.lam_ubu[k] = qp_sol_.lam_ubu[nu_near];
+      }
+    }
+    prepared_ = false;
+  }
+
+  // RTI preparation: linearizes the dynamics at the current iterate (no measurement needed).
+  [[nodiscard]] SqpStatus prepare() {
+    prepared_ = false;
+    if (!linearize()) return SqpStatus::NonFinite;
+    prepared_ = true;
+    return SqpStatus::Solved;
+  }
+
+  // RTI feedback: one QP at x0 around the prepared linearization, full step.
+  [[nodiscard]] SqpStatus feedback(const State& x0) {
+    if (!x0.allFinite()) return SqpStatus::InvalidInput;
+    if (!prepared_) return SqpStatus::NotPrepared;
+    prepared_ = false;
+    stats_ = SqpStats<T>{};
+    stats_.sqp_iterations = 1;
+    const int cap = has_duals_ ? settings_.rti_qp_max_iterations : settings_.cold_qp_max_iterations;
+    const qp::QpStatus qs = solve_qp(x0, cap);
+    stats_.step = T(1);
+    if (!qp_usable(qs)) return SqpStatus::QpFailed;
+    for (std::size_t k = 0; k <= Ns; ++k) x_[k] = qp_sol_.x[k];
+    for (std::size_t k = 0; k < Ns; ++k) u_[k] = qp_sol_.u[k];
+    stats_.objective = qp_sol_.objective;
+    return qs == qp::QpStatus::Solved ? SqpStatus::Solved : SqpStatus::QpMaxIterations;
+  }
+
+  // Full mode: SQP to the KKT tolerance with an L1-merit backtracking line search.
+  // max_iterations < 0 uses settings.max_iterations; the deadline is checked between iterations.
+  [[nodiscard]] SqpStatus solve(const State& x0, int max_iterations = -1, const Deadline& deadline = Deadline{}) {
+    if (!x0.allFinite()) return SqpStatus::InvalidInput;
+    const int cap_sqp = max_iterations >= 0 ? max_iterations : settings_.max_iterations;
+    stats_ = SqpStats<T>{};
+    x_[0] = x0;
+    T nu = T(0);
+    for (int it = 0;; ++it) {
+      if (!linearize()) return SqpStatus::NonFinite;
+      stats_.objective = ocp_objective<T, Dims>(data_, x_, u_);
+      if (has_duals_) {
+        stats_.kkt = ocp_kkt_residual<T, Dims>(data_, x_, u_, defects_, qp_sol_).max();
+        if (stats_.kkt <= settings_.kkt_tolerance) return SqpStatus::Solved;
+      }
+      if (it >= cap_sqp) return SqpStatus::MaxIterations;
+      if (it > 0 && deadline.expired()) return SqpStatus::BudgetExhausted;
+      stats_.sqp_iterations = it + 1;
+
+      const int cap = has_duals_ ? settings_.qp.max_iterations : settings_.cold_qp_max_iterations;
+      const qp::QpStatus qs = solve_qp(x0, cap);
+      if (!qp_usable(qs)) return SqpStatus::QpFailed;
+
+      // L1 merit phi = J + nu * sum_k |defect_k|_1, nu above the largest multiplier.
+      T max_pi = T(0);
+      for (std::size_t k = 0; k < Ns; ++k) max_pi = std::fmax(max_pi, qp_sol_.pi[k].cwiseAbs().maxCoeff());
+      nu = std::fmax(nu, settings_.merit_penalty_margin * max_pi);
+      const T defect_l1 = sum_defects_l1();
+      const T phi0 = stats_.objective + nu * defect_l1;
+      const T predicted = stats_.objective - qp_sol_.objective + nu * defect_l1;  // GN model decrease
+      T alpha = T(1);
+      bool accepted = false;
+      for (int bt = 0; bt <= settings_.max_backtracks; ++bt) {
+        trial(alpha);
+        const T phi = ocp_objective<T, Dims>(data_, xt_, ut_) + nu * trial_defects_l1();
+        if (std::isfinite(phi) && (phi <= phi0 - settings_.armijo * alpha * std::fmax(predicted, T(0)))) {
+          accepted = true;
+          break;
+        }
+        alpha *= settings_.backtrack;
+      }
+      if (!accepted) return SqpStatus::LineSearchFailed;
+      x_ = xt_;
+      u_ = ut_;
+      stats_.step = alpha;
+#ifdef SQP_TRACE
+      SQP_TRACE(it, stats_.kkt, stats_.objective, phi0, predicted, alpha, qp_sol_.iterations, stats_.max_defect, nu);
+#endif
+    }
+  }
+
+  const StateTrajectory& states() const { return x_; }
+  const InputTrajectory& inputs() const { return u_; }
+  const QpSolution& qp_solution() const { return qp_sol_; }
+  const QpData& qp_data() const { return data_; }
+  const SqpStats<T>& stats() const { return stats_; }
+  const OcpConfig<T>& config() const { return config_; }
+  const SqpSettings<T>& settings() const { return settings_; }
+  bool has_duals() const { return has_duals_; }
+
+  // Replaces the primal iterate (e.g. with a plan from elsewhere); duals are kept.
+  void set_iterate(const StateTrajectory& x, const InputTrajectory& u) {
+    x_ = x;
+    u_ = u;
+    prepared_ = false;
+  }
+
+ private:
+  static bool qp_usable(qp::QpStatus s) { return s == qp::QpStatus::Solved || s == qp::QpStatus::MaxIterations; }
+
+  // A, B, b of every interval and the defects F(x_k, u_k) - x_{k+1} at the current iterate.
+  bool linearize() {
+    T max_defect = T(0);
+    for (std::size_t k = 0; k < Ns; ++k) {
+      State s_next;
+      set_stage_dynamics<T, Dims>(static_cast<int>(k), x_[k], u_[k], params_, config_.interval, data_, s_next);
+      defects_[k] = s_next - x_[k + 1];
+      max_defect = std::fmax(max_defect, defects_[k].cwiseAbs().maxCoeff());
+    }
+    stats_.max_defect = max_defect;
+    return std::isfinite(max_defect);
+  }
+
+  qp::QpStatus solve_qp(const State& x0, int max_iterations) {
+    data_.x0 = x0;
+    for (std::size_t k = 0; k <= Ns; ++k) qp_sol_.x[k] = x_[k];
+    qp_sol_.x[0] = x0;
+    for (std::size_t k = 0; k < Ns; ++k) qp_sol_.u[k] = u_[k];
+    qp::OcpQpSettings<T> qs = settings_.qp;
+    qs.max_iterations = max_iterations;
+    qs.warm_start = has_duals_;
+    qp::QpStatus status = qp_.solve(data_, qs, qp_sol_);
+    stats_.qp_iterations += qp_sol_.iterations;
+    if (!qp_usable(status) && qs.warm_start && status != qp::QpStatus::InvalidInput) {
+      // A stale dual warm start can stall the IPM: retry once from a cold start.
+      for (std::size_t k = 0; k <= Ns; ++k) qp_sol_.x[k] = x_[k];
+      qp_sol_.x[0] = x0;
+      for (std::size_t k = 0; k < Ns; ++k) qp_sol_.u[k] = u_[k];
+      qs.warm_start = false;
+      qs.max_iterations = settings_.cold_qp_max_iterations;
+      status = qp_.solve(data_, qs, qp_sol_);
+      stats_.qp_iterations += qp_sol_.iterations;
+    }
+    stats_.qp_status = status;
+    has_duals_ = qp_usable(status);
+    return status;
+  }
+
+  void shift_node_duals(std::size_t k, std::size_t from) {
+    qp_sol_.lam_lbx[k] = qp_sol_.lam_lbx[from];
+    qp_sol_.lam_ubx[k] = qp_sol_.lam_ubx[from];
+    qp_sol_.lam_lg[k] = qp_sol_.lam_lg[from];
+    qp_sol_.lam_ug[k] = qp_sol_.lam_ug[from];
+    qp_sol_.sl_bx[k] = qp_sol_.sl_bx[from];
+    qp_sol_.su_bx[k] = qp_sol_.su_bx[from];
+    qp_sol_.sl_g[k] = qp_sol_.sl_g[from];
+    qp_sol_.su_g[k] = qp_sol_.su_g[from];
+  }
+
+  T sum_defects_l1() const {
+    T s = T(0);
+    for (std::size_t k = 0; k < Ns; ++k) s += defects_[k].template lpNorm<1>();
+    return s;
+  }
+
+  // Trial point z + alpha (z_qp - z) into xt_, ut_.
+  void trial(T alpha) {
+    for (std::size_t k = 0; k <= Ns; ++k) xt_[k] = x_[k] + alpha * (qp_sol_.x[k] - x_[k]);
+    for (std::size_t k = 0; k < Ns; ++k) ut_[k] = u_[k] + alpha * (qp_sol_.u[k] - u_[k]);
+  }
+
+  T trial_defects_l1() const {
+    T s = T(0);
+    for (std::size_t k = 0; k < Ns; ++k) {
+      const State next = model::rk4_step<Dims::substeps>(xt_[k], ut_[k], params_, config_.interval);
+      s += (next - xt_[k + 1]).template lpNorm<1>();
+    }
+    return s;
+  }
+
+  OcpConfig<T> config_{};
+  SqpSettings<T> settings_{};
+  model::ModelParams<T> params_ = model::ModelParams<T>::Zero();
+  StateTrajectory x_{};       // current primal iterate, states
+  InputTrajectory u_{};       // current primal iterate, inputs
+  StateTrajectory xt_{};      // line-search trial point
+  InputTrajectory ut_{};
+  std::array<State, Ns> defects_{};  // F(x_k, u_k) - x_{k+1} at the current iterate
+  QpData data_{};
+  QpSolution qp_sol_{};       // QP solution; its duals are the iterate's multipliers
+  qp::OcpQpIpm<T, QpDims> qp_{};
+  SqpStats<T> stats_{};
+  bool has_duals_ = false;    // qp_sol_ holds multipliers usable as a warm start
+  bool prepared_ = false;     // prepare() ran since the last iterate change
+};
+
+}  // namespace rocket::mpc

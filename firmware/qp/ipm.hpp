@@ -1,0 +1,679 @@
+#pragma once
+// Structure-exploiting primal-dual interior-point solver for OcpQpData (Mehrotra predictor-
+// corrector). Each iteration eliminates the inequality slacks, soft slacks and their multipliers
+// diagonally into the stage Hessians and gradients and computes the Newton step with one Riccati
+// factorization (riccati.hpp) and two vector passes (predictor, corrector): O(N (nx+nu)^3) per
+// iteration. All memory is inside the object: no heap, no exceptions. See docs/qp-solver.md.
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+
+#include <Eigen/Core>
+
+#include "firmware/qp/qp_data.hpp"
+#include "firmware/qp/qp_dims.hpp"
+#include "firmware/qp/qp_settings.hpp"
+#include "firmware/qp/qp_solution.hpp"
+#include "firmware/qp/qp_status.hpp"
+#include "firmware/qp/qp_workspace.hpp"
+#include "firmware/qp/riccati.hpp"
+
+namespace rocket::qp {
+
+// Bounds with |value| >= this are treated as absent.
+template <typename T>
+constexpr T kBoundInfinity = T(1e20);
+
+template <typename T, typename Dims>
+class OcpQpIpm {
+ public:
+  static constexpr int NX = Dims::nx, NU = Dims::nu, N = Dims::horizon, NBX = Dims::nbx,
+                       NG = Dims::ng, NZ = Dims::nz, NI = Dims::ni;
+  static constexpr std::size_t Ns = static_cast<std::size_t>(N);
+  static constexpr int OB = NU;        // first state-bound row
+  static constexpr int OG = NU + NBX;  // first general row
+  template <int R>
+  using Vec = Eigen::Matrix<T, R, 1>;
+  using Arr = Eigen::Array<T, NI, 1>;
+  using Data = OcpQpData<T, Dims>;
+  using Settings = OcpQpSettings<T>;
+  using Solution = OcpQpSolution<T, Dims>;
+  using Vars = StageIneqVars<T, NI>;
+
+  // Solve the QP. With settings.warm_start, sol (primal and dual, e.g. a shifted previous
+  // solution) is the starting point; otherwise a cold start is built from the data. On return sol
+  // holds the last iterate (always finite), its residuals, iteration count and status.
+  [[nodiscard]] QpStatus solve(const Data& d, const Settings& s, Solution& sol) {
+    sol.iterations = 0;
+    have_factorization_ = false;
+    if (!validate(d, s)) {
+      sol.status = QpStatus::InvalidInput;
+      return sol.status;
+    }
+    load(d);
+    if (s.warm_start) {
+      init_warm(d, s, sol);
+    } else {
+      init_cold(d, s);
+    }
+    QpStatus status = QpStatus::MaxIterations;
+    int it = 0;
+    for (;; ++it) {
+      const Residuals res = compute_residuals();
+      last_res_ = res;
+      if (!res.finite) {
+        status = QpStatus::NonFinite;  // only possible at the start point (steps are checked)
+        break;
+      }
+      if (res.stat <= s.tol_stationarity && res.eq <= s.tol_equality && res.ineq <= s.tol_inequality &&
+          res.comp <= s.tol_complementarity) {
+        status = QpStatus::Solved;
+        break;
+      }
+      if (it >= s.max_iterations) {
+        status = QpStatus::MaxIterations;
+        break;
+      }
+      if (res.dual_norm > s.divergence_threshold * data_scale_ &&
+          (res.eq > s.tol_equality || res.ineq > s.tol_inequality)) {
+        status = QpStatus::Infeasible;
+        break;
+      }
+#ifdef ROCKET_QP_TRACE
+      std::printf("it %2d stat %.2e eq %.2e ineq %.2e comp %.2e mu %.2e dual %.2e\n", it, double(res.stat), double(res.eq), double(res.ineq), double(res.comp), double(res.mu), double(res.dual_norm));
+#endif
+      const QpStatus step_status = iterate(s, res.mu);
+      if (step_status != QpStatus::Solved) {
+        status = step_status;
+        break;
+      }
+    }
+    sol.iterations = it;
+    write_solution(d, sol);
+    sol.status = status;
+    return status;
+  }
+
+  // First-order change (du, dx) of the last solution for a change dx0 of x0 (tangential predictor
+  // of the last Newton factorization: one forward substitution with the gains K_k). dx[0] = dx0.
+  void x0_sensitivity(const Vec<NX>& dx0, std::array<Vec<NU>, Ns>& du, std::array<Vec<NX>, Ns + 1>& dx) const {
+    riccati_gain_rollout(rws_, dx0, du, dx);
+  }
+
+  // K_0 of the last factorization (u_0 ~ u_0* + K_0 (x0 - x0*)); zero before the first solve.
+  const Eigen::Matrix<T, NU, NX>& feedback_gain0() const { return rws_.K[0]; }
+
+  // Diagnostics.
+  bool has_factorization() const { return have_factorization_; }
+  int pivot_fallbacks() const { return total_fallbacks_; }
+  const RiccatiWorkspace<T, Dims>& riccati_workspace() const { return rws_; }
+
+  OcpQpIpm() {
+    for (auto& Kk : rws_.K) Kk.setZero();
+  }
+
+ private:
+  struct Residuals {
+    T stat = T(0), eq = T(0), ineq = T(0), comp = T(0);
+    T mu = T(0);
+    T dual_norm = T(0);
+    bool finite = true;
+  };
+
+  RiccatiWorkspace<T, Dims> rws_;
+  IpmWorkspace<T, Dims> ws_;
+  std::array<int, static_cast<std::size_t>(NBX)> idxbx_{};
+  Residuals last_res_;
+  T data_scale_ = T(1);
+  int total_fallbacks_ = 0;
+  bool have_factorization_ = false;
+
+  static bool present_lower(T v) { return v > -kBoundInfinity<T>; }
+  static bool present_upper(T v) { return v < kBoundInfinity<T>; }
+
+  // ---------------------------------------------------------------- input checks
+  static bool check_sides(T lo, T hi, bool soft) {
+    if (std::isnan(lo) || std::isnan(hi)) return false;
+    if (lo >= kBoundInfinity<T> || hi <= -kBoundInfinity<T>) return false;  // empty side
+    if (!soft && present_lower(lo) && present_upper(hi) && lo > hi) return false;
+    return true;
+  }
+  static bool check_weights(T Z, T z, bool soft_present) {
+    if (!soft_present) return true;
+    return std::isfinite(Z) && std::isfinite(z) && Z >= T(0) && z >= T(0) && (Z > T(0) || z > T(0));
+  }
+
+  bool validate(const Data& d, const Settings& s) const {
+    if (s.max_iterations < 0 || !(s.fraction_to_boundary > T(0) && s.fraction_to_boundary < T(1)) ||
+        !(s.mu0 > T(0)) || !(s.regularization >= T(0)))
+      return false;
+    if (!d.x0.allFinite()) return false;
+    for (std::size_t i = 0; i < static_cast<std::size_t>(NBX); ++i)
+      if (d.idxbx[i] < 0 || d.idxbx[i] >= NX) return false;
+    for (std::size_t k = 0; k < Ns; ++k) {
+      if (!d.A[k].allFinite() || !d.B[k].allFinite() || !d.b[k].allFinite() || !d.S[k].allFinite() ||
+          !d.R[k].allFinite() || !d.r[k].allFinite() || !d.D[k].allFinite())
+        return false;
+      for (int i = 0; i < NU; ++i)
+        if (!check_sides(d.lbu[k](i), d.ubu[k](i), false)) return false;
+    }
+    for (std::size_t k = 0; k <= Ns; ++k) {
+      if (!d.Q[k].allFinite() || !d.q[k].allFinite() || !d.C[k].allFinite()) return false;
+      for (int i = 0; i < NBX; ++i) {
+        if (k == 0) break;
+        const bool soft = d.soft_bx[static_cast<std::size_t>(i)];
+        const T lo = d.lbx[k](i), hi = d.ubx[k](i);
+        if (!check_sides(lo, hi, soft)) return false;
+        if (!check_weights(d.Zl_bx[k](i), d.zl_bx[k](i), soft && present_lower(lo))) return false;
+        if (!check_weights(d.Zu_bx[k](i), d.zu_bx[k](i), soft && present_upper(hi))) return false;
+      }
+      for (int i = 0; i < NG; ++i) {
+        const bool soft = d.soft_g[static_cast<std::size_t>(i)];
+        const T lo = d.lg[k](i), hi = d.ug[k](i);
+        if (!check_sides(lo, hi, soft)) return false;
+        if (!check_weights(d.Zl_g[k](i), d.zl_g[k](i), soft && present_lower(lo))) return false;
+        if (!check_weights(d.Zu_g[k](i), d.zu_g[k](i), soft && present_upper(hi))) return false;
+      }
+    }
+    return true;
+  }
+
+  // ---------------------------------------------------------------- data in stage form
+  void load(const Data& d) {
+    auto& w = ws_;
+    idxbx_ = d.idxbx;
+    T scale = T(1);
+    int pairs = 0;
+    for (std::size_t k = 0; k <= Ns; ++k) {
+      auto& H = w.Hdata[k];
+      auto& g = w.gdata[k];
+      H.setZero();
+      g.setZero();
+      H.template bottomRightCorner<NX, NX>() = d.Q[k];
+      g.template tail<NX>() = d.q[k];
+      w.G[k].setZero();
+      w.G[k].template rightCols<NX>() = d.C[k];
+      if (k < Ns) {
+        H.template topLeftCorner<NU, NU>() = d.R[k];
+        H.template topRightCorner<NU, NX>() = d.S[k];
+        H.template bottomLeftCorner<NX, NU>() = d.S[k].transpose();
+        g.template head<NU>() = d.r[k];
+        w.G[k].template leftCols<NU>() = d.D[k];
+        w.bdata[k] = d.b[k];
+        rws_.BA[k].template leftCols<NU>() = d.B[k];
+        rws_.BA[k].template rightCols<NX>() = d.A[k];
+      }
+      if (k == 0) g.template tail<NX>().setZero();  // x_0 is fixed: its gradient is a constant
+      scale = std::max(scale, g.template lpNorm<Eigen::Infinity>());
+
+      Arr& lb = w.lb[k];
+      Arr& ub = w.ub[k];
+      Arr& ml = w.ml[k];
+      Arr& mu = w.mu[k];
+      Arr& msl = w.msl[k];
+      Arr& msu = w.msu[k];
+      lb.setZero();
+      ub.setZero();
+      ml.setZero();
+      mu.setZero();
+      msl.setZero();
+      msu.setZero();
+      w.Zl[k].setZero();
+      w.Zu[k].setZero();
+      w.zl[k].setZero();
+      w.zu[k].setZero();
+      auto set_row = [&](int i, T lo, T hi, bool soft, T Zl, T Zu, T zl, T zu) {
+        if (present_lower(lo)) {
+          lb(i) = lo;
+          ml(i) = T(1);
+          if (soft) {
+            msl(i) = T(1);
+            w.Zl[k](i) = Zl;
+            w.zl[k](i) = zl;
+          }
+        }
+        if (present_upper(hi)) {
+          ub(i) = hi;
+          mu(i) = T(1);
+          if (soft) {
+            msu(i) = T(1);
+            w.Zu[k](i) = Zu;
+            w.zu[k](i) = zu;
+          }
+        }
+      };
+      if (k < Ns)
+        for (int i = 0; i < NU; ++i) set_row(i, d.lbu[k](i), d.ubu[k](i), false, T(0), T(0), T(0), T(0));
+      if (k > 0)
+        for (int i = 0; i < NBX; ++i)
+          set_row(OB + i, d.lbx[k](i), d.ubx[k](i), d.soft_bx[static_cast<std::size_t>(i)], d.Zl_bx[k](i),
+                  d.Zu_bx[k](i), d.zl_bx[k](i), d.zu_bx[k](i));
+      for (int i = 0; i < NG; ++i)
+        set_row(OG + i, d.lg[k](i), d.ug[k](i), d.soft_g[static_cast<std::size_t>(i)], d.Zl_g[k](i), d.Zu_g[k](i),
+                d.zl_g[k](i), d.zu_g[k](i));
+      scale = std::max({scale, w.zl[k].abs().maxCoeff(), w.zu[k].abs().maxCoeff()});
+      pairs += static_cast<int>(ml.sum() + mu.sum() + msl.sum() + msu.sum());
+    }
+    w.num_pairs = pairs;
+    data_scale_ = scale;
+  }
+
+  // ---------------------------------------------------------------- stage row operators
+  // rows = [u; x[idxbx]; G z]
+  void rows(std::size_t k, const Vec<NZ>& z, Arr& out) const {
+    out.template head<NU>() = z.template head<NU>().array();
+    for (int i = 0; i < NBX; ++i) out(OB + i) = z(NU + idxbx_[static_cast<std::size_t>(i)]);
+    if constexpr (NG > 0) out.template tail<NG>() = ws_.G[k].lazyProduct(z).array();
+  }
+  // out += rows' y
+  void add_rows_transpose(std::size_t k, const Arr& y, Vec<NZ>& out) const {
+    out.template head<NU>() += y.template head<NU>().matrix();
+    for (int i = 0; i < NBX; ++i) out(NU + idxbx_[static_cast<std::size_t>(i)]) += y(OB + i);
+    if constexpr (NG > 0) out.noalias() += ws_.G[k].transpose().lazyProduct(y.template tail<NG>().matrix());
+  }
+  // H += rows' diag(sig) rows
+  void add_rows_weighted(std::size_t k, const Arr& sig, Eigen::Matrix<T, NZ, NZ>& H) const {
+    for (int i = 0; i < NU; ++i) H(i, i) += sig(i);
+    for (int i = 0; i < NBX; ++i) {
+      const int j = NU + idxbx_[static_cast<std::size_t>(i)];
+      H(j, j) += sig(OB + i);
+    }
+    if constexpr (NG > 0) {
+      const Eigen::Matrix<T, NG, NZ> SG = sig.template tail<NG>().matrix().asDiagonal() * ws_.G[k];
+      H.noalias() += ws_.G[k].transpose().lazyProduct(SG);
+    }
+  }
+
+  static T safe_max_abs(const Arr& a) { return a.abs().maxCoeff(); }
+
+  // ---------------------------------------------------------------- residuals
+  Residuals compute_residuals() {
+    auto& w = ws_;
+    Residuals res;
+    T rz_max = T(0), stat_scale = T(1), rb_max = T(0), eq_scale = T(1), rp_max = T(0), ineq_scale = T(1);
+    T comp_max = T(0), mu_sum = T(0), dual = T(0);
+    for (std::size_t k = 0; k <= Ns; ++k) {
+      const Vec<NZ>& z = w.z[k];
+      const Vars& v = w.v[k];
+      Vec<NZ> Hz = w.Hdata[k].lazyProduct(z);
+      Vec<NZ> rz = Hz + w.gdata[k];
+      if (k == 0) Hz.template tail<NX>().setZero();
+      stat_scale = std::max({stat_scale, Hz.template lpNorm<Eigen::Infinity>(),
+                             w.gdata[k].template lpNorm<Eigen::Infinity>()});
+      if (k < Ns) {
+        Vec<NZ> Bpi = rws_.BA[k].transpose().lazyProduct(w.pi[k]);
+        if (k == 0) Bpi.template tail<NX>().setZero();
+        rz += Bpi;
+        stat_scale = std::max(stat_scale, Bpi.template lpNorm<Eigen::Infinity>());
+        dual = std::max(dual, w.pi[k].template lpNorm<Eigen::Infinity>());
+      }
+      if (k > 0) {
+        rz.template tail<NX>() -= w.pi[k - 1];
+        stat_scale = std::max(stat_scale, w.pi[k - 1].template lpNorm<Eigen::Infinity>());
+      }
+      Vec<NZ> Gl = Vec<NZ>::Zero();
+      add_rows_transpose(k, v.lam_l - v.lam_u, Gl);
+      if (k == 0) Gl.template tail<NX>().setZero();
+      rz -= Gl;
+      if (k == 0) rz.template tail<NX>().setZero();
+      stat_scale = std::max(stat_scale, Gl.template lpNorm<Eigen::Infinity>());
+      w.rz[k] = rz;
+      rz_max = std::max(rz_max, rz.template lpNorm<Eigen::Infinity>());
+
+      // soft-slack stationarity: zl + Zl s_l - lam_l - nu_l
+      const Arr& msl = w.msl[k];
+      const Arr& msu = w.msu[k];
+      w.rsl[k] = msl * (w.zl[k] + w.Zl[k] * v.s_l - v.lam_l - v.nu_l);
+      w.rsu[k] = msu * (w.zu[k] + w.Zu[k] * v.s_u - v.lam_u - v.nu_u);
+      rz_max = std::max({rz_max, safe_max_abs(w.rsl[k]), safe_max_abs(w.rsu[k])});
+      stat_scale = std::max({stat_scale, safe_max_abs(w.zl[k]), safe_max_abs(w.zu[k]),
+                             safe_max_abs(w.Zl[k] * v.s_l), safe_max_abs(w.Zu[k] * v.s_u),
+                             safe_max_abs(msl * v.lam_l), safe_max_abs(msu * v.lam_u), safe_max_abs(v.nu_l),
+                             safe_max_abs(v.nu_u)});
+      dual = std::max({dual, safe_max_abs(v.lam_l), safe_max_abs(v.lam_u), safe_max_abs(v.nu_l),
+                       safe_max_abs(v.nu_u)});
+
+      // primal inequality residuals
+      const Arr& ml = w.ml[k];
+      const Arr& mu = w.mu[k];
+      Arr& row = w.row[k];
+      rows(k, z, row);
+      w.rpl[k] = ml * (row - w.lb[k] + v.s_l - v.t_l);
+      w.rpu[k] = mu * (w.ub[k] - row + v.s_u - v.t_u);
+      rp_max = std::max({rp_max, safe_max_abs(w.rpl[k]), safe_max_abs(w.rpu[k])});
+      const Arr present = ml.max(mu);
+      ineq_scale = std::max({ineq_scale, safe_max_abs(present * row), safe_max_abs(ml * w.lb[k]),
+                             safe_max_abs(mu * w.ub[k]), safe_max_abs(v.s_l), safe_max_abs(v.s_u)});
+
+      // complementarity
+      const Arr cl = v.lam_l * v.t_l, cu = v.lam_u * v.t_u, nl = v.nu_l * v.s_l, nu = v.nu_u * v.s_u;
+      comp_max = std::max({comp_max, cl.maxCoeff(), cu.maxCoeff(), nl.maxCoeff(), nu.maxCoeff()});
+      mu_sum += cl.sum() + cu.sum() + nl.sum() + nu.sum();
+
+      // dynamics
+      if (k < Ns) {
+        Vec<NX> Az = rws_.BA[k].lazyProduct(z);
+        w.rb[k] = Az + w.bdata[k] - w.z[k + 1].template tail<NX>();
+        rb_max = std::max(rb_max, w.rb[k].template lpNorm<Eigen::Infinity>());
+        eq_scale = std::max({eq_scale, Az.template lpNorm<Eigen::Infinity>(),
+                             w.bdata[k].template lpNorm<Eigen::Infinity>(),
+                             w.z[k + 1].template tail<NX>().template lpNorm<Eigen::Infinity>()});
+      }
+    }
+    res.stat = rz_max / stat_scale;
+    res.eq = rb_max / eq_scale;
+    res.ineq = rp_max / ineq_scale;
+    res.comp = comp_max / stat_scale;
+    res.mu = w.num_pairs > 0 ? mu_sum / static_cast<T>(w.num_pairs) : T(0);
+    res.dual_norm = dual;
+    res.finite = std::isfinite(res.stat) && std::isfinite(res.eq) && std::isfinite(res.ineq) &&
+                 std::isfinite(res.comp) && std::isfinite(res.mu);
+    return res;
+  }
+
+  // ---------------------------------------------------------------- start points
+  static Arr soft_safe(const Arr& m, const Arr& s) { return (m > T(0)).select(s, Arr::Ones()); }
+
+  // Slack/multiplier initialization of every stage from the current z and soft slacks s.
+  void init_ineq(T floor_t, T floor_l, bool keep_dual) {
+    auto& w = ws_;
+    for (std::size_t k = 0; k <= Ns; ++k) {
+      Vars& v = w.v[k];
+      const Arr& ml = w.ml[k];
+      const Arr& mu = w.mu[k];
+      const Arr& msl = w.msl[k];
+      const Arr& msu = w.msu[k];
+      Arr& row = w.row[k];
+      rows(k, w.z[k], row);
+      if (!keep_dual) {
+        // soft: slack absorbs the violation
+        v.s_l = msl * ((w.lb[k] - row).max(T(0)) + floor_t);
+        v.s_u = msu * ((row - w.ub[k]).max(T(0)) + floor_t);
+      } else {
+        v.s_l = msl * v.s_l.max(floor_t);
+        v.s_u = msu * v.s_u.max(floor_t);
+      }
+      v.t_l = (ml > T(0)).select((row - w.lb[k] + v.s_l).max(floor_t), Arr::Ones());
+      v.t_u = (mu > T(0)).select((w.ub[k] - row + v.s_u).max(floor_t), Arr::Ones());
+      if (!keep_dual) {
+        v.lam_l = ml * (floor_l / v.t_l);
+        v.lam_u = mu * (floor_l / v.t_u);
+        v.nu_l = msl * (floor_l / soft_safe(msl, v.s_l));
+        v.nu_u = msu * (floor_l / soft_safe(msu, v.s_u));
+      } else {
+        v.lam_l = ml * v.lam_l.max(floor_l);
+        v.lam_u = mu * v.lam_u.max(floor_l);
+        v.nu_l = msl * (w.zl[k] + w.Zl[k] * v.s_l - v.lam_l).max(floor_l);
+        v.nu_u = msu * (w.zu[k] + w.Zu[k] * v.s_u - v.lam_u).max(floor_l);
+      }
+    }
+  }
+
+  void init_cold(const Data& d, const Settings& s) {
+    auto& w = ws_;
+    const T thr = T(1);  // minimal initial slack
+    for (std::size_t k = 0; k <= Ns; ++k) {
+      w.z[k].setZero();
+      if (k < Ns) {
+        w.pi[k].setZero();
+        // inputs: 0 moved into the box interior
+        for (int i = 0; i < NU; ++i) {
+          T lo = d.lbu[k](i), hi = d.ubu[k](i);
+          T ui = T(0);
+          const bool hl = present_lower(lo), hu = present_upper(hi);
+          if (hl && hu) {
+            const T margin = std::min(thr, T(0.5) * (hi - lo));
+            ui = std::min(std::max(ui, lo + margin), hi - margin);
+          } else if (hl) {
+            ui = std::max(ui, lo + thr);
+          } else if (hu) {
+            ui = std::min(ui, hi - thr);
+          }
+          w.z[k](i) = ui;
+        }
+      }
+    }
+    w.z[0].template tail<NX>() = d.x0;
+    init_ineq(thr, s.mu0, false);
+    // lam = mu0 / t  (init_ineq with keep_dual = false sets lam = floor_l / t)
+  }
+
+  void init_warm(const Data& d, const Settings& s, const Solution& sol) {
+    auto& w = ws_;
+    for (std::size_t k = 0; k <= Ns; ++k) {
+      if (k < Ns) {
+        w.z[k].template head<NU>() = sol.u[k];
+        w.pi[k] = sol.pi[k];
+      } else {
+        w.z[k].template head<NU>().setZero();
+      }
+      w.z[k].template tail<NX>() = k == 0 ? d.x0 : sol.x[k];
+      Vars& v = w.v[k];
+      v.lam_l.setZero();
+      v.lam_u.setZero();
+      v.s_l.setZero();
+      v.s_u.setZero();
+      if (k < Ns) {
+        v.lam_l.template head<NU>() = sol.lam_lbu[k].array();
+        v.lam_u.template head<NU>() = sol.lam_ubu[k].array();
+      }
+      if constexpr (NBX > 0) {
+        v.lam_l.template segment<NBX>(OB) = sol.lam_lbx[k].array();
+        v.lam_u.template segment<NBX>(OB) = sol.lam_ubx[k].array();
+        v.s_l.template segment<NBX>(OB) = sol.sl_bx[k].array();
+        v.s_u.template segment<NBX>(OB) = sol.su_bx[k].array();
+      }
+      if constexpr (NG > 0) {
+        v.lam_l.template tail<NG>() = sol.lam_lg[k].array();
+        v.lam_u.template tail<NG>() = sol.lam_ug[k].array();
+        v.s_l.template tail<NG>() = sol.sl_g[k].array();
+        v.s_u.template tail<NG>() = sol.su_g[k].array();
+      }
+      // non-finite warm starts are replaced by zeros (then raised to the floor)
+      auto sanitize = [](auto& a) { a = a.isFinite().select(a, Arr::Zero()); };
+      sanitize(v.lam_l);
+      sanitize(v.lam_u);
+      sanitize(v.s_l);
+      sanitize(v.s_u);
+      if (!w.z[k].allFinite()) w.z[k].setZero();
+      if (k < Ns && !w.pi[k].allFinite()) w.pi[k].setZero();
+    }
+    w.z[0].template tail<NX>() = d.x0;
+    const T floor = s.warm_start_floor;
+    init_ineq(floor, floor * data_scale_, true);
+  }
+
+  // ---------------------------------------------------------------- Newton step
+  // Barrier terms and the Riccati factorization for the current iterate.
+  void factorize(const Settings& s) {
+    auto& w = ws_;
+    for (std::size_t k = 0; k <= Ns; ++k) {
+      const Vars& v = w.v[k];
+      w.sig_l[k] = v.lam_l / v.t_l;
+      w.sig_u[k] = v.lam_u / v.t_u;
+      const Arr& msl = w.msl[k];
+      const Arr& msu = w.msu[k];
+      w.gam_l[k] = (msl > T(0)).select(w.Zl[k] + w.sig_l[k] + v.nu_l / soft_safe(msl, v.s_l), Arr::Ones());
+      w.gam_u[k] = (msu > T(0)).select(w.Zu[k] + w.sig_u[k] + v.nu_u / soft_safe(msu, v.s_u), Arr::Ones());
+      const Arr sig_eff = w.sig_l[k] - msl * w.sig_l[k].square() / w.gam_l[k] + w.sig_u[k] -
+                          msu * w.sig_u[k].square() / w.gam_u[k];
+      auto& H = rws_.H[k];
+      H = w.Hdata[k];
+      if (k < Ns)
+        for (int i = 0; i < NU; ++i) H(i, i) += s.regularization;
+      add_rows_weighted(k, sig_eff, H);
+    }
+    const int fb = riccati_factorize(rws_, s.regularization);
+    total_fallbacks_ += fb;
+    have_factorization_ = true;
+  }
+
+  // Right-hand side from the complementarity targets (rcl.. in the workspace), Riccati solve and
+  // recovery of the inequality steps into dvars.
+  void solve_newton(std::array<Vars, Ns + 1>& dvars) {
+    auto& w = ws_;
+    for (std::size_t k = 0; k <= Ns; ++k) {
+      const Vars& v = w.v[k];
+      const Arr& msl = w.msl[k];
+      const Arr& msu = w.msu[k];
+      w.w_l[k] = msl * (w.rsl[k] + w.rnl[k] / soft_safe(msl, v.s_l) + w.rcl[k] / v.t_l + w.sig_l[k] * w.rpl[k]);
+      w.w_u[k] = msu * (w.rsu[k] + w.rnu[k] / soft_safe(msu, v.s_u) + w.rcu[k] / v.t_u + w.sig_u[k] * w.rpu[k]);
+      const Arr h_l = w.rcl[k] / v.t_l + w.sig_l[k] * w.rpl[k] - w.sig_l[k] * w.w_l[k] / w.gam_l[k];
+      const Arr h_u = w.rcu[k] / v.t_u + w.sig_u[k] * w.rpu[k] - w.sig_u[k] * w.w_u[k] / w.gam_u[k];
+      w.grad[k] = w.rz[k];
+      add_rows_transpose(k, h_l - h_u, w.grad[k]);
+    }
+    riccati_solve(rws_, w.grad, w.rb, Vec<NX>::Zero().eval(), w.dz, w.dpi);
+    for (std::size_t k = 0; k <= Ns; ++k) {
+      const Vars& v = w.v[k];
+      Vars& d = dvars[k];
+      const Arr& msl = w.msl[k];
+      const Arr& msu = w.msu[k];
+      Arr& dr = w.drow[k];
+      rows(k, w.dz[k], dr);
+      d.s_l = msl * (-(w.w_l[k] + w.sig_l[k] * dr) / w.gam_l[k]);
+      d.s_u = msu * (-(w.w_u[k] - w.sig_u[k] * dr) / w.gam_u[k]);
+      d.t_l = w.ml[k] * (dr + d.s_l + w.rpl[k]);
+      d.t_u = w.mu[k] * (-dr + d.s_u + w.rpu[k]);
+      d.lam_l = w.ml[k] * (-(w.rcl[k] + v.lam_l * d.t_l) / v.t_l);
+      d.lam_u = w.mu[k] * (-(w.rcu[k] + v.lam_u * d.t_u) / v.t_u);
+      d.nu_l = msl * (-(w.rnl[k] + v.nu_l * d.s_l) / soft_safe(msl, v.s_l));
+      d.nu_u = msu * (-(w.rnu[k] + v.nu_u * d.s_u) / soft_safe(msu, v.s_u));
+    }
+  }
+
+  static T max_step_arr(const Arr& x, const Arr& dx, T alpha) {
+    for (int i = 0; i < NI; ++i)
+      if (dx(i) < T(0)) alpha = std::min(alpha, -x(i) / dx(i));
+    return alpha;
+  }
+  // Largest alpha in [0,1] keeping all t, lam, s, nu >= 0; NaN if the step is not finite.
+  T max_step(const std::array<Vars, Ns + 1>& dvars) const {
+    T alpha = T(1);
+    bool finite = true;
+    for (std::size_t k = 0; k <= Ns; ++k) {
+      const Vars& v = ws_.v[k];
+      const Vars& d = dvars[k];
+      alpha = max_step_arr(v.t_l, d.t_l, alpha);
+      alpha = max_step_arr(v.t_u, d.t_u, alpha);
+      alpha = max_step_arr(v.lam_l, d.lam_l, alpha);
+      alpha = max_step_arr(v.lam_u, d.lam_u, alpha);
+      alpha = max_step_arr(v.s_l, d.s_l, alpha);
+      alpha = max_step_arr(v.s_u, d.s_u, alpha);
+      alpha = max_step_arr(v.nu_l, d.nu_l, alpha);
+      alpha = max_step_arr(v.nu_u, d.nu_u, alpha);
+      finite = finite && (d.t_l + d.t_u + d.lam_l + d.lam_u + d.s_l + d.s_u + d.nu_l + d.nu_u).isFinite().all() &&
+               ws_.dz[k].allFinite() && (k == Ns || ws_.dpi[k].allFinite());
+    }
+    return finite ? alpha : std::numeric_limits<T>::quiet_NaN();
+  }
+
+  // One Mehrotra predictor-corrector iteration. Returns Solved when a step was taken.
+  QpStatus iterate(const Settings& s, T mu) {
+    auto& w = ws_;
+    factorize(s);
+    // predictor (affine scaling): complementarity target 0
+    for (std::size_t k = 0; k <= Ns; ++k) {
+      const Vars& v = w.v[k];
+      w.rcl[k] = v.lam_l * v.t_l;
+      w.rcu[k] = v.lam_u * v.t_u;
+      w.rnl[k] = v.nu_l * v.s_l;
+      w.rnu[k] = v.nu_u * v.s_u;
+    }
+    solve_newton(w.dv_aff);
+    const T alpha_aff = max_step(w.dv_aff);
+    if (std::isnan(alpha_aff)) return QpStatus::NonFinite;
+    T sigma = T(0);
+    if (w.num_pairs > 0 && mu > T(0)) {
+      T mu_aff = T(0);
+      for (std::size_t k = 0; k <= Ns; ++k) {
+        const Vars& v = w.v[k];
+        const Vars& d = w.dv_aff[k];
+        mu_aff += ((v.lam_l + alpha_aff * d.lam_l) * (v.t_l + alpha_aff * d.t_l)).sum() +
+                  ((v.lam_u + alpha_aff * d.lam_u) * (v.t_u + alpha_aff * d.t_u)).sum() +
+                  ((v.nu_l + alpha_aff * d.nu_l) * (v.s_l + alpha_aff * d.s_l)).sum() +
+                  ((v.nu_u + alpha_aff * d.nu_u) * (v.s_u + alpha_aff * d.s_u)).sum();
+      }
+      mu_aff /= static_cast<T>(w.num_pairs);
+      const T ratio = std::min(std::max(mu_aff / mu, T(0)), T(1));
+      sigma = ratio * ratio * ratio;
+    }
+    // corrector: target sigma*mu, second-order term of the affine step
+    const T smu = sigma * mu;
+    for (std::size_t k = 0; k <= Ns; ++k) {
+      const Vars& v = w.v[k];
+      const Vars& d = w.dv_aff[k];
+      w.rcl[k] = w.ml[k] * (v.lam_l * v.t_l + d.lam_l * d.t_l - smu);
+      w.rcu[k] = w.mu[k] * (v.lam_u * v.t_u + d.lam_u * d.t_u - smu);
+      w.rnl[k] = w.msl[k] * (v.nu_l * v.s_l + d.nu_l * d.s_l - smu);
+      w.rnu[k] = w.msu[k] * (v.nu_u * v.s_u + d.nu_u * d.s_u - smu);
+    }
+    solve_newton(w.dv);
+    const T alpha_max = max_step(w.dv);
+    if (std::isnan(alpha_max)) return QpStatus::NonFinite;
+    const T alpha = std::min(T(1), s.fraction_to_boundary * alpha_max);
+#ifdef ROCKET_QP_TRACE
+    std::printf("   alpha_aff %.3e sigma %.3e alpha %.3e\n", double(alpha_aff), double(sigma), double(alpha));
+#endif
+    if (alpha < s.min_step) return QpStatus::MinStep;
+    for (std::size_t k = 0; k <= Ns; ++k) {
+      w.z[k] += alpha * w.dz[k];
+      if (k < Ns) w.pi[k] += alpha * w.dpi[k];
+      Vars& v = w.v[k];
+      const Vars& d = w.dv[k];
+      v.t_l += alpha * d.t_l;
+      v.t_u += alpha * d.t_u;
+      v.lam_l += alpha * d.lam_l;
+      v.lam_u += alpha * d.lam_u;
+      v.s_l += alpha * d.s_l;
+      v.s_u += alpha * d.s_u;
+      v.nu_l += alpha * d.nu_l;
+      v.nu_u += alpha * d.nu_u;
+    }
+    return QpStatus::Solved;
+  }
+
+  // ---------------------------------------------------------------- output
+  void write_solution(const Data& d, Solution& sol) const {
+    const auto& w = ws_;
+    T obj = T(0);
+    for (std::size_t k = 0; k <= Ns; ++k) {
+      const Vec<NZ>& z = w.z[k];
+      const Vars& v = w.v[k];
+      sol.x[k] = z.template tail<NX>();
+      if (k < Ns) {
+        sol.u[k] = z.template head<NU>();
+        sol.pi[k] = w.pi[k];
+        sol.lam_lbu[k] = v.lam_l.template head<NU>().matrix();
+        sol.lam_ubu[k] = v.lam_u.template head<NU>().matrix();
+      }
+      if constexpr (NBX > 0) {
+        sol.lam_lbx[k] = v.lam_l.template segment<NBX>(OB).matrix();
+        sol.lam_ubx[k] = v.lam_u.template segment<NBX>(OB).matrix();
+        sol.sl_bx[k] = v.s_l.template segment<NBX>(OB).matrix();
+        sol.su_bx[k] = v.s_u.template segment<NBX>(OB).matrix();
+      }
+      if constexpr (NG > 0) {
+        sol.lam_lg[k] = v.lam_l.template tail<NG>().matrix();
+        sol.lam_ug[k] = v.lam_u.template tail<NG>().matrix();
+        sol.sl_g[k] = v.s_l.template tail<NG>().matrix();
+        sol.su_g[k] = v.s_u.template tail<NG>().matrix();
+      }
+      obj += T(0.5) * z.dot(w.Hdata[k] * z) + w.gdata[k].dot(z);
+      obj += (w.zl[k] * v.s_l + T(0.5) * w.Zl[k] * v.s_l.square()).sum() +
+             (w.zu[k] * v.s_u + T(0.5) * w.Zu[k] * v.s_u.square()).sum();
+    }
+    obj += d.q[0].dot(d.x0);  // the constant linear x_0 term dropped from gdata
+    sol.x[0] = d.x0;
+    sol.objective = obj;
+    sol.res_stationarity = last_res_.stat;
+    sol.res_equality = last_res_.eq;
+    sol.res_inequality = last_res_.ineq;
+    sol.res_complementarity = last_res_.comp;
+  }
+};
+
+}  // namespace rocket::qp

@@ -1,0 +1,89 @@
+#pragma once
+// Scratch memory of the Riccati recursion and of the interior-point iteration. Statically sized;
+// lives inside the solver object (no heap). Nothing here needs to survive between solves except
+// the last factorization, which x0_sensitivity() / feedback_gain0() read.
+
+#include <array>
+#include <cstddef>
+
+#include <Eigen/Core>
+
+namespace rocket::qp {
+
+// Riccati recursion for the equality-constrained LQ problem
+//   min sum_k 0.5 z_k'H_k z_k + g_k'z_k,  z_k = [u_k; x_k],  x_{k+1} = BA_k z_k + c_k,  x_0 given.
+template <typename T, typename Dims>
+struct RiccatiWorkspace {
+  static constexpr int NX = Dims::nx, NU = Dims::nu, NZ = Dims::nz;
+  static constexpr std::size_t Ns = static_cast<std::size_t>(Dims::horizon);
+
+  // Inputs of the factorization (filled by the caller).
+  std::array<Eigen::Matrix<T, NZ, NZ>, Ns + 1> H;   // nz x nz stage Hessians [R S; S' Q] (k = N: only the Q block)
+  std::array<Eigen::Matrix<T, NX, NZ>, Ns> BA;      // nx x nz dynamics [B A]
+
+  // Factorization.
+  std::array<Eigen::Matrix<T, NX, NX>, Ns + 1> P;   // nx x nx cost-to-go Hessians (P_0 not formed)
+  std::array<Eigen::Matrix<T, NU, NU>, Ns> L;       // nu x nu lower Cholesky factor of R + B'PB (+S terms)
+  std::array<Eigen::Matrix<T, NU, NX>, Ns> LiS;     // nu x nx  L^{-1} (S + B'PA)
+  std::array<Eigen::Matrix<T, NU, NX>, Ns> K;       // nu x nx  feedback gains u = K x + k
+  int num_pivot_fallbacks = 0;                      // pivots replaced in the last factorization
+
+  // Vector pass.
+  std::array<Eigen::Matrix<T, NX, 1>, Ns + 1> p;    // nx cost-to-go gradients
+  std::array<Eigen::Matrix<T, NU, 1>, Ns> kff;      // nu feed-forward terms
+};
+
+// Inequality variables of one stage, one entry per row [u; x[idxbx]; C x + D u] (ni rows).
+// Absent sides hold t = 1, lam = 0; hard rows hold s = 0, nu = 0.
+template <typename T, int NI>
+struct StageIneqVars {
+  using Arr = Eigen::Array<T, NI, 1>;
+  Arr t_l, t_u;      // constraint slacks (>= 0): row - lb + s_l = t_l, ub - row + s_u = t_u
+  Arr lam_l, lam_u;  // multipliers of the two sides (>= 0)
+  Arr s_l, s_u;      // soft slacks (>= 0)
+  Arr nu_l, nu_u;    // multipliers of s >= 0
+};
+
+template <typename T, typename Dims>
+struct IpmWorkspace {
+  static constexpr int NX = Dims::nx, NU = Dims::nu, NZ = Dims::nz, NG = Dims::ng, NI = Dims::ni;
+  static constexpr std::size_t Ns = static_cast<std::size_t>(Dims::horizon);
+  using Arr = Eigen::Array<T, NI, 1>;
+  using Vars = StageIneqVars<T, NI>;
+
+  // Data in stage form (loaded once per solve).
+  std::array<Eigen::Matrix<T, NZ, NZ>, Ns + 1> Hdata;  // nz x nz [R S; S' Q]
+  std::array<Eigen::Matrix<T, NZ, 1>, Ns + 1> gdata;   // nz [r; q]
+  std::array<Eigen::Matrix<T, NX, 1>, Ns> bdata;       // nx
+  std::array<Eigen::Matrix<T, NG, NZ>, Ns + 1> G;      // ng x nz general rows [D C]
+  std::array<Arr, Ns + 1> lb, ub;                      // row bounds (0 where absent)
+  std::array<Arr, Ns + 1> ml, mu;                      // 1 where the lower / upper side is present
+  std::array<Arr, Ns + 1> msl, msu;                    // 1 where that side is present and soft
+  std::array<Arr, Ns + 1> Zl, Zu, zl, zu;              // slack weights per row (0 on hard rows)
+  int num_pairs = 0;                                   // number of complementarity pairs
+
+  // Iterate.
+  std::array<Eigen::Matrix<T, NZ, 1>, Ns + 1> z;       // [u_k; x_k] (z_0's x part = x0, z_N's u part = 0)
+  std::array<Eigen::Matrix<T, NX, 1>, Ns> pi;
+  std::array<Vars, Ns + 1> v;
+
+  // Residuals.
+  std::array<Eigen::Matrix<T, NZ, 1>, Ns + 1> rz;      // stationarity in z
+  std::array<Eigen::Matrix<T, NX, 1>, Ns> rb;          // dynamics  A x + B u + b - x+
+  std::array<Arr, Ns + 1> row;                         // row values [u; x[idxbx]; C x + D u]
+  std::array<Arr, Ns + 1> rpl, rpu, rsl, rsu;          // primal (slack) and soft-stationarity residuals
+
+  // Newton system (barrier terms eliminated into the stage Hessians / gradients).
+  std::array<Arr, Ns + 1> sig_l, sig_u;                // lam/t
+  std::array<Arr, Ns + 1> gam_l, gam_u;                // Zl + lam/t + nu/s on soft rows, 1 elsewhere
+  std::array<Arr, Ns + 1> w_l, w_u;                    // soft-row condensed right-hand sides
+  std::array<Arr, Ns + 1> rcl, rcu, rnl, rnu;          // complementarity right-hand sides
+  std::array<Eigen::Matrix<T, NZ, 1>, Ns + 1> grad;    // Riccati gradient
+  std::array<Eigen::Matrix<T, NZ, 1>, Ns + 1> dz;      // Newton step
+  std::array<Eigen::Matrix<T, NX, 1>, Ns> dpi;
+  std::array<Arr, Ns + 1> drow;
+  std::array<Vars, Ns + 1> dv;                         // step of the inequality variables
+  std::array<Vars, Ns + 1> dv_aff;                     // affine (predictor) step
+};
+
+}  // namespace rocket::qp

@@ -1,0 +1,193 @@
+#pragma once
+// Riccati recursion for the equality-constrained, stage-wise LQ problem
+//
+//   min  sum_{k=0}^{N} 0.5 z_k'H_k z_k + g_k'z_k ,   z_k = [u_k; x_k]  (u_N absent)
+//   s.t. x_{k+1} = BA_k z_k + c_k ,  BA_k = [B_k A_k],  x_0 given,
+//
+// i.e. the linear system  H_k z_k + g_k + BA_k' pi_k - [0; pi_{k-1}] = 0  plus the dynamics.
+// The IPM calls it with the barrier-augmented Hessians for its Newton step; it is usable on its
+// own (fill ws.H and ws.BA, factorize once, solve for any number of right-hand sides).
+//
+// Factorization, backward k = N-1..0 ("classical" form, P_k only needs to be PSD):
+//   M_k = H_k + BA_k' P_{k+1} BA_k                    nz x nz
+//   L_k L_k' = M_k,uu                                 nu x nu Cholesky (pivot fallback)
+//   LiS_k = L_k^{-1} M_k,ux   K_k = -L_k^{-T} LiS_k   P_k = M_k,xx - LiS_k' LiS_k
+// Cost O(N (nx+nu)^3); no dense KKT matrix is ever formed.
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+
+#include <Eigen/Core>
+
+#include "firmware/qp/qp_data.hpp"
+#include "firmware/qp/qp_workspace.hpp"
+
+namespace rocket::qp {
+
+namespace detail {
+
+// In-place lower Cholesky of the nu x nu block M (only its lower triangle is read). Pivots that
+// are not > pivot_min are replaced by max(|M_jj|, 1) (a large, safe pivot: the step in that
+// direction shrinks). Returns the number of replaced pivots; a NaN pivot is left to propagate.
+template <typename T, int NU, typename Derived>
+int small_cholesky(const Eigen::MatrixBase<Derived>& M, Eigen::Matrix<T, NU, NU>& L, T pivot_min) {
+  int fallbacks = 0;
+  L.setZero();
+  for (int j = 0; j < NU; ++j) {
+    T d = M(j, j);
+    for (int l = 0; l < j; ++l) d -= L(j, l) * L(j, l);
+    if (!(d > pivot_min) && !std::isnan(d)) {
+      d = std::fmax(std::fabs(M(j, j)), T(1));
+      ++fallbacks;
+    }
+    const T ljj = std::sqrt(d);
+    L(j, j) = ljj;
+    const T inv = T(1) / ljj;
+    for (int i = j + 1; i < NU; ++i) {
+      T s = M(i, j);
+      for (int l = 0; l < j; ++l) s -= L(i, l) * L(j, l);
+      L(i, j) = s * inv;
+    }
+  }
+  return fallbacks;
+}
+
+// y = L^{-1} y (forward substitution), rows of y are right-hand sides' rows.
+template <typename T, int NU, int NC>
+void forward_subst(const Eigen::Matrix<T, NU, NU>& L, Eigen::Matrix<T, NU, NC>& y) {
+  for (int i = 0; i < NU; ++i) {
+    for (int l = 0; l < i; ++l) y.row(i) -= L(i, l) * y.row(l);
+    y.row(i) *= T(1) / L(i, i);
+  }
+}
+
+// y = L^{-T} y (backward substitution).
+template <typename T, int NU, int NC>
+void backward_subst_t(const Eigen::Matrix<T, NU, NU>& L, Eigen::Matrix<T, NU, NC>& y) {
+  for (int i = NU - 1; i >= 0; --i) {
+    for (int l = i + 1; l < NU; ++l) y.row(i) -= L(l, i) * y.row(l);
+    y.row(i) *= T(1) / L(i, i);
+  }
+}
+
+}  // namespace detail
+
+// Factorize with ws.H and ws.BA. Returns the number of Cholesky pivots that had to be replaced
+// (0 for a strictly convex reduced problem).
+template <typename T, typename Dims>
+int riccati_factorize(RiccatiWorkspace<T, Dims>& ws, T pivot_min) {
+  constexpr int NX = Dims::nx, NU = Dims::nu, NZ = Dims::nz;
+  constexpr std::size_t Ns = static_cast<std::size_t>(Dims::horizon);
+  int fallbacks = 0;
+  ws.P[Ns] = ws.H[Ns].template bottomRightCorner<NX, NX>();
+  for (std::size_t kk = Ns; kk-- > 0;) {
+    const Eigen::Matrix<T, NX, NZ>& BA = ws.BA[kk];
+    const Eigen::Matrix<T, NX, NZ> PBA = ws.P[kk + 1].lazyProduct(BA);
+    Eigen::Matrix<T, NZ, NZ> M = ws.H[kk];
+    M.noalias() += BA.transpose().lazyProduct(PBA);
+    fallbacks += detail::small_cholesky<T, NU>(M.template topLeftCorner<NU, NU>(), ws.L[kk], pivot_min);
+    // LiS = L^{-1} M_ux  (M_ux = S + B'PA), K = -L^{-T} LiS.
+    ws.LiS[kk] = M.template topRightCorner<NU, NX>();
+    detail::forward_subst<T, NU, NX>(ws.L[kk], ws.LiS[kk]);
+    ws.K[kk] = ws.LiS[kk];
+    detail::backward_subst_t<T, NU, NX>(ws.L[kk], ws.K[kk]);
+    ws.K[kk] = -ws.K[kk];
+    if (kk > 0) {
+      Eigen::Matrix<T, NX, NX>& P = ws.P[kk];
+      P = M.template bottomRightCorner<NX, NX>();
+      P.noalias() -= ws.LiS[kk].transpose().lazyProduct(ws.LiS[kk]);
+      // Keep P exactly symmetric (round-off would otherwise accumulate over the horizon).
+      for (int i = 0; i < NX; ++i)
+        for (int j = 0; j < i; ++j) {
+          const T s = T(0.5) * (P(i, j) + P(j, i));
+          P(i, j) = s;
+          P(j, i) = s;
+        }
+    }
+  }
+  ws.num_pivot_fallbacks = fallbacks;
+  return fallbacks;
+}
+
+// Solve the LQ problem for gradients g (nz each; g_0's x part and g_N's u part are ignored),
+// dynamics offsets c and initial state x0, with the last factorization. Writes z (z_0's x part =
+// x0, z_N's u part = 0) and the dynamics multipliers pi.
+template <typename T, typename Dims>
+void riccati_solve(RiccatiWorkspace<T, Dims>& ws,
+                   const std::array<Eigen::Matrix<T, Dims::nz, 1>, static_cast<std::size_t>(Dims::horizon) + 1>& g,
+                   const std::array<Eigen::Matrix<T, Dims::nx, 1>, static_cast<std::size_t>(Dims::horizon)>& c,
+                   const Eigen::Matrix<T, Dims::nx, 1>& x0,
+                   std::array<Eigen::Matrix<T, Dims::nz, 1>, static_cast<std::size_t>(Dims::horizon) + 1>& z,
+                   std::array<Eigen::Matrix<T, Dims::nx, 1>, static_cast<std::size_t>(Dims::horizon)>& pi) {
+  constexpr int NX = Dims::nx, NU = Dims::nu, NZ = Dims::nz;
+  constexpr std::size_t Ns = static_cast<std::size_t>(Dims::horizon);
+  ws.p[Ns] = g[Ns].template tail<NX>();
+  for (std::size_t kk = Ns; kk-- > 0;) {
+    Eigen::Matrix<T, NX, 1> pbar = ws.p[kk + 1];
+    pbar.noalias() += ws.P[kk + 1].lazyProduct(c[kk]);
+    Eigen::Matrix<T, NZ, 1> gk = g[kk];
+    gk.noalias() += ws.BA[kk].transpose().lazyProduct(pbar);
+    Eigen::Matrix<T, NU, 1> y = gk.template head<NU>();
+    detail::forward_subst<T, NU, 1>(ws.L[kk], y);
+    if (kk > 0) {
+      ws.p[kk] = gk.template tail<NX>();
+      ws.p[kk].noalias() -= ws.LiS[kk].transpose().lazyProduct(y);
+    }
+    detail::backward_subst_t<T, NU, 1>(ws.L[kk], y);
+    ws.kff[kk] = -y;
+  }
+  z[0].template tail<NX>() = x0;
+  for (std::size_t k = 0; k < Ns; ++k) {
+    z[k].template head<NU>() = ws.kff[k];
+    z[k].template head<NU>().noalias() += ws.K[k].lazyProduct(z[k].template tail<NX>());
+    z[k + 1].template tail<NX>() = c[k];
+    z[k + 1].template tail<NX>().noalias() += ws.BA[k].lazyProduct(z[k]);
+    pi[k] = ws.p[k + 1];
+    pi[k].noalias() += ws.P[k + 1].lazyProduct(z[k + 1].template tail<NX>());
+  }
+  z[Ns].template head<NU>().setZero();
+}
+
+// Closed-loop forward substitution with the gains only: du_k = K_k dx_k, dx_{k+1} = A dx_k + B du_k,
+// dx_0 = dx0 (the first-order response of the last solve to a change of x0).
+template <typename T, typename Dims>
+void riccati_gain_rollout(const RiccatiWorkspace<T, Dims>& ws, const Eigen::Matrix<T, Dims::nx, 1>& dx0,
+                          std::array<Eigen::Matrix<T, Dims::nu, 1>, static_cast<std::size_t>(Dims::horizon)>& du,
+                          std::array<Eigen::Matrix<T, Dims::nx, 1>, static_cast<std::size_t>(Dims::horizon) + 1>& dx) {
+  constexpr int NX = Dims::nx, NU = Dims::nu;
+  constexpr std::size_t Ns = static_cast<std::size_t>(Dims::horizon);
+  dx[0] = dx0;
+  for (std::size_t k = 0; k < Ns; ++k) {
+    du[k].noalias() = ws.K[k].lazyProduct(dx[k]);
+    dx[k + 1].noalias() = ws.BA[k].template leftCols<NU>().lazyProduct(du[k]);
+    dx[k + 1].noalias() += ws.BA[k].template rightCols<NX>().lazyProduct(dx[k]);
+  }
+}
+
+// Load the equality-constrained part of an OcpQpData (cost and dynamics; inequalities ignored)
+// into ws.H / ws.BA and the matching gradients g and offsets c.
+template <typename T, typename Dims>
+void riccati_load(const OcpQpData<T, Dims>& d, RiccatiWorkspace<T, Dims>& ws,
+                  std::array<Eigen::Matrix<T, Dims::nz, 1>, static_cast<std::size_t>(Dims::horizon) + 1>& g,
+                  std::array<Eigen::Matrix<T, Dims::nx, 1>, static_cast<std::size_t>(Dims::horizon)>& c) {
+  constexpr int NX = Dims::nx, NU = Dims::nu;
+  constexpr std::size_t Ns = static_cast<std::size_t>(Dims::horizon);
+  for (std::size_t k = 0; k < Ns; ++k) {
+    ws.H[k].template topLeftCorner<NU, NU>() = d.R[k];
+    ws.H[k].template topRightCorner<NU, NX>() = d.S[k];
+    ws.H[k].template bottomLeftCorner<NX, NU>() = d.S[k].transpose();
+    ws.H[k].template bottomRightCorner<NX, NX>() = d.Q[k];
+    ws.BA[k].template leftCols<NU>() = d.B[k];
+    ws.BA[k].template rightCols<NX>() = d.A[k];
+    g[k].template head<NU>() = d.r[k];
+    g[k].template tail<NX>() = d.q[k];
+    c[k] = d.b[k];
+  }
+  ws.H[Ns].setZero();
+  ws.H[Ns].template bottomRightCorner<NX, NX>() = d.Q[Ns];
+  g[Ns].setZero();
+  g[Ns].template tail<NX>() = d.q[Ns];
+}
+
+}  // namespace rocket::qp

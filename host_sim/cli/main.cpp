@@ -1,0 +1,190 @@
+// rocketsim: the host program (docs/cli.md). Subcommands simulate, verify, bench, montecarlo, pil.
+// Every subcommand accepts --json (stdout = one JSON object; logs on stderr). Bad input exits non-zero with a
+// one-line error on stderr naming the option, file or key.
+#include <CLI/CLI.hpp>
+
+#include <cstring>
+#include <iostream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "host_sim/cli/commands.hpp"
+#include "host_sim/common/errors.hpp"
+#include "host_sim/controllers/registry.hpp"
+#include "host_sim/plant/plant_factory.hpp"
+#include "host_sim/scenario/scenario_error.hpp"
+
+#ifndef ROCKET_VERSION
+#define ROCKET_VERSION "unknown"
+#endif
+
+namespace {
+
+using rocket::sim::cli::CommandError;
+using rocket::sim::cli::ExitCode;
+
+// One line: newlines of library messages become "; ".
+std::string one_line(std::string s) {
+  while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) {
+    s.pop_back();
+  }
+  std::string out;
+  for (const char c : s) {
+    if (c == '\n') {
+      out += "; ";
+    } else if (c != '\r') {
+      out += c;
+    }
+  }
+  return out;
+}
+
+int report_error(bool json, int code, const std::string& message) {
+  const std::string line = one_line(message);
+  std::cerr << "rocketsim: error: " << line << std::endl;
+  if (json) {
+    std::cout << nlohmann::ordered_json{{"error", line}, {"exit_code", code}}.dump() << std::endl;
+  }
+  return code;
+}
+
+std::string controller_footer() {
+  std::string text = "Controllers:";
+  const auto& reg = rocket::sim::controller_registry();
+  for (const std::string& name : reg.names()) {
+    text += "\n  " + name + (reg.available(name) ? "" : " (not implemented yet)") + ": " + reg.description(name);
+  }
+  return text;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool json_requested = false;
+  for (int i = 1; i < argc; ++i) {
+    json_requested = json_requested || std::strcmp(argv[i], "--json") == 0;
+  }
+
+  CLI::App app{"rocketsim: closed-loop simulation and verification of the rocket landing MPC"};
+  app.set_version_flag("--version", std::string("rocketsim ") + ROCKET_VERSION);
+  app.require_subcommand(1);
+
+  // simulate
+  rocket::sim::cli::SimulateOptions sim;
+  double t_max = 0.0;
+  CLI::App* simulate = app.add_subcommand("simulate", "closed-loop landing of one scenario");
+  simulate->add_option("--scenario", sim.scenario_file, "scenario file (TOML); default: built-in reference")
+      ->type_name("FILE");
+  simulate->add_option("--controller", sim.controller, "controller (default rti)")
+      ->type_name("NAME")
+      ->check(CLI::IsMember(rocket::sim::controller_registry().names()));
+  simulate->add_option("--plant", sim.plant, "simulated truth (default rk4)")
+      ->type_name("NAME")
+      ->check(CLI::IsMember(rocket::sim::plant_names()));
+  simulate->add_option("--out", sim.out_dir, "write DIR/log.csv, DIR/summary.json, DIR/plots.svg")
+      ->type_name("DIR");
+  CLI::Option* t_max_opt =
+      simulate->add_option("--t-max", t_max, "simulated time limit [s] (default: simulation.t_max)")
+          ->type_name("SECONDS")
+          ->check(CLI::PositiveNumber);
+  simulate->add_flag("--json", sim.json, "print the report as one JSON object on stdout");
+  simulate->add_flag("--quiet", sim.quiet, "no progress messages on stderr");
+  simulate->add_flag("--require-landed", sim.require_landed, "exit 3 unless the outcome is landed");
+  simulate->footer(controller_footer());
+
+  // verify
+  std::string verify_scenario;
+  bool verify_json = false;
+  CLI::App* verify = app.add_subcommand("verify", "converged SQP against Ipopt on the discretized problem");
+  verify->add_option("--scenario", verify_scenario, "scenario file (TOML)")->type_name("FILE");
+  verify->add_flag("--json", verify_json, "print the result as one JSON object on stdout");
+
+  // bench
+  long bench_ticks = 0;
+  double bench_rate = 0.0;
+  bool bench_json = false;
+  CLI::App* bench = app.add_subcommand("bench", "fixed-tick deadline and jitter run of the controller");
+  bench->add_option("--ticks", bench_ticks, "number of ticks")->type_name("N")->check(CLI::PositiveNumber);
+  bench->add_option("--rate", bench_rate, "tick rate [Hz]")->type_name("HZ")->check(CLI::PositiveNumber);
+  bench->add_flag("--json", bench_json, "print the result as one JSON object on stdout");
+
+  // montecarlo
+  long mc_runs = 0;
+  long mc_seed = 0;
+  long mc_jobs = 0;
+  std::string mc_shard;
+  bool mc_json = false;
+  CLI::App* montecarlo = app.add_subcommand("montecarlo", "dispersed landings over the envelope");
+  montecarlo->add_option("--runs", mc_runs, "number of runs")->required()->type_name("N")->check(CLI::PositiveNumber);
+  montecarlo->add_option("--seed", mc_seed, "random seed")->type_name("S")->check(CLI::NonNegativeNumber);
+  montecarlo->add_option("--jobs", mc_jobs, "parallel jobs")->type_name("J")->check(CLI::PositiveNumber);
+  montecarlo->add_option("--shard", mc_shard, "run shard I of K (0 <= I < K)")
+      ->type_name("I/K")
+      ->check(CLI::Validator(
+          [](std::string& value) -> std::string {
+            const auto slash = value.find('/');
+            const auto digits = [](const std::string& s) {
+              return !s.empty() && s.size() < 10 && s.find_first_not_of("0123456789") == std::string::npos;
+            };
+            if (slash == std::string::npos || !digits(value.substr(0, slash)) || !digits(value.substr(slash + 1)) ||
+                std::stoul(value.substr(0, slash)) >= std::stoul(value.substr(slash + 1))) {
+              return "expected I/K with 0 <= I < K, got '" + value + "'";
+            }
+            return "";
+          },
+          "I/K"));
+  montecarlo->add_flag("--json", mc_json, "print the result as one JSON object on stdout");
+
+  // pil
+  std::string pil_target = "cortex-m7";
+  std::string pil_scenario;
+  bool pil_json = false;
+  CLI::App* pil = app.add_subcommand("pil", "landing with the controller on the emulated flight target");
+  pil->add_option("--target", pil_target, "flight target (default cortex-m7)")
+      ->type_name("TARGET")
+      ->check(CLI::IsMember({"cortex-m7"}));
+  pil->add_option("--scenario", pil_scenario, "scenario file (TOML)")->type_name("FILE");
+  pil->add_flag("--json", pil_json, "print the result as one JSON object on stdout");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) {  // --help, --version
+      return app.exit(e);
+    }
+    return report_error(json_requested, ExitCode::kExitBadInput, e.what());
+  }
+
+  try {
+    if (simulate->parsed()) {
+      if (t_max_opt->count() > 0) {
+        sim.t_max = t_max;
+      }
+      return rocket::sim::cli::run_simulate(sim);
+    }
+    if (verify->parsed()) {
+      rocket::sim::cli::not_implemented("verify");
+    }
+    if (bench->parsed()) {
+      rocket::sim::cli::not_implemented("bench");
+    }
+    if (montecarlo->parsed()) {
+      rocket::sim::cli::not_implemented("montecarlo");
+    }
+    if (pil->parsed()) {
+      rocket::sim::cli::not_implemented("pil");
+    }
+    return report_error(json_requested, ExitCode::kExitBadInput, "a subcommand is required");
+  } catch (const CommandError& e) {
+    return report_error(json_requested, e.code(), e.what());
+  } catch (const rocket::sim::ScenarioError& e) {
+    return report_error(json_requested, ExitCode::kExitBadInput, e.what());
+  } catch (const rocket::sim::NotImplementedError& e) {
+    return report_error(json_requested, ExitCode::kExitNotImplemented, e.what());
+  } catch (const rocket::sim::UnknownChoiceError& e) {
+    return report_error(json_requested, ExitCode::kExitBadInput, e.what());
+  } catch (const std::exception& e) {
+    return report_error(json_requested, ExitCode::kExitRuntimeError, e.what());
+  }
+}

@@ -1,0 +1,177 @@
+#include "host_sim/plant/rk4_plant.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "firmware/model/continuous_model.hpp"
+#include "host_sim/common/format.hpp"
+
+namespace rocket::sim {
+
+Rk4Plant::Rk4Plant(const VehicleConfig& truth, double max_step)
+    : truth_(truth),
+      params_(model::model_parameters(truth)),
+      inertia_(model::moment_of_inertia(truth)),
+      max_step_(max_step) {
+  const model::VehicleParamsStatus status = model::validate(truth);
+  if (status != model::VehicleParamsStatus::kOk) {
+    throw std::invalid_argument(std::string("Rk4Plant: invalid vehicle (") + model::to_string(status) + ")");
+  }
+  if (!(max_step > 0.0) || !std::isfinite(max_step)) {
+    throw std::invalid_argument("Rk4Plant: max_step must be > 0 (got " + format_double(max_step) + ")");
+  }
+  reset(0.0, Vec6::Zero());
+}
+
+void Rk4Plant::reset(double t0, const Vec6& s0) {
+  t_ = t0;
+  s_ = s0;
+  touchdown_.reset();
+  clamps_ = ActuatorClampStats{};
+  min_height_ = contact_height(s0);
+  if (min_height_ <= 0.0) {
+    record_touchdown(t0, s0);
+  }
+}
+
+double Rk4Plant::lowest_point_height() const { return contact_height(s_); }
+
+void Rk4Plant::set_disturbance(std::shared_ptr<const DisturbanceSource> disturbance) {
+  disturbance_ = std::move(disturbance);
+}
+
+double Rk4Plant::contact_height(const Vec6& s) const { return model::lowest_point_height(s, truth_); }
+
+Vec2 Rk4Plant::clamp(const Vec2& command) const {
+  Vec2 u;
+  u(gen::kThrust) = std::clamp(command(gen::kThrust), truth_.thrust_min, truth_.thrust_max);
+  u(gen::kNozzle) = std::clamp(command(gen::kNozzle), -truth_.nozzle_max, truth_.nozzle_max);
+  return u;
+}
+
+Vec6 Rk4Plant::derivative(double t, const Vec6& s, const Vec2& u) const {
+  Vec6 f = model::continuous_dynamics(s, u, params_);
+  if (disturbance_) {
+    const Wrench w = disturbance_->wrench(t, s);
+    f(gen::kVx) += w.fx / truth_.mass;
+    f(gen::kVy) += w.fy / truth_.mass;
+    f(gen::kAlphaRate) += w.torque / inertia_;
+  }
+  return f;
+}
+
+Vec6 Rk4Plant::rk4_step(double t, const Vec6& s, const Vec2& u, double h) const {
+  const double half = 0.5 * h;
+  const Vec6 k1 = derivative(t, s, u);
+  const Vec6 k2 = derivative(t + half, s + half * k1, u);
+  const Vec6 k3 = derivative(t + half, s + half * k2, u);
+  const Vec6 k4 = derivative(t + h, s + h * k3, u);
+  return s + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+}
+
+PlantAdvance Rk4Plant::advance(const Vec2& command, double duration) {
+  if (!command.allFinite()) {
+    throw std::invalid_argument("Rk4Plant::advance: non-finite command");
+  }
+  if (!(duration > 0.0) || !std::isfinite(duration)) {
+    throw std::invalid_argument("Rk4Plant::advance: duration must be > 0 (got " + format_double(duration) + ")");
+  }
+  PlantAdvance out;
+  out.applied = clamp(command);
+  if (touchdown_) {
+    out.touched_down = true;
+    return out;
+  }
+  const double thrust = command(gen::kThrust);
+  const double nozzle = command(gen::kNozzle);
+  const bool low = thrust < truth_.thrust_min;
+  const bool high = thrust > truth_.thrust_max;
+  const bool nozzle_limited = std::abs(nozzle) > truth_.nozzle_max;
+  out.clamped = low || high || nozzle_limited;
+  ++clamps_.commands;
+  clamps_.clamped += out.clamped ? 1 : 0;
+  clamps_.thrust_low += low ? 1 : 0;
+  clamps_.thrust_high += high ? 1 : 0;
+  clamps_.nozzle_limit += nozzle_limited ? 1 : 0;
+
+  const double ratio = duration / max_step_;
+  // Equal steps no longer than max_step (a ratio within 1e-9 of an integer counts as that integer).
+  const int steps = std::max(1, static_cast<int>(std::ceil(ratio - 1.0e-9)));
+  const double h = duration / steps;
+  const double t_begin = t_;
+  for (int k = 0; k < steps; ++k) {
+    const double t_k = t_begin + k * h;
+    const Vec6 next = rk4_step(t_k, s_, out.applied, h);
+    const double g1 = contact_height(next);
+    if (g1 <= 0.0) {
+      const double g0 = contact_height(s_);
+      const double tau = locate_contact(t_k, s_, out.applied, h, g0, g1);
+      const Vec6 contact = rk4_step(t_k, s_, out.applied, tau);
+      record_touchdown(t_k + tau, contact);
+      out.touched_down = true;
+      return out;
+    }
+    min_height_ = std::min(min_height_, g1);
+    s_ = next;
+    t_ = t_begin + (k + 1) * h;
+  }
+  t_ = t_begin + duration;
+  return out;
+}
+
+double Rk4Plant::locate_contact(double t, const Vec6& s, const Vec2& u, double h, double g0, double g1) const {
+  // Bracket [a, b] with g(a) > 0 >= g(b), g(tau) = h_low(rk4_step(t, s, u, tau)).
+  double a = 0.0;
+  double b = h;
+  double ga = g0;
+  double gb = g1;
+  double best = b;
+  double best_g = std::abs(gb);
+  int last_replaced = 0;  // +1: a was replaced last, -1: b was replaced last
+  for (int iter = 0; iter < 200 && b - a > kContactTimeTolerance; ++iter) {
+    double c = (a * gb - b * ga) / (gb - ga);
+    if (!(c > a && c < b)) {
+      c = 0.5 * (a + b);
+    }
+    const double gc = contact_height(rk4_step(t, s, u, c));
+    if (std::abs(gc) < best_g) {
+      best = c;
+      best_g = std::abs(gc);
+    }
+    if (gc == 0.0) {
+      break;
+    }
+    if (gc > 0.0) {
+      a = c;
+      ga = gc;
+      if (last_replaced == +1) {
+        gb *= 0.5;  // Illinois: b retained twice, halve its weight
+      }
+      last_replaced = +1;
+    } else {
+      b = c;
+      gb = gc;
+      if (last_replaced == -1) {
+        ga *= 0.5;
+      }
+      last_replaced = -1;
+    }
+  }
+  return best;
+}
+
+void Rk4Plant::record_touchdown(double t, const Vec6& s) {
+  TouchdownEvent ev;
+  ev.t = t;
+  ev.state = s;
+  ev.lowest_point = contact_height(s);
+  touchdown_ = ev;
+  t_ = t;
+  s_ = s;
+  min_height_ = std::min(min_height_, ev.lowest_point);
+}
+
+}  // namespace rocket::sim

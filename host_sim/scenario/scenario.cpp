@@ -1,0 +1,151 @@
+#include "host_sim/scenario/scenario.hpp"
+
+#include <cmath>
+#include <string>
+#include <type_traits>
+#include <variant>
+#include <vector>
+
+#include "host_sim/common/format.hpp"
+#include "host_sim/scenario/compiled_dims.hpp"
+#include "host_sim/scenario/scenario_error.hpp"
+#include "host_sim/scenario/scenario_schema.hpp"
+
+namespace rocket::sim {
+
+bool Bounds::contains(double v) const {
+  const bool lo_ok = lo_open ? v > lo : v >= lo;
+  const bool hi_ok = hi_open ? v < hi : v <= hi;
+  return lo_ok && hi_ok;
+}
+
+std::string Bounds::describe() const {
+  if (text != nullptr) {
+    return text;
+  }
+  const bool has_lo = std::isfinite(lo);
+  const bool has_hi = std::isfinite(hi);
+  if (has_lo && !has_hi) {
+    return std::string(lo_open ? "> " : ">= ") + format_double(lo);
+  }
+  if (!has_lo && has_hi) {
+    return std::string(hi_open ? "< " : "<= ") + format_double(hi);
+  }
+  if (!has_lo && !has_hi) {
+    return "finite";
+  }
+  return std::string("in ") + (lo_open ? "(" : "[") + format_double(lo) + ", " + format_double(hi) +
+         (hi_open ? ")" : "]");
+}
+
+Bounds any_value() { return Bounds{}; }
+Bounds greater(double lo) { return Bounds{lo, Bounds{}.hi, true, false, nullptr}; }
+Bounds at_least(double lo) { return Bounds{lo, Bounds{}.hi, false, false, nullptr}; }
+Bounds interval(double lo, bool lo_open, double hi, bool hi_open, const char* text) {
+  return Bounds{lo, hi, lo_open, hi_open, text};
+}
+
+namespace {
+
+[[noreturn]] void fail(ScenarioErrorKind kind, const std::string& key, const std::string& detail) {
+  throw ScenarioError(kind, "", key, 0, 0, detail);
+}
+
+void check_number(const std::string& key, const std::string& shown_key, double v, const Bounds& b) {
+  if (!std::isfinite(v)) {
+    fail(ScenarioErrorKind::NonFinite, key, shown_key + " must be finite (got " + format_double(v) + ")");
+  }
+  if (!b.contains(v)) {
+    fail(ScenarioErrorKind::OutOfRange, key,
+         shown_key + " must be " + b.describe() + " (got " + format_double(v) + ")");
+  }
+}
+
+template <class M>
+void check_member(const std::string& key, const M& member, const Bounds& b) {
+  if constexpr (std::is_same_v<M, bool>) {
+    static_cast<void>(key);
+    static_cast<void>(member);
+    static_cast<void>(b);
+  } else if constexpr (std::is_floating_point_v<M> || std::is_integral_v<M>) {
+    check_number(key, key, static_cast<double>(member), b);
+  } else {
+    for (Eigen::Index i = 0; i < member.size(); ++i) {
+      check_number(key, key + "[" + std::to_string(i) + "]", member(i), b);
+    }
+  }
+}
+
+void check_vehicle_limits(const std::string& section, const VehicleConfig& v) {
+  if (!(v.thrust_max > v.thrust_min)) {
+    fail(ScenarioErrorKind::OutOfRange, section + ".thrust_max",
+         section + ".thrust_max must be > " + section + ".thrust_min (got " + format_double(v.thrust_max) +
+             " <= " + format_double(v.thrust_min) + ")");
+  }
+}
+
+void check_compiled(const std::string& key, int value, int compiled, const char* what) {
+  if (value != compiled) {
+    fail(ScenarioErrorKind::CompileTimeMismatch, key,
+         key + " must equal the compiled " + what + " " + std::to_string(compiled) + " (got " +
+             std::to_string(value) + "); it is a compile-time size: " + kRegenerateHint);
+  }
+}
+
+// Flattened view used for equality: (key, numbers) and (key, text) in schema order.
+using FlatValue = std::variant<std::vector<double>, std::string>;
+
+std::vector<std::pair<std::string, FlatValue>> flatten(const Scenario& s) {
+  std::vector<std::pair<std::string, FlatValue>> out;
+  out.emplace_back("name", FlatValue(s.name));
+  visit_sections(s, [&](const char* section, const auto& cfg) {
+    visit_fields(cfg, [&](const char* key, const auto& member, const Bounds&) {
+      using M = std::decay_t<decltype(member)>;
+      std::vector<double> values;
+      if constexpr (std::is_same_v<M, bool>) {
+        values.push_back(member ? 1.0 : 0.0);
+      } else if constexpr (std::is_floating_point_v<M> || std::is_integral_v<M>) {
+        values.push_back(static_cast<double>(member));
+      } else {
+        for (Eigen::Index i = 0; i < member.size(); ++i) {
+          values.push_back(member(i));
+        }
+      }
+      out.emplace_back(std::string(section) + "." + key, FlatValue(std::move(values)));
+    });
+  });
+  return out;
+}
+
+}  // namespace
+
+void validate(const Scenario& s) {
+  if (s.name.empty()) {
+    fail(ScenarioErrorKind::OutOfRange, "name", "name must not be empty");
+  }
+  visit_sections(s, [](const char* section, const auto& cfg) {
+    visit_fields(cfg, [section](const char* key, const auto& member, const Bounds& b) {
+      check_member(std::string(section) + "." + key, member, b);
+    });
+  });
+  check_vehicle_limits("vehicle", s.vehicle);
+  check_vehicle_limits("plant", s.plant);
+  check_compiled("formulation.paper.horizon", s.formulation.paper.horizon, kCompiledPaperHorizon, "horizon");
+  check_compiled("formulation.paper.substeps", s.formulation.paper.substeps, kCompiledPaperSubsteps,
+                 "substeps");
+  check_compiled("formulation.landing.horizon", s.formulation.landing.horizon, kCompiledLandingHorizon,
+                 "horizon");
+  check_compiled("formulation.landing.substeps", s.formulation.landing.substeps, kCompiledLandingSubsteps,
+                 "substeps");
+}
+
+bool operator==(const Scenario& a, const Scenario& b) { return flatten(a) == flatten(b); }
+bool operator!=(const Scenario& a, const Scenario& b) { return !(a == b); }
+
+Vec6 target_state(const Scenario& s) {
+  Vec6 t = Vec6::Zero();
+  t(0) = s.target.x;
+  return t;
+}
+
+}  // namespace rocket::sim

@@ -1,0 +1,119 @@
+// A landing scenario: vehicle (controller model), plant (simulated truth), initial state, pad, touchdown
+// tolerances, MPC formulations, simulation settings and disturbances. Mirrors the TOML scenario file
+// (docs/cli.md): every member path equals its TOML key path (e.g. `vehicle.mass`, `formulation.paper.Q`).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "firmware/model/vehicle_params.hpp"
+#include "host_sim/common/types.hpp"
+
+namespace rocket::sim {
+
+// Vehicle description {mass, length, width, gravity, thrust_min, thrust_max, nozzle_max} [kg, m, m, m/s^2,
+// N, N, rad]: used both for what the controller assumes ([vehicle]) and for the truth ([plant]).
+using VehicleConfig = model::VehicleParams<double>;
+
+struct InitialConfig {
+  Vec6 state = Vec6::Zero();  // [x, y, alpha, vx, vy, alpha_rate] SI, world frame
+};
+
+struct TargetConfig {
+  double x = 0.0;  // [m] pad position; the target state is [x, 0, 0, 0, 0, 0]
+};
+
+// Tolerances that make a touchdown "landed" (absolute values at first ground contact).
+struct TouchdownConfig {
+  double x_err = 0.0;       // [m]     |x - target.x|
+  double vx = 0.0;          // [m/s]
+  double vy = 0.0;          // [m/s]
+  double alpha = 0.0;       // [rad]
+  double alpha_rate = 0.0;  // [rad/s]
+  double t_max = 0.0;       // [s]     touchdown must happen by then
+};
+
+// One MPC formulation (weights are diagonals). horizon and substeps are compile-time sizes of the firmware.
+// Soft constraints have an enable flag; in a scenario file, giving a constraint's value key enables it
+// unless its *_enabled key is given too. The glide-slope cone is enabled iff glide_slope > 0.
+struct FormulationConfig {
+  int horizon = 0;                    // N shooting intervals (compile-time)
+  double interval = 0.0;              // [s] h, length of one shooting interval
+  int substeps = 0;                   // RK4 substeps per interval (compile-time)
+  Vec6 Q = Vec6::Zero();              // stage state weights
+  Vec2 R = Vec2::Zero();              // stage input weights
+  Vec6 Qf = Vec6::Zero();             // terminal state weights
+  Vec2 Rf = Vec2::Zero();             // terminal input weights
+  double y_ref = 0.0;                 // [m] height reference
+  bool ground_floor_enabled = false;  // soft bound y >= ground_floor at every shooting node
+  double ground_floor = 0.0;          // [m]
+  bool alpha_bound_enabled = false;   // soft bound |alpha| <= alpha_max
+  double alpha_max = 0.0;             // [rad]
+  bool sink_rate_enabled = false;     // soft limit vy >= -(sink_rate_gain * y + sink_rate_min)
+  double sink_rate_gain = 0.0;        // [1/s]
+  double sink_rate_min = 0.0;         // [m/s]
+  double glide_slope = 0.0;           // [-] soft cone |x - x_pad| <= glide_slope * y + glide_offset
+  double glide_offset = 0.0;          // [m]
+  double soft_l1 = 0.0;               // L1 penalty on constraint slacks
+  double soft_l2 = 0.0;               // L2 penalty on constraint slacks
+};
+
+// The glide-slope cone is active iff glide_slope > 0.
+inline bool glide_slope_enabled(const FormulationConfig& f) { return f.glide_slope > 0.0; }
+
+struct FormulationsConfig {
+  FormulationConfig paper;    // the seed paper's formulation
+  FormulationConfig landing;  // the soft-landing formulation (default controller)
+};
+
+// Closed-loop simulation settings (host only).
+struct SimulationConfig {
+  double rate_hz = 50.0;          // [Hz] control rate (one controller call per tick)
+  double plant_step = 0.001;      // [s]  largest plant RK4 step, <= 0.002
+  double t_max = 0.0;             // [s]  simulated time limit; defaults to touchdown.t_max
+  double max_distance = 1.0e4;    // [m]  diverged when |x - target.x| or |y| exceeds it
+  double max_speed = 1.0e3;       // [m/s] diverged when |vx| or |vy| exceeds it
+  double max_alpha_rate = 100.0;  // [rad/s] diverged when |alpha_rate| exceeds it
+};
+
+// Disturbances and sensor/actuator errors applied by the simulator (host only). All default to none.
+struct DisturbanceConfig {
+  Vec2 wind_force = Vec2::Zero();  // [N] constant force on the centre of mass, world frame (x, y)
+  double torque = 0.0;             // [N m] constant torque, positive clockwise (same sense as alpha)
+  Vec2 gust_force = Vec2::Zero();  // [N] peak of a 1-cos gust force, world frame (x, y)
+  double gust_start = 0.0;         // [s] gust onset
+  double gust_duration = 0.0;      // [s] gust length (0 disables the gust)
+  Vec6 noise_std = Vec6::Zero();   // measurement noise standard deviation per state component (SI)
+  std::int64_t seed = 1;           // seed of the measurement-noise generator
+  double thrust_scale = 1.0;       // [-] actual thrust = thrust_scale * F + thrust_bias
+  double thrust_bias = 0.0;        // [N]
+  double nozzle_bias = 0.0;        // [rad] actual nozzle angle = theta + nozzle_bias
+  int delay_ticks = 0;             // commands reach the actuators this many control ticks late
+};
+
+struct Scenario {
+  std::string name = "reference";
+  VehicleConfig vehicle{};      // what the controller's model assumes
+  InitialConfig initial;
+  TargetConfig target;
+  TouchdownConfig touchdown;
+  VehicleConfig plant{};        // the simulated truth; defaults equal [vehicle]
+  FormulationsConfig formulation;
+  SimulationConfig simulation;
+  DisturbanceConfig disturbance;
+};
+
+// The built-in reference scenario, built from the generated mission defaults.
+Scenario reference_scenario();
+
+// Checks every value (finite, in range, compile-time sizes). Throws ScenarioError naming the full key.
+void validate(const Scenario& s);
+
+// Field-by-field exact equality (all members, doubles compared with ==).
+bool operator==(const Scenario& a, const Scenario& b);
+bool operator!=(const Scenario& a, const Scenario& b);
+
+// Target state [target.x, 0, 0, 0, 0, 0].
+Vec6 target_state(const Scenario& s);
+
+}  // namespace rocket::sim

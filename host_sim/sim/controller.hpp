@@ -1,0 +1,74 @@
+// Host-side controller interface of the closed-loop simulator, and a registry of controllers by name.
+#pragma once
+
+#include <functional>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "host_sim/common/types.hpp"
+#include "host_sim/scenario/scenario.hpp"
+
+namespace rocket::sim {
+
+// One control decision.
+struct ControllerOutput {
+  double thrust = 0.0;       // [N] commanded thrust F
+  double nozzle = 0.0;       // [rad] commanded nozzle angle theta
+  std::string status = "ok";  // solver status, counted in the report's status_counts (e.g. "solved")
+  int iterations = 0;        // solver iterations this tick
+  // [us] solver time as measured by the controller itself (NaN = not reported). The simulator separately
+  // times the whole step() call with std::chrono::steady_clock; that is the report's solve_us.
+  double solve_us = std::numeric_limits<double>::quiet_NaN();
+  std::optional<Vec6> predicted_next;  // predicted state one control period ahead (for the log)
+  double cost = std::numeric_limits<double>::quiet_NaN();  // objective value (NaN = n/a)
+  double kkt = std::numeric_limits<double>::quiet_NaN();   // KKT / optimality residual (NaN = n/a)
+};
+
+class Controller {
+ public:
+  virtual ~Controller();
+  // Called by simulate() before the first step. The scenario gives the controller's model ([vehicle]),
+  // the pad (target.x), the formulations and the control rate (simulation.rate_hz).
+  virtual void reset(const Scenario& scenario) = 0;
+  // Command for the control tick at time t [s] from the measured state (true state + measurement noise).
+  virtual ControllerOutput step(double t, const Vec6& measurement) = 0;
+  virtual std::string name() const = 0;
+};
+
+using ControllerFactory = std::function<std::unique_ptr<Controller>(const Scenario&)>;
+
+// Controllers by name. A name is either available (has a factory) or reserved (a valid choice that this build
+// does not provide yet).
+class ControllerRegistry {
+ public:
+  // Registers (or replaces, also a reserved name) an available controller.
+  void add(const std::string& name, const std::string& description, ControllerFactory factory);
+  // Registers a valid name without a factory; make() reports it as not implemented yet.
+  void reserve(const std::string& name, const std::string& description);
+
+  bool contains(const std::string& name) const;   // available or reserved
+  bool available(const std::string& name) const;  // has a factory
+  std::vector<std::string> names() const;            // all, in registration order
+  std::vector<std::string> available_names() const;  // with a factory, in registration order
+  std::string description(const std::string& name) const;
+
+  // New controller (not yet reset). Throws NotImplementedError for a reserved name, UnknownChoiceError for
+  // an unknown one; both messages list the available names.
+  std::unique_ptr<Controller> make(const std::string& name, const Scenario& scenario) const;
+
+ private:
+  struct Entry {
+    std::string name;
+    std::string description;
+    ControllerFactory factory;  // empty for a reserved name
+  };
+  const Entry* find(const std::string& name) const;
+  std::string available_list() const;
+
+  std::vector<Entry> entries_;
+};
+
+}  // namespace rocket::sim

@@ -1,0 +1,177 @@
+#include "host_sim/sim/simulator.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <random>
+#include <utility>
+
+namespace rocket::sim {
+namespace {
+
+// Measurement noise: zero-mean Gaussian per component with disturbance.noise_std, seeded by disturbance.seed.
+class MeasurementNoise {
+ public:
+  explicit MeasurementNoise(const DisturbanceConfig& d)
+      : std_(d.noise_std), active_(!d.noise_std.isZero(0.0)), rng_(static_cast<std::uint64_t>(d.seed)) {}
+
+  Vec6 apply(const Vec6& s) {
+    if (!active_) {
+      return s;
+    }
+    Vec6 m = s;
+    for (int i = 0; i < kStateSize; ++i) {
+      if (std_(i) > 0.0) {
+        m(i) += std_(i) * normal_(rng_);
+      }
+    }
+    return m;
+  }
+
+ private:
+  Vec6 std_;
+  bool active_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+};
+
+}  // namespace
+
+SimulationResult simulate(const Scenario& scenario, Controller& controller, Plant& plant,
+                          const SimulationOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  const auto wall_start = Clock::now();
+
+  const VehicleConfig& veh = scenario.vehicle;
+  const DisturbanceConfig& dist = scenario.disturbance;
+  const double period = 1.0 / scenario.simulation.rate_hz;  // [s]
+  const double t_max = scenario.simulation.t_max;           // [s]
+  const double thrust_tol = kCommandBoundsTolerance * (veh.thrust_max - veh.thrust_min);
+  const double nozzle_tol = kCommandBoundsTolerance * 2.0 * veh.nozzle_max;
+
+  controller.reset(scenario);
+  plant.reset(0.0, scenario.initial.state);
+  MeasurementNoise noise(dist);
+
+  SimulationResult result;
+  SimulationReport& rep = result.report;
+  rep.scenario = scenario.name;
+  rep.scenario_file = options.scenario_file;
+  rep.controller = options.controller_name.empty() ? controller.name() : options.controller_name;
+  rep.plant = options.plant_name.empty() ? plant.name() : options.plant_name;
+  rep.tolerances = scenario.touchdown;
+  rep.target_x = scenario.target.x;
+  rep.rate_hz = scenario.simulation.rate_hz;
+  rep.plant_step = scenario.simulation.plant_step;
+
+  Vec2 held(veh.thrust_min, 0.0);  // last sane command (fallback for non-finite output)
+  std::deque<Vec2> pipeline(static_cast<std::size_t>(dist.delay_ticks), held);
+  std::vector<double> step_us;
+  std::vector<double> iterations;
+  std::optional<Vec6> pred_err;
+  bool diverged = false;
+  std::string why_diverged;
+
+  for (std::int64_t k = 0; !plant.touchdown(); ++k) {
+    const double t = static_cast<double>(k) * period;
+    if (t >= t_max - 1.0e-9 * period) {
+      break;
+    }
+    TickRecord rec;
+    rec.t = t;
+    rec.state = plant.state();
+    rec.lowest_point = plant.lowest_point_height();
+    rec.measurement = noise.apply(rec.state);
+
+    const auto t0 = Clock::now();
+    const ControllerOutput out = controller.step(t, rec.measurement);
+    const auto t1 = Clock::now();
+    rec.step_us = std::chrono::duration<double, std::micro>(t1 - t0).count();
+
+    rec.command = Vec2(out.thrust, out.nozzle);
+    rec.status = out.status;
+    rec.iterations = out.iterations;
+    rec.solver_us = out.solve_us;
+    rec.cost = out.cost;
+    rec.kkt = out.kkt;
+    rec.predicted_next = out.predicted_next;
+
+    Vec2 sane;
+    if (!rec.command.allFinite()) {
+      rec.nonfinite = true;
+      ++rep.nonfinite_commands;
+      sane = held;
+    } else {
+      const double F = rec.command(gen::kThrust);
+      const double theta = rec.command(gen::kNozzle);
+      rec.out_of_bounds = F < veh.thrust_min - thrust_tol || F > veh.thrust_max + thrust_tol ||
+                          std::abs(theta) > veh.nozzle_max + nozzle_tol;
+      rep.command_bounds_violated += rec.out_of_bounds ? 1 : 0;
+      sane = Vec2(std::clamp(F, veh.thrust_min, veh.thrust_max), std::clamp(theta, -veh.nozzle_max, veh.nozzle_max));
+    }
+    held = sane;
+    pipeline.push_back(sane);
+    Vec2 actuator = pipeline.front();
+    pipeline.pop_front();
+    actuator(gen::kThrust) = dist.thrust_scale * actuator(gen::kThrust) + dist.thrust_bias;
+    actuator(gen::kNozzle) += dist.nozzle_bias;
+
+    const double t_next = static_cast<double>(k + 1) * period;
+    const PlantAdvance adv = plant.advance(actuator, t_next - plant.time());
+    rec.applied = adv.applied;
+    rec.plant_clamped = adv.clamped;
+    rep.plant_clamps += adv.clamped ? 1 : 0;
+
+    ++rep.ticks;
+    ++rep.status_counts[rec.status];
+    step_us.push_back(rec.step_us);
+    iterations.push_back(static_cast<double>(rec.iterations));
+
+    if (!adv.touched_down && rec.predicted_next) {
+      const Vec6 err = (*rec.predicted_next - plant.state()).cwiseAbs();
+      pred_err = pred_err ? Vec6(pred_err->cwiseMax(err)) : err;
+    }
+    if (options.on_tick) {
+      options.on_tick(rec);
+    }
+    if (options.record_log) {
+      result.log.push_back(std::move(rec));
+    }
+    if (!adv.touched_down) {
+      why_diverged = divergence_reason(plant.state(), scenario);
+      if (!why_diverged.empty()) {
+        diverged = true;
+        break;
+      }
+    }
+  }
+
+  const OutcomeDecision decision = classify_outcome(plant.touchdown(), diverged, why_diverged, scenario);
+  rep.outcome = decision.outcome;
+  rep.outcome_detail = decision.detail;
+  rep.failed_checks = decision.failed_checks;
+  if (const auto& td = plant.touchdown()) {
+    TouchdownReport r;
+    r.t = td->t;
+    r.x = td->state(gen::kX);
+    r.y = td->state(gen::kY);
+    r.alpha = td->state(gen::kAlpha);
+    r.vx = td->state(gen::kVx);
+    r.vy = td->state(gen::kVy);
+    r.alpha_rate = td->state(gen::kAlphaRate);
+    r.x_err = r.x - scenario.target.x;
+    rep.touchdown = r;
+  }
+  rep.min_height = plant.min_lowest_point_height();
+  rep.solve_us = compute_stats(std::move(step_us));
+  rep.iterations = compute_stats(std::move(iterations));
+  rep.t_end = plant.time();
+  rep.final_state = plant.state();
+  rep.final_x_err = rep.final_state(gen::kX) - scenario.target.x;
+  rep.prediction_error_max = pred_err;
+  rep.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  return result;
+}
+
+}  // namespace rocket::sim
