@@ -114,10 +114,8 @@ class Function:
         self.inputs = inputs  # [(c_name, comment, {Symbol: lvalue})]
         self.outputs = outputs  # [(c_name, comment, [(lvalue, expr)])]
 
-    def render(self):
-        names = {}
-        for _, _, mapping in self.inputs:
-            names.update(mapping)
+    def _reduce(self, extract_calls):
+        """CSE of the outputs: (temporaries, [(lvalue, reduced expr)], zero lvalues)."""
         assignments = [a for _, _, lst in self.outputs for a in lst]
         if self.returns is not None:
             assignments = [("return", self.returns)]
@@ -134,25 +132,31 @@ class Function:
             primary, secondary = live, []
         temps = sp.numbered_symbols("c")
         rep1, red1 = sp.cse([e for _, e in primary], symbols=temps, order="canonical")
-        # Every transcendental call of phase 1 gets a temporary, so phase 2 reuses it.
-        calls = sorted({a for e in red1 for a in e.atoms(sp.sin, sp.cos)}, key=sp.default_sort_key)
-        if secondary:
+        rep1 = list(rep1)
+
+        def lift_calls(replacements, reduced):
+            # Every transcendental call gets a temporary (shared by later phases, hoistable).
+            calls = sorted({a for e in reduced for a in e.atoms(sp.sin, sp.cos)}, key=sp.default_sort_key)
             for call in calls:
                 sym = next(temps)
-                rep1.append((sym, call))
-                red1 = [e.xreplace({call: sym}) for e in red1]
+                replacements.append((sym, call))
+                reduced = [e.xreplace({call: sym}) for e in reduced]
+            return reduced
+
+        if secondary or extract_calls:
+            red1 = lift_calls(rep1, red1)
         rest = [e for _, e in secondary]
         for sym, sub in rep1:
             rest = [e.subs(sub, sym) for e in rest]
         rep2, red2 = sp.cse(rest, symbols=temps, order="canonical") if rest else ([], [])
-        replacements = list(rep1) + list(rep2)
-        live = primary + secondary
-        reduced = list(red1) + list(red2)
-        printer = ScalarTPrinter(names)
+        rep2 = list(rep2)
+        if extract_calls and red2:
+            red2 = lift_calls(rep2, red2)
+        return rep1 + rep2, list(zip([lv for lv, _ in primary + secondary], list(red1) + list(red2))), zero_lvalues
 
+    def _body(self, printer, temporaries, outputs, zero_lvalues, used_text):
         body = []
-        used_text = []
-        for sym, expr in replacements:
+        for sym, expr in temporaries:
             text = printer.doprint(expr)
             used_text.append(text)
             body.extend(_wrap("  const T %s = %s;" % (sym.name, text), 2))
@@ -169,34 +173,106 @@ class Function:
         for lv in zero_lvalues:
             if lv not in cleared:
                 body.append("  %s = T(0);" % lv)
-        for (lv, _), expr in zip(live, reduced):
+        for lv, expr in outputs:
             text = printer.doprint(expr)
             used_text.append(text)
             if lv == "return":
                 body.extend(_wrap("  return %s;" % text, 2))
             else:
                 body.extend(_wrap("  %s = %s;" % (lv, text), 2))
+        return body
 
-        head = ["// " + line if line else "//" for line in self.doc]
-        args = ["const T* %s" % n for n, _, _ in self.inputs] + ["T* %s" % n for n, _, _ in self.outputs]
+    @staticmethod
+    def _head(doc, ret, name, args):
+        head = ["// " + line if line else "//" for line in doc]
         head.append("template <typename T>")
-        ret = "T" if self.returns is not None else "void"
-        sig = "inline %s %s(%s) {" % (ret, self.name, ", ".join(args))
+        sig = "inline %s %s(%s) {" % (ret, name, ", ".join(args))
         if len(sig) > LINE_LIMIT:
-            head.append("inline %s %s(" % (ret, self.name))
+            head.append("inline %s %s(" % (ret, name))
             for i, a in enumerate(args):
                 head.append("    %s%s" % (a, "," if i + 1 < len(args) else ") {"))
         else:
             head.append(sig)
+        return head
+
+    @staticmethod
+    def _preamble(inputs, used_text):
         pre = []
         joined = "\n".join(used_text)
         for fn in ("abs", "cos", "pow", "sin", "sqrt"):
             if fn + "(" in joined:
                 pre.append("  using std::%s;" % fn)
-        for n, _, _ in self.inputs:
+        for n in inputs:
             if not any(n + "[" in t for t in used_text):
                 pre.append("  static_cast<void>(%s);  // structurally unused" % n)
+        return pre
+
+    def _names(self):
+        names = {}
+        for _, _, mapping in self.inputs:
+            names.update(mapping)
+        return names
+
+    def render(self):
+        temporaries, outputs, zero_lvalues = self._reduce(extract_calls=False)
+        used_text = []
+        body = self._body(ScalarTPrinter(self._names()), temporaries, outputs, zero_lvalues, used_text)
+        args = ["const T* %s" % n for n, _, _ in self.inputs] + ["T* %s" % n for n, _, _ in self.outputs]
+        ret = "T" if self.returns is not None else "void"
+        head = self._head(self.doc, ret, self.name, args)
+        pre = self._preamble([n for n, _, _ in self.inputs], used_text)
         return "\n".join(head + pre + body + ["}"]) + "\n"
+
+    def render_held(self, held_symbols, count_name):
+        """The same function split for an input held over many calls (an integrator interval):
+
+        <name>_held_terms(u, p, w) computes every subexpression that depends only on u and p
+        (trigonometric functions of the nozzle angle, divisions by the parameters) once;
+        <name>_held(..., w, ...) evaluates the rest. Same operations, so bitwise the same results.
+        """
+        temporaries, outputs, zero_lvalues = self._reduce(extract_calls=True)
+        invariant, variant, inv_syms = [], [], set()
+        for sym, expr in temporaries:
+            if expr.free_symbols <= set(held_symbols) | inv_syms:
+                inv_syms.add(sym)
+                invariant.append((sym, expr))
+            else:
+                variant.append((sym, expr))
+        w_names = {sym: "w[%d]" % k for k, (sym, _) in enumerate(invariant)}
+        names = self._names()
+        names.update(w_names)
+
+        # The terms function: inputs u and p only.
+        term_inputs = [(n, c, m) for n, c, m in self.inputs if set(m) & set(held_symbols)]
+        term_printer = ScalarTPrinter(names)
+        used_terms = []
+        term_body = []
+        for sym, expr in invariant:
+            text = term_printer.doprint(expr)
+            used_terms.append(text)
+            term_body.extend(_wrap("  %s = %s;" % (w_names[sym], text), 2))
+        term_args = ["const T* %s" % n for n, _, _ in term_inputs] + ["T* w"]
+        term_doc = [
+            "Held-input terms of %s (they depend only on u and p):" % self.name,
+            "writes w[%s], once per interval of constant input." % count_name,
+        ]
+        out = self._head(term_doc, "void", self.name + "_held_terms", term_args)
+        out += self._preamble([n for n, _, _ in term_inputs], used_terms) + term_body + ["}", ""]
+
+        used_text = [w for w in w_names.values()]
+        body = self._body(ScalarTPrinter(names), variant, outputs, zero_lvalues, used_text)
+        inputs = [n for n, _, _ in self.inputs]
+        args = ["const T* %s" % n for n in inputs[:3]] + ["const T* w"]
+        args += ["const T* %s" % n for n in inputs[3:]] + ["T* %s" % n for n, _, _ in self.outputs]
+        doc = ["%s, given w from" % self.name, "%s_held_terms(u, p, w) for this u and p." % self.name]
+        out += self._head(doc, "void", self.name + "_held", args)
+        out += self._preamble(inputs, used_text) + body + ["}"]
+        header = "// Number of held-input terms of %s_held.\ninline constexpr int %s = %d;\n\n" % (
+            self.name,
+            count_name,
+            len(invariant),
+        )
+        return header + "\n".join(out) + "\n"
 
 
 def align_trailing_comments(text):
@@ -519,7 +595,18 @@ def emit_dynamics(source_label, input_hash):
         "namespace rocket::gen {",
         "",
     ]
+    held = list(model.u) + list(model.p)
     for fn in functions:
         out.append(fn.render())
+    out += [
+        "// Held-input variants for integrators: the input u is constant over an interval, so",
+        "// everything that depends only on (u, p) is computed once by *_held_terms.",
+        "",
+    ]
+    for fn in functions:
+        if fn.name == "dynamics":
+            out.append(fn.render_held(held, "kDynamicsHeldTerms"))
+        elif fn.name == "dynamics_forward_sensitivity":
+            out.append(fn.render_held(held, "kForwardSensitivityHeldTerms"))
     out.append("}  // namespace rocket::gen")
     return "\n".join(out) + "\n"

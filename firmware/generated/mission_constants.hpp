@@ -2,7 +2,7 @@
 // Generated from codegen/missions/reference.toml by codegen/generate.py. DO NOT EDIT.
 // To change it, edit the mission file or codegen/*.py and run
 // `cmake --build <build> --target regenerate` (docs/adding-a-vehicle.md).
-// inputs-sha256: 4106608b25dadac31596f442c32859a528ced474b5aad8c82751ac638a8fbe37
+// inputs-sha256: 03ecd1116e626dd2515b81061763c5f397aaeea91ad694ba23ba099643c8ee2a
 // (SHA-256 over the mission file bytes and the generator sources codegen/*.py)
 #pragma once
 

@@ -2,7 +2,7 @@
 // Generated from codegen/missions/reference.toml by codegen/generate.py. DO NOT EDIT.
 // To change it, edit the mission file or codegen/*.py and run
 // `cmake --build <build> --target regenerate` (docs/adding-a-vehicle.md).
-// inputs-sha256: 4106608b25dadac31596f442c32859a528ced474b5aad8c82751ac638a8fbe37
+// inputs-sha256: 03ecd1116e626dd2515b81061763c5f397aaeea91ad694ba23ba099643c8ee2a
 // (SHA-256 over the mission file bytes and the generator sources codegen/*.py)
 #pragma once
 
@@ -197,6 +197,128 @@ inline void dynamics_forward_sensitivity(
   dS[45] = S[44] * c5 + c5;
   dS[46] = -S[44] * c6 - c6;
   dS[47] = -c1 * c8 * cos(u[1]);
+}
+
+// Held-input variants for integrators: the input u is constant over an interval, so
+// everything that depends only on (u, p) is computed once by *_held_terms.
+
+// Number of held-input terms of dynamics_held.
+inline constexpr int kDynamicsHeldTerms = 2;
+
+// Held-input terms of dynamics (they depend only on u and p):
+// writes w[kDynamicsHeldTerms], once per interval of constant input.
+template <typename T>
+inline void dynamics_held_terms(const T* u, const T* p, T* w) {
+  using std::sin;
+  w[0] = u[0] / p[0];
+  w[1] = sin(u[1]);
+}
+
+// dynamics, given w from
+// dynamics_held_terms(u, p, w) for this u and p.
+template <typename T>
+inline void dynamics_held(const T* s, const T* u, const T* p, const T* w, T* f) {
+  using std::cos;
+  using std::sin;
+  const T c0 = s[2] + u[1];
+  const T c2 = sin(c0);
+  const T c4 = cos(c0);
+  f[0] = s[3];
+  f[1] = s[4];
+  f[2] = s[5];
+  f[3] = w[0] * c2;
+  f[4] = w[0] * c4 - p[2];
+  f[5] = -T(6) * w[0] * w[1] / p[1];
+}
+
+// Number of held-input terms of dynamics_forward_sensitivity_held.
+inline constexpr int kForwardSensitivityHeldTerms = 5;
+
+// Held-input terms of dynamics_forward_sensitivity (they depend only on u and p):
+// writes w[kForwardSensitivityHeldTerms], once per interval of constant input.
+template <typename T>
+inline void dynamics_forward_sensitivity_held_terms(const T* u, const T* p, T* w) {
+  using std::cos;
+  using std::sin;
+  w[0] = u[0] / p[0];
+  w[1] = sin(u[1]);
+  w[2] = (T(1) / p[0]);
+  w[3] = T(6) / p[1];
+  w[4] = cos(u[1]);
+}
+
+// dynamics_forward_sensitivity, given w from
+// dynamics_forward_sensitivity_held_terms(u, p, w) for this u and p.
+template <typename T>
+inline void dynamics_forward_sensitivity_held(
+    const T* s,
+    const T* u,
+    const T* p,
+    const T* w,
+    const T* S,
+    T* f,
+    T* dS) {
+  using std::cos;
+  using std::sin;
+  const T c0 = s[2] + u[1];
+  const T c2 = sin(c0);
+  const T c4 = cos(c0);
+  const T c5 = w[0] * c4;
+  const T c6 = w[0] * c2;
+  dS[5] = T(0);
+  dS[11] = T(0);
+  dS[17] = T(0);
+  dS[23] = T(0);
+  dS[29] = T(0);
+  dS[35] = T(0);
+  f[0] = s[3];
+  f[1] = s[4];
+  f[2] = s[5];
+  f[3] = w[0] * c2;
+  f[4] = w[0] * c4 - p[2];
+  f[5] = -T(6) * w[0] * w[1] / p[1];
+  dS[0] = S[3];
+  dS[1] = S[4];
+  dS[2] = S[5];
+  dS[3] = S[2] * c5;
+  dS[4] = -S[2] * c6;
+  dS[6] = S[9];
+  dS[7] = S[10];
+  dS[8] = S[11];
+  dS[9] = S[8] * c5;
+  dS[10] = -S[8] * c6;
+  dS[12] = S[15];
+  dS[13] = S[16];
+  dS[14] = S[17];
+  dS[15] = S[14] * c5;
+  dS[16] = -S[14] * c6;
+  dS[18] = S[21];
+  dS[19] = S[22];
+  dS[20] = S[23];
+  dS[21] = S[20] * c5;
+  dS[22] = -S[20] * c6;
+  dS[24] = S[27];
+  dS[25] = S[28];
+  dS[26] = S[29];
+  dS[27] = S[26] * c5;
+  dS[28] = -S[26] * c6;
+  dS[30] = S[33];
+  dS[31] = S[34];
+  dS[32] = S[35];
+  dS[33] = S[32] * c5;
+  dS[34] = -S[32] * c6;
+  dS[36] = S[39];
+  dS[37] = S[40];
+  dS[38] = S[41];
+  dS[39] = S[38] * c5 + c2 * w[2];
+  dS[40] = -S[38] * c6 + c4 * w[2];
+  dS[41] = -w[1] * w[2] * w[3];
+  dS[42] = S[45];
+  dS[43] = S[46];
+  dS[44] = S[47];
+  dS[45] = S[44] * c5 + c5;
+  dS[46] = -S[44] * c6 - c6;
+  dS[47] = -w[0] * w[3] * w[4];
 }
 
 }  // namespace rocket::gen

@@ -25,21 +25,23 @@ State<T> rk4_step(const State<T>& s, const Input<T>& u, const ModelParams<T>& p,
   const T half = T(0.5) * hs;
   const T third = hs / T(3);
   const T sixth = hs / T(6);
+  T w[gen::kDynamicsHeldTerms];  // (u, p)-only terms, constant over the interval
+  gen::dynamics_held_terms(u.data(), p.data(), w);
   State<T> x = s;
   State<T> k;
   State<T> stage;
   State<T> acc;
   for (int m = 0; m < M; ++m) {
-    gen::dynamics(x.data(), u.data(), p.data(), k.data());
+    gen::dynamics_held(x.data(), u.data(), p.data(), w, k.data());
     acc.noalias() = x + sixth * k;
     stage.noalias() = x + half * k;
-    gen::dynamics(stage.data(), u.data(), p.data(), k.data());
+    gen::dynamics_held(stage.data(), u.data(), p.data(), w, k.data());
     acc.noalias() += third * k;
     stage.noalias() = x + half * k;
-    gen::dynamics(stage.data(), u.data(), p.data(), k.data());
+    gen::dynamics_held(stage.data(), u.data(), p.data(), w, k.data());
     acc.noalias() += third * k;
     stage.noalias() = x + hs * k;
-    gen::dynamics(stage.data(), u.data(), p.data(), k.data());
+    gen::dynamics_held(stage.data(), u.data(), p.data(), w, k.data());
     x.noalias() = acc + sixth * k;
   }
   return x;
@@ -57,14 +59,17 @@ void rk4_step_with_sensitivities(const State<T>& s, const Input<T>& u, const Mod
   const T third = hs / T(3);
   const T sixth = hs / T(6);
 
-  State<T> x = s;                // substep start state
+  T w[gen::kForwardSensitivityHeldTerms];  // (u, p)-only terms, constant over the interval
+  gen::dynamics_forward_sensitivity_held_terms(u.data(), p.data(), w);
+
+  State<T> x = s;                 // substep start state
   StateInputJacobian<T>& S = AB;  // dx/dz at the substep start, z = [s; u]
-  State<T> k;                    // stage derivative f(stage)
-  StateInputJacobian<T> K;       // d k / dz
-  State<T> stage;                // stage state
-  StateInputJacobian<T> Ss;      // d stage / dz
-  State<T> acc;                  // x + sum_i b_i hs k_i so far
-  StateInputJacobian<T> Sacc;    // its derivative
+  State<T> k;                     // stage derivative f(stage)
+  StateInputJacobian<T> K;        // d k / dz
+  State<T> stage;                 // stage state
+  StateInputJacobian<T> Ss;       // d stage / dz
+  State<T> acc;                   // x + sum_i b_i hs k_i so far
+  StateInputJacobian<T> Sacc;     // its derivative
 
   for (int m = 0; m < M; ++m) {
     // Stage 1. At the first substep dx/dz = [I 0], so dk1/dz = [A B] directly.
@@ -75,7 +80,7 @@ void rk4_step_with_sensitivities(const State<T>& s, const Input<T>& u, const Mod
       Ss.noalias() = half * K;
       Ss.template leftCols<kNx>().diagonal().array() += T(1);
     } else {
-      gen::dynamics_forward_sensitivity(x.data(), u.data(), p.data(), S.data(), k.data(), K.data());
+      gen::dynamics_forward_sensitivity_held(x.data(), u.data(), p.data(), w, S.data(), k.data(), K.data());
       Sacc.noalias() = S + sixth * K;
       Ss.noalias() = S + half * K;
     }
@@ -83,7 +88,7 @@ void rk4_step_with_sensitivities(const State<T>& s, const Input<T>& u, const Mod
     stage.noalias() = x + half * k;
 
     // Stage 2.
-    gen::dynamics_forward_sensitivity(stage.data(), u.data(), p.data(), Ss.data(), k.data(), K.data());
+    gen::dynamics_forward_sensitivity_held(stage.data(), u.data(), p.data(), w, Ss.data(), k.data(), K.data());
     acc.noalias() += third * k;
     Sacc.noalias() += third * K;
     stage.noalias() = x + half * k;
@@ -95,7 +100,7 @@ void rk4_step_with_sensitivities(const State<T>& s, const Input<T>& u, const Mod
     }
 
     // Stage 3.
-    gen::dynamics_forward_sensitivity(stage.data(), u.data(), p.data(), Ss.data(), k.data(), K.data());
+    gen::dynamics_forward_sensitivity_held(stage.data(), u.data(), p.data(), w, Ss.data(), k.data(), K.data());
     acc.noalias() += third * k;
     Sacc.noalias() += third * K;
     stage.noalias() = x + hs * k;
@@ -107,7 +112,7 @@ void rk4_step_with_sensitivities(const State<T>& s, const Input<T>& u, const Mod
     }
 
     // Stage 4 and the substep update.
-    gen::dynamics_forward_sensitivity(stage.data(), u.data(), p.data(), Ss.data(), k.data(), K.data());
+    gen::dynamics_forward_sensitivity_held(stage.data(), u.data(), p.data(), w, Ss.data(), k.data(), K.data());
     x.noalias() = acc + sixth * k;
     S.noalias() = Sacc + sixth * K;
   }

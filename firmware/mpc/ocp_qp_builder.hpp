@@ -8,6 +8,8 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Eigenvalues>
+
 #include "firmware/generated/rocket_dims.hpp"
 #include "firmware/model/rk4_integrator.hpp"
 #include "firmware/mpc/ocp_config.hpp"
@@ -17,6 +19,21 @@ namespace rocket::mpc {
 
 // Cost J = sum_k (x_k - xr)'Q(x_k - xr) + (u_k - ur)'R(u_k - ur) + (x_N - xr)'Qf(x_N - xr),
 // written as 0.5 z'Hz + g'z (H = 2 diag(w)). Input bounds hard; state bounds and rows soft.
+// Stage cost of node k (no exact-Hessian terms): Q = 2 diag(w), q = -2 w .* x_ref (R, r likewise).
+template <typename T, typename Dims>
+void set_stage_cost(int k, const OcpConfig<T>& c, qp::OcpQpData<T, typename Dims::Qp>& d) {
+  constexpr int N = Dims::horizon;
+  const auto sk = static_cast<std::size_t>(k);
+  const auto& w = (k == N) ? c.terminal_state_weight : c.state_weight;
+  d.Q[sk] = (T(2) * w).asDiagonal();
+  d.q[sk] = -T(2) * w.cwiseProduct(c.state_reference);
+  if (k < N) {
+    d.R[sk] = (T(2) * c.input_weight).asDiagonal();
+    d.r[sk] = -T(2) * c.input_weight.cwiseProduct(c.input_reference);
+    d.S[sk].setZero();
+  }
+}
+
 template <typename T, typename Dims>
 void set_constant_terms(const OcpConfig<T>& c, qp::OcpQpData<T, typename Dims::Qp>& d) {
   constexpr int N = Dims::horizon;
@@ -24,13 +41,8 @@ void set_constant_terms(const OcpConfig<T>& c, qp::OcpQpData<T, typename Dims::Q
   const auto& v = c.vehicle;
   for (int k = 0; k <= N; ++k) {
     const auto sk = static_cast<std::size_t>(k);
-    const auto& w = (k == N) ? c.terminal_state_weight : c.state_weight;
-    d.Q[sk] = (T(2) * w).asDiagonal();
-    d.q[sk] = -T(2) * w.cwiseProduct(c.state_reference);
+    set_stage_cost<T, Dims>(k, c, d);
     if (k < N) {
-      d.R[sk] = (T(2) * c.input_weight).asDiagonal();
-      d.r[sk] = -T(2) * c.input_weight.cwiseProduct(c.input_reference);
-      d.S[sk].setZero();
       d.lbu[sk] << v.thrust_min, -v.nozzle_max;
       d.ubu[sk] << v.thrust_max, v.nozzle_max;
     }
@@ -89,6 +101,38 @@ void set_stage_dynamics(int k, const model::State<T>& xbar, const model::Input<T
   const auto sk = static_cast<std::size_t>(k);
   model::rk4_step_with_sensitivities<Dims::substeps>(xbar, ubar, p, h, s_next, d.A[sk], d.B[sk]);
   d.b[sk] = s_next - d.A[sk] * xbar - d.B[sk] * ubar;
+}
+
+// Exact-Hessian stage k: M = P(H_cost + H_dyn) projected onto {eig >= floor}, and the linear terms
+// re-centred so that the QP model keeps the NLP gradient at zbar = [xbar; ubar]:
+//   q = grad J(zbar) - M zbar.   H_dyn = Hessian of pi_k' F(x_k, u_k) (8 x 8, [x; u] order).
+template <typename T, typename Dims>
+void set_stage_exact_hessian(int k, const OcpConfig<T>& c, const model::State<T>& xbar, const model::Input<T>& ubar,
+                             const model::StateInputHessian<T>& H_dyn, T min_eigenvalue,
+                             qp::OcpQpData<T, typename Dims::Qp>& d) {
+  constexpr int NX = Dims::nx, NU = Dims::nu;
+  const auto sk = static_cast<std::size_t>(k);
+  set_stage_cost<T, Dims>(k, c, d);
+  model::StateInputHessian<T> M = H_dyn;
+  M.template topLeftCorner<NX, NX>() += d.Q[sk];
+  M.template bottomRightCorner<NU, NU>() += d.R[sk];
+  Eigen::SelfAdjointEigenSolver<model::StateInputHessian<T>> eig(M);
+  Eigen::Matrix<T, NX + NU, 1> lambda = eig.eigenvalues();
+  const T floor = min_eigenvalue * std::fmax(T(1), lambda.cwiseAbs().maxCoeff());
+  if (lambda.minCoeff() < floor) {
+    lambda = lambda.cwiseMax(floor);
+    M = eig.eigenvectors() * lambda.asDiagonal() * eig.eigenvectors().transpose();
+  }
+  Eigen::Matrix<T, NX + NU, 1> z;
+  z << xbar, ubar;
+  Eigen::Matrix<T, NX + NU, 1> grad;
+  grad << d.Q[sk] * xbar + d.q[sk], d.R[sk] * ubar + d.r[sk];
+  const Eigen::Matrix<T, NX + NU, 1> lin = grad - M * z;
+  d.Q[sk] = M.template topLeftCorner<NX, NX>();
+  d.S[sk] = M.template bottomLeftCorner<NU, NX>();
+  d.R[sk] = M.template bottomRightCorner<NU, NU>();
+  d.q[sk] = lin.template head<NX>();
+  d.r[sk] = lin.template tail<NU>();
 }
 
 // Penalty of one soft side: violation v (> 0 means violated) costs z v + 0.5 Z v^2.

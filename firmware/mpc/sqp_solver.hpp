@@ -55,6 +55,8 @@ class SqpSolver {
     params_ = model::model_parameters(config.vehicle);
     data_.reset();
     set_constant_terms<T, Dims>(config_, data_);
+    cost_ = data_;
+    exact_in_data_ = false;
     has_duals_ = false;
     prepared_ = false;
   }
@@ -106,7 +108,7 @@ class SqpSolver {
   // RTI preparation: linearizes the dynamics at the current iterate (no measurement needed).
   [[nodiscard]] SqpStatus prepare() {
     prepared_ = false;
-    if (!linearize()) return SqpStatus::NonFinite;
+    if (!linearize(settings_.rti_hessian == HessianMode::Exact && has_duals_)) return SqpStatus::NonFinite;
     prepared_ = true;
     return SqpStatus::Solved;
   }
@@ -137,8 +139,10 @@ class SqpSolver {
     x_[0] = x0;
     T nu = T(0);
     for (int it = 0;; ++it) {
-      if (!linearize()) return SqpStatus::NonFinite;
-      stats_.objective = ocp_objective<T, Dims>(data_, x_, u_);
+      const bool exact = settings_.full_hessian == HessianMode::Exact && has_duals_;
+      if (!linearize(exact)) return SqpStatus::NonFinite;
+      stats_.objective = nlp_objective(x_, u_);
+      const T model_at_iterate = ocp_objective<T, Dims>(data_, x_, u_);
       if (has_duals_) {
         stats_.kkt = ocp_kkt_residual<T, Dims>(data_, x_, u_, defects_, qp_sol_).max();
         if (stats_.kkt <= settings_.kkt_tolerance) return SqpStatus::Solved;
@@ -157,12 +161,12 @@ class SqpSolver {
       nu = std::fmax(nu, settings_.merit_penalty_margin * max_pi);
       const T defect_l1 = sum_defects_l1();
       const T phi0 = stats_.objective + nu * defect_l1;
-      const T predicted = stats_.objective - qp_sol_.objective + nu * defect_l1;  // GN model decrease
+      const T predicted = model_at_iterate - qp_sol_.objective + nu * defect_l1;  // QP model decrease
       T alpha = T(1);
       bool accepted = false;
       for (int bt = 0; bt <= settings_.max_backtracks; ++bt) {
         trial(alpha);
-        const T phi = ocp_objective<T, Dims>(data_, xt_, ut_) + nu * trial_defects_l1();
+        const T phi = nlp_objective(xt_, ut_) + nu * trial_defects_l1();
         if (std::isfinite(phi) && (phi <= phi0 - settings_.armijo * alpha * std::fmax(predicted, T(0)))) {
           accepted = true;
           break;
@@ -198,12 +202,29 @@ class SqpSolver {
  private:
   static bool qp_usable(qp::QpStatus s) { return s == qp::QpStatus::Solved || s == qp::QpStatus::MaxIterations; }
 
-  // A, B, b of every interval and the defects F(x_k, u_k) - x_{k+1} at the current iterate.
-  bool linearize() {
+  // NLP objective (the cost of the formulation, whatever Hessian the QP data holds).
+  template <typename XArray, typename UArray>
+  T nlp_objective(const XArray& x, const UArray& u) const {
+    return ocp_objective<T, Dims>(cost_, x, u);
+  }
+
+  // A, B, b of every interval and the defects F(x_k, u_k) - x_{k+1} at the current iterate; with
+  // exact = true also the exact-Hessian stage costs from the current multipliers.
+  bool linearize(bool exact) {
     T max_defect = T(0);
+    if (exact_in_data_ && !exact) {
+      for (int k = 0; k <= N; ++k) set_stage_cost<T, Dims>(k, config_, data_);
+    }
+    exact_in_data_ = exact;
     for (std::size_t k = 0; k < Ns; ++k) {
       State s_next;
       set_stage_dynamics<T, Dims>(static_cast<int>(k), x_[k], u_[k], params_, config_.interval, data_, s_next);
+      if (exact) {
+        model::StateInputHessian<T> H;
+        model::rk4_step_lagrangian_hessian<Dims::substeps>(x_[k], u_[k], params_, config_.interval, qp_sol_.pi[k], H);
+        set_stage_exact_hessian<T, Dims>(static_cast<int>(k), config_, x_[k], u_[k], H,
+                                         settings_.hessian_min_eigenvalue, data_);
+      }
       defects_[k] = s_next - x_[k + 1];
       max_defect = std::fmax(max_defect, defects_[k].cwiseAbs().maxCoeff());
     }
@@ -277,6 +298,8 @@ class SqpSolver {
   InputTrajectory ut_{};
   std::array<State, Ns> defects_{};  // F(x_k, u_k) - x_{k+1} at the current iterate
   QpData data_{};
+  QpData cost_{};             // the formulation's own cost and constraints (for the NLP objective)
+  bool exact_in_data_ = false;  // data_ holds exact-Hessian stage costs
   QpSolution qp_sol_{};       // QP solution; its duals are the iterate's multipliers
   qp::OcpQpIpm<T, QpDims> qp_{};
   SqpStats<T> stats_{};

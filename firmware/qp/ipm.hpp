@@ -616,6 +616,15 @@ class OcpQpIpm {
     if (std::isnan(alpha_max)) return QpStatus::NonFinite;
     const T alpha = std::min(T(1), s.fraction_to_boundary * alpha_max);
 #ifdef ROCKET_QP_TRACE
+    for (std::size_t k = 0; k <= Ns; ++k) {
+      const Vars& v = w.v[k]; const Vars& d = w.dv[k];
+      const Arr* xs[8] = {&v.t_l,&v.t_u,&v.lam_l,&v.lam_u,&v.s_l,&v.s_u,&v.nu_l,&v.nu_u};
+      const Arr* ds[8] = {&d.t_l,&d.t_u,&d.lam_l,&d.lam_u,&d.s_l,&d.s_u,&d.nu_l,&d.nu_u};
+      const char* nm[8] = {"t_l","t_u","lam_l","lam_u","s_l","s_u","nu_l","nu_u"};
+      for (int j = 0; j < 8; ++j) for (int i = 0; i < NI; ++i)
+        if ((*ds[j])(i) < 0 && -(*xs[j])(i) / (*ds[j])(i) <= alpha_max * T(1.0000001))
+          std::printf("   limit %s k=%zu row=%d x=%.3e dx=%.3e row=%.3e drow=%.3e\n", nm[j], k, i, double((*xs[j])(i)), double((*ds[j])(i)), double(w.row[k](i)), double(w.drow[k](i)));
+    }
     std::printf("   alpha_aff %.3e sigma %.3e alpha %.3e\n", double(alpha_aff), double(sigma), double(alpha));
 #endif
     if (alpha < s.min_step) return QpStatus::MinStep;

@@ -62,7 +62,7 @@ TEST(ModelContinuousDerivatives, HessianMatchesDifferencesOfLambdaTransposedJaco
   }
 }
 
-TEST(ModelContinuousDerivatives, ForwardSensitivityProductEqualsJacobianProduct) {
+TEST(ModelContinuousDerivatives, ForwardSensitivityProductEqualsJacobianProductAndHeldVariants) {
   std::mt19937_64 rng(99);
   std::normal_distribution<double> normal(0.0, 1.0);
   for (int n = 0; n < 100; ++n) {
@@ -81,6 +81,20 @@ TEST(ModelContinuousDerivatives, ForwardSensitivityProductEqualsJacobianProduct)
     expected.rightCols<kNu>() += B;
     EXPECT_LE(max_rel_error(dS, expected), 1e-14) << "point " << n;
     EXPECT_EQ(f, f2) << "point " << n;
+
+    // The held-input variants perform the same operations: bitwise equal.
+    double w[gen::kForwardSensitivityHeldTerms];
+    gen::dynamics_forward_sensitivity_held_terms(pt.u.data(), pt.p.data(), w);
+    State<double> f_held;
+    StateInputJacobian<double> dS_held;
+    gen::dynamics_forward_sensitivity_held(pt.s.data(), pt.u.data(), pt.p.data(), w, S.data(), f_held.data(),
+                                           dS_held.data());
+    EXPECT_EQ(f_held, f) << "point " << n;
+    EXPECT_EQ(dS_held, dS) << "point " << n;
+    double wd[gen::kDynamicsHeldTerms];
+    gen::dynamics_held_terms(pt.u.data(), pt.p.data(), wd);
+    gen::dynamics_held(pt.s.data(), pt.u.data(), pt.p.data(), wd, f_held.data());
+    EXPECT_EQ(f_held, f) << "point " << n;
   }
 }
 

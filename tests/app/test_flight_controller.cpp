@@ -1,0 +1,130 @@
+// The fixed-tick controller: bounded commands, invalid measurements, forced failures, recovery, no heap.
+#define EIGEN_RUNTIME_NO_MALLOC
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <new>
+
+#include "firmware/app/flight_controller.hpp"
+#include "firmware/mpc/ocp_dims.hpp"
+
+// Counts every global operator new in this test binary.
+static std::atomic<long> g_allocations{0};
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace rocket::app {
+namespace {
+
+using T = double;
+using Dims = mpc::LandingOcpDims;
+using Controller = FlightController<T, Dims>;
+
+std::uint64_t fake_now(void* ctx) { return (*static_cast<std::uint64_t*>(ctx) += 1000U); }
+
+struct Fixture : ::testing::Test {
+  static Controller& controller() {
+    static Controller c;  // large: static storage, as on the target
+    return c;
+  }
+  void SetUp() override {
+    clock.now_ns = &fake_now;
+    clock.context = &fake_time;
+    controller().configure(mpc::landing_config<T>(), mpc::SqpSettings<T>{}, ControllerSettings<T>{}, clock);
+    x << 100, 600, 1.04, 0, 0, 0;
+  }
+  // Plant stand-in: the model itself over one tick.
+  void advance(const ControlOutput<T>& o) {
+    model::Input<T> u(o.command.thrust, o.command.nozzle);
+    const auto p = model::model_parameters(controller().ocp().vehicle);
+    x = model::rk4_step<20>(x, u, p, T(0.02));
+  }
+  void expect_bounded(const ControlOutput<T>& o) {
+    const auto& v = controller().ocp().vehicle;
+    ASSERT_TRUE(std::isfinite(o.command.thrust) && std::isfinite(o.command.nozzle));
+    EXPECT_GE(o.command.thrust, v.thrust_min);
+    EXPECT_LE(o.command.thrust, v.thrust_max);
+    EXPECT_LE(std::fabs(o.command.nozzle), v.nozzle_max);
+  }
+  std::uint64_t fake_time = 0;
+  MonotonicClock clock;
+  model::State<T> x;
+};
+
+TEST_F(Fixture, FirstTickConvergesAndCommandsAreBounded) {
+  for (int i = 0; i < 20; ++i) {
+    const auto o = controller().step(x);
+    expect_bounded(o);
+    EXPECT_TRUE(o.status == ControllerStatus::Optimal || o.status == ControllerStatus::SuboptimalSolve)
+        << to_string(o.status);
+    advance(o);
+  }
+}
+
+TEST_F(Fixture, InvalidMeasurementsNeverReachTheSolverAndTheLoopRecovers) {
+  for (int i = 0; i < 5; ++i) advance(controller().step(x));
+  const T nan = std::numeric_limits<T>::quiet_NaN();
+  const T inf = std::numeric_limits<T>::infinity();
+  model::State<T> bad[3] = {x, x, x};
+  bad[0][1] = nan;
+  bad[1][4] = inf;
+  bad[2][2] = T(40);  // implausible attitude
+  for (const auto& b : bad) {
+    const auto o = controller().step(b);
+    expect_bounded(o);
+    EXPECT_EQ(o.status, ControllerStatus::InvalidMeasurement);
+    EXPECT_NE(o.telemetry.measurement, MeasurementStatus::Valid);
+    advance(o);
+  }
+  const auto o = controller().step(x);
+  expect_bounded(o);
+  EXPECT_TRUE(o.status == ControllerStatus::Optimal || o.status == ControllerStatus::SuboptimalSolve)
+      << to_string(o.status);
+}
+
+TEST_F(Fixture, ForcedQpFailureFallsBackToPlanThenSafeLawThenRecovers) {
+  for (int i = 0; i < 5; ++i) advance(controller().step(x));
+  // A minimum step above 1 makes every IPM iteration end in MinStep: every QP fails.
+  mpc::SqpSettings<T> failing;
+  failing.qp.min_step = T(2);
+  ControllerSettings<T> settings;
+  auto ocp = mpc::landing_config<T>();
+  controller().configure(ocp, failing, settings, clock);
+  bool saw_safe_law = false;
+  for (int i = 0; i < 10; ++i) {
+    const auto o = controller().step(x);
+    expect_bounded(o);
+    EXPECT_NE(o.status, ControllerStatus::Optimal);
+    saw_safe_law = saw_safe_law || o.status == ControllerStatus::SafeLaw;
+    advance(o);
+  }
+  EXPECT_TRUE(saw_safe_law);
+  controller().configure(ocp, mpc::SqpSettings<T>{}, settings, clock);
+  const auto o = controller().step(x);
+  expect_bounded(o);
+  EXPECT_TRUE(o.status == ControllerStatus::Optimal || o.status == ControllerStatus::SuboptimalSolve)
+      << to_string(o.status);
+}
+
+TEST_F(Fixture, NoHeapAllocationPerTick) {
+  advance(controller().step(x));  // first tick: cold start
+  const long before = g_allocations.load();
+  Eigen::internal::set_is_malloc_allowed(false);
+  for (int i = 0; i < 50; ++i) advance(controller().step(x));
+  model::State<T> nan_state = x;
+  nan_state[0] = std::numeric_limits<T>::quiet_NaN();
+  advance(controller().step(nan_state));
+  Eigen::internal::set_is_malloc_allowed(true);
+  EXPECT_EQ(g_allocations.load() - before, 0);
+}
+
+}  // namespace
+}  // namespace rocket::app

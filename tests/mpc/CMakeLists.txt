@@ -1,0 +1,1 @@
+rocket_add_test(test_closed_loop_landing SOURCES test_closed_loop_landing.cpp LIBS rocket_sim_controllers)
