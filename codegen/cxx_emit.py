@@ -566,6 +566,7 @@ def emit_dynamics(source_label, input_hash):
                 "given S = ds/dz (6 x 8, column-major; z = [s0; u], the integrator's variables) at",
                 "the evaluation point s, writes f (as in dynamics) and dS = A S + B [0 I] (6 x 8,",
                 "column-major), i.e. d f(s(z), u) / dz. Structural zeros of A and B are skipped.",
+                "dS must not alias S.",
             ],
             [s_in, u_in, p_in, sens_in],
             [

@@ -157,7 +157,7 @@ def main(argv):
         if differences:
             print(
                 "generate.py: %d generated file(s) in %s differ from %s; run "
-                "`cmake --build <build> --target regenerate` and check the result in"
+                "`cmake --build <build> --target regenerate` (or codegen/generate.py) and commit the result"
                 % (differences, args.out, args.compare_with),
                 file=sys.stderr,
             )

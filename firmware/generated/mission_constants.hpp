@@ -2,7 +2,7 @@
 // Generated from codegen/missions/reference.toml by codegen/generate.py. DO NOT EDIT.
 // To change it, edit the mission file or codegen/*.py and run
 // `cmake --build <build> --target regenerate` (docs/adding-a-vehicle.md).
-// inputs-sha256: 03ecd1116e626dd2515b81061763c5f397aaeea91ad694ba23ba099643c8ee2a
+// inputs-sha256: c9f370e0e64a2d9ad48e725611faa3676fb265cf844d3188c7a933ab736de703
 // (SHA-256 over the mission file bytes and the generator sources codegen/*.py)
 #pragma once
 
@@ -113,17 +113,17 @@ inline constexpr FormulationDefaults kPaperFormulation{
 
 inline constexpr FormulationDefaults kLandingFormulation{
     0.1,                                   // interval
-    {0.1, 0.03, 30.0, 1.0, 1.0, 30.0},     // Q
+    {0.3, 0.03, 30.0, 2.0, 1.0, 30.0},     // Q
     {0.0001, 3.0},                         // R
     {1.0, 1.0, 100.0, 10.0, 10.0, 100.0},  // Qf
     {0.0, 0.0},                            // Rf
     -60.0,                                 // y_ref
     true,                                  // ground_floor_enabled
-    0.0,                                   // ground_floor
+    -0.5,                                  // ground_floor
     true,                                  // alpha_bound_enabled
     1.1,                                   // alpha_max
     true,                                  // sink_rate_enabled
-    0.5,                                   // sink_rate_gain
+    0.4,                                   // sink_rate_gain
     0.3,                                   // sink_rate_min
     true,                                  // glide_slope_enabled
     1.0,                                   // glide_slope

@@ -2,7 +2,7 @@
 // Generated from codegen/missions/reference.toml by codegen/generate.py. DO NOT EDIT.
 // To change it, edit the mission file or codegen/*.py and run
 // `cmake --build <build> --target regenerate` (docs/adding-a-vehicle.md).
-// inputs-sha256: 03ecd1116e626dd2515b81061763c5f397aaeea91ad694ba23ba099643c8ee2a
+// inputs-sha256: c9f370e0e64a2d9ad48e725611faa3676fb265cf844d3188c7a933ab736de703
 // (SHA-256 over the mission file bytes and the generator sources codegen/*.py)
 #pragma once
 
@@ -53,6 +53,6 @@ struct LandingFormulationDims {
 
 // SHA-256 of the generator inputs (mission file bytes + codegen/*.py).
 inline constexpr char kInputHash[] =
-    "03ecd1116e626dd2515b81061763c5f397aaeea91ad694ba23ba099643c8ee2a";
+    "c9f370e0e64a2d9ad48e725611faa3676fb265cf844d3188c7a933ab736de703";
 
 }  // namespace rocket::gen

@@ -2,7 +2,7 @@
 // Generated from codegen/missions/reference.toml by codegen/generate.py. DO NOT EDIT.
 // To change it, edit the mission file or codegen/*.py and run
 // `cmake --build <build> --target regenerate` (docs/adding-a-vehicle.md).
-// inputs-sha256: 03ecd1116e626dd2515b81061763c5f397aaeea91ad694ba23ba099643c8ee2a
+// inputs-sha256: c9f370e0e64a2d9ad48e725611faa3676fb265cf844d3188c7a933ab736de703
 // (SHA-256 over the mission file bytes and the generator sources codegen/*.py)
 #pragma once
 
@@ -124,6 +124,7 @@ inline void dynamics_hessian(const T* s, const T* u, const T* p, const T* lambda
 // given S = ds/dz (6 x 8, column-major; z = [s0; u], the integrator's variables) at
 // the evaluation point s, writes f (as in dynamics) and dS = A S + B [0 I] (6 x 8,
 // column-major), i.e. d f(s(z), u) / dz. Structural zeros of A and B are skipped.
+// dS must not alias S.
 template <typename T>
 inline void dynamics_forward_sensitivity(
     const T* s,

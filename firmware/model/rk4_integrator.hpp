@@ -88,7 +88,8 @@ void rk4_step_with_sensitivities(const State<T>& s, const Input<T>& u, const Mod
     stage.noalias() = x + half * k;
 
     // Stage 2.
-    gen::dynamics_forward_sensitivity_held(stage.data(), u.data(), p.data(), w, Ss.data(), k.data(), K.data());
+    gen::dynamics_forward_sensitivity_held(stage.data(), u.data(), p.data(), w, Ss.data(), k.data(),
+                                           K.data());
     acc.noalias() += third * k;
     Sacc.noalias() += third * K;
     stage.noalias() = x + half * k;
@@ -100,7 +101,8 @@ void rk4_step_with_sensitivities(const State<T>& s, const Input<T>& u, const Mod
     }
 
     // Stage 3.
-    gen::dynamics_forward_sensitivity_held(stage.data(), u.data(), p.data(), w, Ss.data(), k.data(), K.data());
+    gen::dynamics_forward_sensitivity_held(stage.data(), u.data(), p.data(), w, Ss.data(), k.data(),
+                                           K.data());
     acc.noalias() += third * k;
     Sacc.noalias() += third * K;
     stage.noalias() = x + hs * k;
@@ -112,7 +114,8 @@ void rk4_step_with_sensitivities(const State<T>& s, const Input<T>& u, const Mod
     }
 
     // Stage 4 and the substep update.
-    gen::dynamics_forward_sensitivity_held(stage.data(), u.data(), p.data(), w, Ss.data(), k.data(), K.data());
+    gen::dynamics_forward_sensitivity_held(stage.data(), u.data(), p.data(), w, Ss.data(), k.data(),
+                                           K.data());
     x.noalias() = acc + sixth * k;
     S.noalias() = Sacc + sixth * K;
   }

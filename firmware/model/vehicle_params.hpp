@@ -26,11 +26,10 @@ struct VehicleParams {
 // The vehicle of the mission the firmware was generated from (codegen/missions/*.toml).
 template <typename T>
 constexpr VehicleParams<T> reference_vehicle() {
-  return VehicleParams<T>{
-      static_cast<T>(gen::kVehicle.mass),       static_cast<T>(gen::kVehicle.length),
-      static_cast<T>(gen::kVehicle.width),      static_cast<T>(gen::kVehicle.gravity),
-      static_cast<T>(gen::kVehicle.thrust_min), static_cast<T>(gen::kVehicle.thrust_max),
-      static_cast<T>(gen::kVehicle.nozzle_max)};
+  return VehicleParams<T>{static_cast<T>(gen::kVehicle.mass),       static_cast<T>(gen::kVehicle.length),
+                          static_cast<T>(gen::kVehicle.width),      static_cast<T>(gen::kVehicle.gravity),
+                          static_cast<T>(gen::kVehicle.thrust_min), static_cast<T>(gen::kVehicle.thrust_max),
+                          static_cast<T>(gen::kVehicle.nozzle_max)};
 }
 
 // p = [mass, length, gravity] in gen::ParamIndex order, the parameter vector of the model.

@@ -5,7 +5,7 @@
 //   stationarity   grad f + J' multipliers, relative to max(1, |grad f|)
 //   equality       max |F(x_k, u_k) - x_{k+1}|, relative to max(1, |x|)
 //   inequality     largest violation of a hard side (soft sides are absorbed by optimal slacks)
-//   complementarity largest |lambda * gap| and slack sign condition, relative to max(1, |lambda|)
+//   complementarity largest |lambda * gap| and slack sign condition, relative to max(1, |grad f|, |lambda|)
 
 #include <cmath>
 
@@ -36,7 +36,7 @@ void side_residual(T gap, T lam, bool soft, T z, T Z, T& max_viol, T& max_comp, 
     const T s = std::fmax(T(0), -gap);                    // optimal slack for this primal point
     // d/ds: z + Z s - lam - nu = 0 with nu >= 0, nu s = 0
     const T nu = z + Z * s - lam;
-    max_comp = std::fmax(max_comp, s > T(0) ? std::fabs(nu) : std::fmax(T(0), -nu));
+    max_comp = std::fmax(max_comp, std::fmax(std::fmax(T(0), -nu), std::fabs(nu * s)));
     max_comp = std::fmax(max_comp, std::fabs(lam * (gap + s)));
   } else {
     max_viol = std::fmax(max_viol, std::fmax(T(0), -gap));
@@ -110,7 +110,7 @@ KktResidual<T> ocp_kkt_residual(const qp::OcpQpData<T, typename Dims::Qp>& d, co
   r.stationarity = max_stat / grad_scale;
   r.equality = max_defect / x_scale;
   r.inequality = max_viol / x_scale;
-  r.complementarity = max_comp / max_lam;
+  r.complementarity = max_comp / std::fmax(grad_scale, max_lam);
   return r;
 }
 

@@ -139,20 +139,28 @@ class SqpSolver {
     x_[0] = x0;
     T nu = T(0);
     for (int it = 0;; ++it) {
-      const bool exact = settings_.full_hessian == HessianMode::Exact && has_duals_;
-      if (!linearize(exact)) return SqpStatus::NonFinite;
+      if (!linearize(false)) return SqpStatus::NonFinite;
       stats_.objective = nlp_objective(x_, u_);
-      const T model_at_iterate = ocp_objective<T, Dims>(data_, x_, u_);
       if (has_duals_) {
         stats_.kkt = ocp_kkt_residual<T, Dims>(data_, x_, u_, defects_, qp_sol_).max();
         if (stats_.kkt <= settings_.kkt_tolerance) return SqpStatus::Solved;
+        // Far from a solution the Gauss-Newton model steps further; close to it the exact Hessian
+        // converges quadratically.
+        if (settings_.full_hessian == HessianMode::Exact && stats_.kkt <= settings_.exact_below_kkt) {
+          add_exact_hessian();
+        }
       }
+      const T model_at_iterate = ocp_objective<T, Dims>(data_, x_, u_);
       if (it >= cap_sqp) return SqpStatus::MaxIterations;
       if (it > 0 && deadline.expired()) return SqpStatus::BudgetExhausted;
       stats_.sqp_iterations = it + 1;
 
       const int cap = has_duals_ ? settings_.qp.max_iterations : settings_.cold_qp_max_iterations;
-      const qp::QpStatus qs = solve_qp(x0, cap);
+      // Inexact SQP: the QP needs only a fraction of the current KKT residual in accuracy.
+      const T qp_tol = has_duals_ ? std::fmin(settings_.qp.tol_stationarity,
+                                              std::fmax(settings_.full_qp_tolerance, T(0.01) * stats_.kkt))
+                                  : settings_.qp.tol_stationarity;
+      const qp::QpStatus qs = solve_qp(x0, cap, qp_tol);
       if (!qp_usable(qs)) return SqpStatus::QpFailed;
 
       // L1 merit phi = J + nu * sum_k |defect_k|_1, nu above the largest multiplier.
@@ -167,7 +175,8 @@ class SqpSolver {
       for (int bt = 0; bt <= settings_.max_backtracks; ++bt) {
         trial(alpha);
         const T phi = nlp_objective(xt_, ut_) + nu * trial_defects_l1();
-        if (std::isfinite(phi) && (phi <= phi0 - settings_.armijo * alpha * std::fmax(predicted, T(0)))) {
+        const T noise = settings_.merit_noise * std::fmax(T(1), std::fabs(phi0));
+        if (std::isfinite(phi) && (phi <= phi0 - settings_.armijo * alpha * std::fmax(predicted, T(0)) + noise)) {
           accepted = true;
           break;
         }
@@ -211,28 +220,35 @@ class SqpSolver {
   // A, B, b of every interval and the defects F(x_k, u_k) - x_{k+1} at the current iterate; with
   // exact = true also the exact-Hessian stage costs from the current multipliers.
   bool linearize(bool exact) {
-    T max_defect = T(0);
-    if (exact_in_data_ && !exact) {
+    if (exact_in_data_) {
       for (int k = 0; k <= N; ++k) set_stage_cost<T, Dims>(k, config_, data_);
+      exact_in_data_ = false;
     }
-    exact_in_data_ = exact;
+    T max_defect = T(0);
     for (std::size_t k = 0; k < Ns; ++k) {
       State s_next;
       set_stage_dynamics<T, Dims>(static_cast<int>(k), x_[k], u_[k], params_, config_.interval, data_, s_next);
-      if (exact) {
-        model::StateInputHessian<T> H;
-        model::rk4_step_lagrangian_hessian<Dims::substeps>(x_[k], u_[k], params_, config_.interval, qp_sol_.pi[k], H);
-        set_stage_exact_hessian<T, Dims>(static_cast<int>(k), config_, x_[k], u_[k], H,
-                                         settings_.hessian_min_eigenvalue, data_);
-      }
       defects_[k] = s_next - x_[k + 1];
       max_defect = std::fmax(max_defect, defects_[k].cwiseAbs().maxCoeff());
     }
     stats_.max_defect = max_defect;
+    if (exact) add_exact_hessian();
     return std::isfinite(max_defect);
   }
 
-  qp::QpStatus solve_qp(const State& x0, int max_iterations) {
+  // Replaces the stage costs of data_ by the projected exact Lagrangian Hessian at the iterate.
+  void add_exact_hessian() {
+    for (std::size_t k = 0; k < Ns; ++k) {
+      model::StateInputHessian<T> H;
+      model::rk4_step_lagrangian_hessian<Dims::substeps>(x_[k], u_[k], params_, config_.interval, qp_sol_.pi[k], H);
+      set_stage_exact_hessian<T, Dims>(static_cast<int>(k), config_, x_[k], u_[k], H, settings_.hessian_min_eigenvalue,
+                                       data_);
+    }
+    exact_in_data_ = true;
+  }
+
+  // tolerance <= 0 keeps the QP settings' own tolerances.
+  qp::QpStatus solve_qp(const State& x0, int max_iterations, T tolerance = T(0)) {
     data_.x0 = x0;
     for (std::size_t k = 0; k <= Ns; ++k) qp_sol_.x[k] = x_[k];
     qp_sol_.x[0] = x0;
@@ -240,6 +256,9 @@ class SqpSolver {
     qp::OcpQpSettings<T> qs = settings_.qp;
     qs.max_iterations = max_iterations;
     qs.warm_start = has_duals_;
+    if (tolerance > T(0)) {
+      qs.tol_stationarity = qs.tol_equality = qs.tol_inequality = qs.tol_complementarity = tolerance;
+    }
     qp::QpStatus status = qp_.solve(data_, qs, qp_sol_);
     stats_.qp_iterations += qp_sol_.iterations;
     if (!qp_usable(status) && qs.warm_start && status != qp::QpStatus::InvalidInput) {

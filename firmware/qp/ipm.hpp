@@ -412,33 +412,62 @@ class OcpQpIpm {
     }
   }
 
+  // Cold start. Primal: one Riccati solve of  min f(z) + 0.5 sum_sides (row - bound)^2  s.t. the
+  // dynamics (a dynamically consistent point whose rows sit near their bounds / box centres, cf.
+  // the least-squares start of Mehrotra-type solvers). Slacks: t = max(row - lb + s, 1), soft
+  // slacks absorb violations; multipliers lam = mu0 / t.
   void init_cold(const Data& d, const Settings& s) {
     auto& w = ws_;
-    const T thr = T(1);  // minimal initial slack
     for (std::size_t k = 0; k <= Ns; ++k) {
-      w.z[k].setZero();
-      if (k < Ns) {
-        w.pi[k].setZero();
-        // inputs: 0 moved into the box interior
-        for (int i = 0; i < NU; ++i) {
-          T lo = d.lbu[k](i), hi = d.ubu[k](i);
-          T ui = T(0);
-          const bool hl = present_lower(lo), hu = present_upper(hi);
-          if (hl && hu) {
-            const T margin = std::min(thr, T(0.5) * (hi - lo));
-            ui = std::min(std::max(ui, lo + margin), hi - margin);
-          } else if (hl) {
-            ui = std::max(ui, lo + thr);
-          } else if (hu) {
-            ui = std::min(ui, hi - thr);
-          }
-          w.z[k](i) = ui;
-        }
-      }
+      auto& H = rws_.H[k];
+      H = w.Hdata[k];
+      if (k < Ns)
+        for (int i = 0; i < NU; ++i) H(i, i) += s.regularization;
+      const Arr wsum = w.ml[k] + w.mu[k];
+      add_rows_weighted(k, wsum, H);
+      w.grad[k] = w.gdata[k];
+      add_rows_transpose(k, -(w.ml[k] * w.lb[k] + w.mu[k] * w.ub[k]), w.grad[k]);
     }
-    w.z[0].template tail<NX>() = d.x0;
-    init_ineq(thr, s.mu0, false);
-    // lam = mu0 / t  (init_ineq with keep_dual = false sets lam = floor_l / t)
+    riccati_factorize(rws_, s.regularization);
+    riccati_solve(rws_, w.grad, w.bdata, d.x0, w.z, w.pi);
+    bool finite = true;
+    for (std::size_t k = 0; k <= Ns; ++k) finite = finite && w.z[k].allFinite() && (k == Ns || w.pi[k].allFinite());
+    if (!finite) {
+      for (std::size_t k = 0; k <= Ns; ++k) {
+        w.z[k].setZero();
+        if (k < Ns) w.pi[k].setZero();
+      }
+      w.z[0].template tail<NX>() = d.x0;
+    }
+    init_ineq(T(1), s.mu0, false);
+    // Scale of the multipliers: the stationarity residual without inequality multipliers ("force"
+    // on every row) at the start point, projected on the rows. The start is centred: every pair gets
+    // the same product mu = max(mu0, mean(force * slack)).
+    for (std::size_t k = 0; k <= Ns; ++k) {
+      w.v[k].lam_l.setZero();
+      w.v[k].lam_u.setZero();
+    }
+    (void)compute_residuals();
+    T acc = T(0);
+    for (std::size_t k = 0; k <= Ns; ++k) {
+      Arr force;
+      rows(k, w.rz[k], force);
+      if constexpr (NG > 0)
+        for (int i = 0; i < NG; ++i) {
+          const T n2 = w.G[k].row(i).squaredNorm();
+          force(OG + i) = n2 > T(0) ? force(OG + i) / n2 : T(0);
+        }
+      const Vars& v = w.v[k];
+      acc += (w.ml[k] * force.abs() * v.t_l).sum() + (w.mu[k] * force.abs() * v.t_u).sum();
+    }
+    const T mu_init = w.num_pairs > 0 ? std::max(s.mu0, acc / static_cast<T>(w.num_pairs)) : s.mu0;
+    for (std::size_t k = 0; k <= Ns; ++k) {
+      Vars& v = w.v[k];
+      v.lam_l = w.ml[k] * (mu_init / v.t_l);
+      v.lam_u = w.mu[k] * (mu_init / v.t_u);
+      v.nu_l = w.msl[k] * (mu_init / soft_safe(w.msl[k], v.s_l));
+      v.nu_u = w.msu[k] * (mu_init / soft_safe(w.msu[k], v.s_u));
+    }
   }
 
   void init_warm(const Data& d, const Settings& s, const Solution& sol) {

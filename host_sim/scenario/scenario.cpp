@@ -51,13 +51,13 @@ namespace {
   throw ScenarioError(kind, "", key, 0, 0, detail);
 }
 
-void check_number(const std::string& key, const std::string& shown_key, double v, const Bounds& b) {
+// key: full key of the value, with an element index for arrays ("initial.state[2]").
+void check_number(const std::string& key, double v, const Bounds& b) {
   if (!std::isfinite(v)) {
-    fail(ScenarioErrorKind::NonFinite, key, shown_key + " must be finite (got " + format_double(v) + ")");
+    fail(ScenarioErrorKind::NonFinite, key, key + " must be finite (got " + format_double(v) + ")");
   }
   if (!b.contains(v)) {
-    fail(ScenarioErrorKind::OutOfRange, key,
-         shown_key + " must be " + b.describe() + " (got " + format_double(v) + ")");
+    fail(ScenarioErrorKind::OutOfRange, key, key + " must be " + b.describe() + " (got " + format_double(v) + ")");
   }
 }
 
@@ -68,10 +68,10 @@ void check_member(const std::string& key, const M& member, const Bounds& b) {
     static_cast<void>(member);
     static_cast<void>(b);
   } else if constexpr (std::is_floating_point_v<M> || std::is_integral_v<M>) {
-    check_number(key, key, static_cast<double>(member), b);
+    check_number(key, static_cast<double>(member), b);
   } else {
     for (Eigen::Index i = 0; i < member.size(); ++i) {
-      check_number(key, key + "[" + std::to_string(i) + "]", member(i), b);
+      check_number(key + "[" + std::to_string(i) + "]", member(i), b);
     }
   }
 }
@@ -81,6 +81,14 @@ void check_vehicle_limits(const std::string& section, const VehicleConfig& v) {
     fail(ScenarioErrorKind::OutOfRange, section + ".thrust_max",
          section + ".thrust_max must be > " + section + ".thrust_min (got " + format_double(v.thrust_max) +
              " <= " + format_double(v.thrust_min) + ")");
+  }
+}
+
+void check_alpha_bound(const std::string& section, const FormulationConfig& f) {
+  if (f.alpha_bound_enabled && !(f.alpha_max > 0.0)) {
+    fail(ScenarioErrorKind::OutOfRange, section + ".alpha_max",
+         section + ".alpha_max must be > 0 when " + section + ".alpha_bound_enabled is true (got " +
+             format_double(f.alpha_max) + ")");
   }
 }
 
@@ -130,6 +138,8 @@ void validate(const Scenario& s) {
   });
   check_vehicle_limits("vehicle", s.vehicle);
   check_vehicle_limits("plant", s.plant);
+  check_alpha_bound("formulation.paper", s.formulation.paper);
+  check_alpha_bound("formulation.landing", s.formulation.landing);
   check_compiled("formulation.paper.horizon", s.formulation.paper.horizon, kCompiledPaperHorizon, "horizon");
   check_compiled("formulation.paper.substeps", s.formulation.paper.substeps, kCompiledPaperSubsteps,
                  "substeps");

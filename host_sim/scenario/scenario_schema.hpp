@@ -97,7 +97,7 @@ void visit_fields(Self& c, V&& v) {
   v("ground_floor_enabled", c.ground_floor_enabled, any_value());
   v("ground_floor", c.ground_floor, any_value());
   v("alpha_bound_enabled", c.alpha_bound_enabled, any_value());
-  v("alpha_max", c.alpha_max, interval(0.0, true, 3.141592653589793, false, "in (0, pi]"));
+  v("alpha_max", c.alpha_max, interval(0.0, false, 3.141592653589793, false, "in [0, pi]"));  // > 0 if enabled
   v("sink_rate_enabled", c.sink_rate_enabled, any_value());
   v("sink_rate_gain", c.sink_rate_gain, at_least(0.0));
   v("sink_rate_min", c.sink_rate_min, at_least(0.0));

@@ -36,7 +36,8 @@ std::string first_difference(const std::string& a, const std::string& b) {
     const bool gb = static_cast<bool>(std::getline(sb, lb));
     if (!ga && !gb) return a == b ? "" : "trailing newline differs";
     if (!ga || !gb || la != lb) {
-      return "line " + std::to_string(line) + ":\n  ours:   " + (ga ? la : "<eof>") + "\n  theirs: " + (gb ? lb : "<eof>");
+      return "line " + std::to_string(line) + ":\n  ours:   " + (ga ? la : "<eof>") +
+             "\n  theirs: " + (gb ? lb : "<eof>");
     }
   }
 }
@@ -89,7 +90,8 @@ class CodegenCli : public ::testing::Test {
   // The reference mission with the line that sets `key` in table `section` ("" = top level)
   // replaced by `replacement` (the key must be set exactly once there). Line-based so that the
   // tests do not depend on the values in reference.toml.
-  std::string edited(const std::string& section, const std::string& key, const std::string& replacement) const {
+  std::string edited(const std::string& section, const std::string& key,
+                     const std::string& replacement) const {
     std::istringstream in(reference_);
     std::string line;
     std::string current;
@@ -148,7 +150,8 @@ class CodegenCli : public ::testing::Test {
     const fs::path out = dir_ / out_name;
     const std::string cmd = quote(kPython) + " -B " + quote(ROCKET_GENERATE_PY) + " --mission " +
                             quote(mission.string()) + " --out " + quote(out.string()) + " >" +
-                            quote((dir_ / "stdout.txt").string()) + " 2>" + quote((dir_ / "stderr.txt").string());
+                            quote((dir_ / "stdout.txt").string()) + " 2>" +
+                            quote((dir_ / "stderr.txt").string());
     const int status = std::system(cmd.c_str());
     GeneratorRun run;
     run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -186,18 +189,21 @@ TEST_F(CodegenCli, CopyOfReferenceGivesTheCheckedInHeaders) {
     const std::string ours = read_file(dir_ / "a" / name);
     EXPECT_EQ(first_difference(ours, read_file(dir_ / "b" / name)), "") << name << " is not deterministic";
     EXPECT_EQ(ours.find(dir_.string()), std::string::npos) << name << " contains an absolute path";
-    EXPECT_EQ(ours.find(fs::path(ROCKET_GENERATED_DIR).parent_path().parent_path().string()), std::string::npos)
+    EXPECT_EQ(ours.find(fs::path(ROCKET_GENERATED_DIR).parent_path().parent_path().string()),
+              std::string::npos)
         << name << " contains the repository path";
     // Same mission bytes and generator => same hash and content; only the source label differs
     // (outside the repository the file is named by its base name).
     const std::string checked_in = read_file(fs::path(ROCKET_GENERATED_DIR) / name);
-    ASSERT_NE(checked_in.find("// Generated from codegen/missions/reference.toml by"), std::string::npos) << name;
+    ASSERT_NE(checked_in.find("// Generated from codegen/missions/reference.toml by"), std::string::npos)
+        << name;
     EXPECT_EQ(first_difference(without_source_line(ours), without_source_line(checked_in)), "") << name;
   }
 }
 
 TEST_F(CodegenCli, UnknownKeyIsAnErrorNamingTheFullPath) {
-  expect_rejected(edited("formulation.landing", "horizon", "horizn = 100"), "unknown key 'formulation.landing.horizn'");
+  expect_rejected(edited("formulation.landing", "horizon", "horizn = 100"),
+                  "unknown key 'formulation.landing.horizn'");
   const GeneratorRun run = generate(edited("formulation.landing", "horizon", "horizn = 100"));
   EXPECT_NE(run.err.find("(did you mean 'horizon'?)"), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("missing required key 'formulation.landing.horizon'"), std::string::npos) << run.err;
@@ -206,7 +212,8 @@ TEST_F(CodegenCli, UnknownKeyIsAnErrorNamingTheFullPath) {
 TEST_F(CodegenCli, UnknownTableIsAnError) {
   expect_rejected(reference_ + "\n[wind]\nspeed = 3.0\n", "unknown key 'wind'");
   expect_rejected(with_header("[vehicle]", "[vehicle]\ncolour = 1"), "unknown key 'vehicle.colour'");
-  expect_rejected(with_header("[formulation.landing]", "[formulation.hover]"), "unknown key 'formulation.hover'");
+  expect_rejected(with_header("[formulation.landing]", "[formulation.hover]"),
+                  "unknown key 'formulation.hover'");
 }
 
 TEST_F(CodegenCli, WrongTypeIsAnErrorNamingTheKey) {
@@ -226,7 +233,8 @@ TEST_F(CodegenCli, MalformedValueIsAnErrorNamingTheKey) {
   expect_rejected(with_value("vehicle", "mass", "-1.0"), "key 'vehicle.mass' must be > 0.0");
   expect_rejected(with_value("formulation.landing", "substeps", "0"),
                   "key 'formulation.landing.substeps' must be >= 1");
-  expect_rejected(with_value("formulation.landing", "interval", "nan"), "key 'formulation.landing.interval' must be finite");
+  expect_rejected(with_value("formulation.landing", "interval", "nan"),
+                  "key 'formulation.landing.interval' must be finite");
   expect_rejected(with_value("vehicle", "thrust_max", "-5.0"), "key 'vehicle.thrust_max' must be > 0.0");
   expect_rejected(with_value("", "name", "\"has space\""), "key 'name' must be 1..64 characters");
 }
@@ -245,8 +253,8 @@ TEST_F(CodegenCli, AbsentOptionalConstraintKeysMeanDisabled) {
   std::string line;
   while (std::getline(in, line)) {
     bool optional = false;
-    for (const char* key : {"y_ref", "ground_floor", "alpha_max", "sink_rate_gain", "sink_rate_min", "glide_slope",
-                            "glide_offset", "soft_l1", "soft_l2"}) {
+    for (const char* key : {"y_ref", "ground_floor", "alpha_max", "sink_rate_gain", "sink_rate_min",
+                            "glide_slope", "glide_offset", "soft_l1", "soft_l2"}) {
       optional = optional || line.rfind(std::string(key) + " ", 0) == 0;
     }
     if (!optional) text += line + "\n";
@@ -290,7 +298,8 @@ TEST_F(CodegenCli, CompileTimeSizesFollowTheMission) {
   const GeneratorRun run = generate(with_value("formulation.landing", "horizon", "40"));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const std::string dims = read_file(dir_ / "out" / "rocket_dims.hpp");
-  EXPECT_NE(dims.find("struct LandingFormulationDims {\n  static constexpr int horizon = 40;"), std::string::npos)
+  EXPECT_NE(dims.find("struct LandingFormulationDims {\n  static constexpr int horizon = 40;"),
+            std::string::npos)
       << dims;
 }
 

@@ -72,8 +72,8 @@ void check_rk4(unsigned seed) {
     State<float> muf;
     muf << 1.0f, -2.0f, 0.5f, 3.0f, -1.0f, 2.0f;
     const StateInputHessian<float> Hf = rk4_step_lagrangian_hessian<M>(fp.s, fp.u, fp.p, h, muf);
-    const StateInputHessian<double> Hd =
-        rk4_step_lagrangian_hessian<M>(fp.d.s, fp.d.u, fp.d.p, static_cast<double>(h), muf.cast<double>().eval());
+    const StateInputHessian<double> Hd = rk4_step_lagrangian_hessian<M>(
+        fp.d.s, fp.d.u, fp.d.p, static_cast<double>(h), muf.cast<double>().eval());
     ASSERT_LE(max_rel_error(Hf, Hd), kFloatTol) << n;
   }
 }

@@ -121,8 +121,8 @@ TEST(ModelRk4Convergence, HalvingTheStepDividesTheErrorBySixteen) {
   const double e8 = (manoeuvre<8>() - reference).cwiseAbs().maxCoeff();
   const double e16 = (manoeuvre<16>() - reference).cwiseAbs().maxCoeff();
   const double e32 = (manoeuvre<32>() - reference).cwiseAbs().maxCoeff();
-  RecordProperty("errors", std::to_string(e4) + " " + std::to_string(e8) + " " + std::to_string(e16) +
-                               " " + std::to_string(e32));
+  RecordProperty("errors", std::to_string(e4) + " " + std::to_string(e8) + " " + std::to_string(e16) + " " +
+                               std::to_string(e32));
   std::printf("RK4 error at hs = 0.125/0.0625/0.03125/0.015625 s: %.3e %.3e %.3e %.3e\n", e4, e8, e16, e32);
   std::printf("ratios: %.3f %.3f %.3f\n", e4 / e8, e8 / e16, e16 / e32);
   // The manoeuvre is non-trivial: the coarse error is far above rounding.

@@ -43,9 +43,7 @@ TEST(ClosedLoopLanding, ReferenceScenarioRtiDouble) {
   expect_clean_landing(fly("rti", s), s);
 }
 
-// Known open defect: the single-precision controller does not yet touch down by t_max on the reference
-// scenario (it runs, with bounded commands, but the final approach stalls). Enable when fixed.
-TEST(ClosedLoopLanding, DISABLED_ReferenceScenarioRtiFloat) {
+TEST(ClosedLoopLanding, ReferenceScenarioRtiFloat) {
   const Scenario s = reference_scenario();
   expect_clean_landing(fly("rti-f32", s), s);
 }
