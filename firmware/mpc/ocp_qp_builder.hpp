@@ -141,17 +141,13 @@ T soft_penalty(T violation, T l1, T l2) {
   return violation > T(0) ? violation * (l1 + T(0.5) * l2 * violation) : T(0);
 }
 
-// NLP objective at (x, u): the tracking cost plus the soft-constraint penalties at optimal slacks.
-// (Equal to the QP objective of the same point, so QP and NLP costs compare directly.)
+// Soft-constraint penalties at (x, u) with optimal slacks (constraints never act on x_0).
 template <typename T, typename Dims, typename XArray, typename UArray>
-T ocp_objective(const qp::OcpQpData<T, typename Dims::Qp>& d, const XArray& x, const UArray& u) {
+T soft_penalties(const qp::OcpQpData<T, typename Dims::Qp>& d, const XArray& x, const UArray& u) {
   constexpr int N = Dims::horizon;
   T J = T(0);
-  for (int k = 0; k <= N; ++k) {
+  for (int k = 1; k <= N; ++k) {
     const auto sk = static_cast<std::size_t>(k);
-    J += T(0.5) * x[sk].dot(d.Q[sk] * x[sk]) + d.q[sk].dot(x[sk]);
-    if (k < N) J += T(0.5) * u[sk].dot(d.R[sk] * u[sk]) + d.r[sk].dot(u[sk]) + u[sk].dot(d.S[sk] * x[sk]);
-    if (k == 0) continue;  // constraints never act on x_0
     for (int i = 0; i < Dims::nbx; ++i) {
       const T xi = x[sk][d.idxbx[static_cast<std::size_t>(i)]];
       J += soft_penalty(d.lbx[sk][i] - xi, d.zl_bx[sk][i], d.Zl_bx[sk][i]);
@@ -167,6 +163,39 @@ T ocp_objective(const qp::OcpQpData<T, typename Dims::Qp>& d, const XArray& x, c
     }
   }
   return J;
+}
+
+// QP objective of the data at (x, u): its quadratic model plus the soft penalties (equal to the value
+// the QP solver reports for the same point, constant x_0 terms included).
+template <typename T, typename Dims, typename XArray, typename UArray>
+T ocp_objective(const qp::OcpQpData<T, typename Dims::Qp>& d, const XArray& x, const UArray& u) {
+  constexpr int N = Dims::horizon;
+  T J = T(0);
+  for (int k = 0; k <= N; ++k) {
+    const auto sk = static_cast<std::size_t>(k);
+    J += T(0.5) * x[sk].dot(d.Q[sk] * x[sk]) + d.q[sk].dot(x[sk]);
+    if (k < N) J += T(0.5) * u[sk].dot(d.R[sk] * u[sk]) + d.r[sk].dot(u[sk]) + u[sk].dot(d.S[sk] * x[sk]);
+  }
+  return J + soft_penalties<T, Dims>(d, x, u);
+}
+
+// The formulation's objective J = sum_k |x_k - x_ref|^2_Q + |u_k - u_ref|^2_R + |x_N - x_ref|^2_Qf plus the
+// soft penalties (the paper's cost, with its constant terms; independent of the Hessian in the QP data).
+template <typename T, typename Dims, typename XArray, typename UArray>
+T nlp_objective(const OcpConfig<T>& c, const qp::OcpQpData<T, typename Dims::Qp>& d, const XArray& x,
+                const UArray& u) {
+  constexpr int N = Dims::horizon;
+  T J = T(0);
+  for (int k = 0; k <= N; ++k) {
+    const auto sk = static_cast<std::size_t>(k);
+    const model::State<T> e = x[sk] - c.state_reference;
+    J += e.dot(((k == N) ? c.terminal_state_weight : c.state_weight).cwiseProduct(e));
+    if (k < N) {
+      const model::Input<T> v = u[sk] - c.input_reference;
+      J += v.dot(c.input_weight.cwiseProduct(v));
+    }
+  }
+  return J + soft_penalties<T, Dims>(d, x, u);
 }
 
 }  // namespace rocket::mpc

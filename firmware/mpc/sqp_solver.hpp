@@ -55,7 +55,6 @@ class SqpSolver {
     params_ = model::model_parameters(config.vehicle);
     data_.reset();
     set_constant_terms<T, Dims>(config_, data_);
-    cost_ = data_;
     exact_in_data_ = false;
     has_duals_ = false;
     prepared_ = false;
@@ -126,7 +125,7 @@ class SqpSolver {
     if (!qp_usable(qs)) return SqpStatus::QpFailed;
     for (std::size_t k = 0; k <= Ns; ++k) x_[k] = qp_sol_.x[k];
     for (std::size_t k = 0; k < Ns; ++k) u_[k] = qp_sol_.u[k];
-    stats_.objective = qp_sol_.objective;
+    stats_.objective = nlp_objective(x_, u_);
     return qs == qp::QpStatus::Solved ? SqpStatus::Solved : SqpStatus::QpMaxIterations;
   }
 
@@ -214,7 +213,7 @@ class SqpSolver {
   // NLP objective (the cost of the formulation, whatever Hessian the QP data holds).
   template <typename XArray, typename UArray>
   T nlp_objective(const XArray& x, const UArray& u) const {
-    return ocp_objective<T, Dims>(cost_, x, u);
+    return mpc::nlp_objective<T, Dims>(config_, data_, x, u);
   }
 
   // A, B, b of every interval and the defects F(x_k, u_k) - x_{k+1} at the current iterate; with
@@ -317,7 +316,6 @@ class SqpSolver {
   InputTrajectory ut_{};
   std::array<State, Ns> defects_{};  // F(x_k, u_k) - x_{k+1} at the current iterate
   QpData data_{};
-  QpData cost_{};             // the formulation's own cost and constraints (for the NLP objective)
   bool exact_in_data_ = false;  // data_ holds exact-Hessian stage costs
   QpSolution qp_sol_{};       // QP solution; its duals are the iterate's multipliers
   qp::OcpQpIpm<T, QpDims> qp_{};

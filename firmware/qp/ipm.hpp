@@ -404,10 +404,11 @@ class OcpQpIpm {
         v.nu_l = msl * (floor_l / soft_safe(msl, v.s_l));
         v.nu_u = msu * (floor_l / soft_safe(msu, v.s_u));
       } else {
-        v.lam_l = ml * v.lam_l.max(floor_l);
-        v.lam_u = mu * v.lam_u.max(floor_l);
-        v.nu_l = msl * (w.zl[k] + w.Zl[k] * v.s_l - v.lam_l).max(floor_l);
-        v.nu_u = msu * (w.zu[k] + w.Zu[k] * v.s_u - v.lam_u).max(floor_l);
+        // every pair gets at least the complementarity floor_l
+        v.lam_l = ml * v.lam_l.max(floor_l / v.t_l);
+        v.lam_u = mu * v.lam_u.max(floor_l / v.t_u);
+        v.nu_l = msl * (w.zl[k] + w.Zl[k] * v.s_l - v.lam_l).max(floor_l / soft_safe(msl, v.s_l));
+        v.nu_u = msu * (w.zu[k] + w.Zu[k] * v.s_u - v.lam_u).max(floor_l / soft_safe(msu, v.s_u));
       }
     }
   }
@@ -511,8 +512,7 @@ class OcpQpIpm {
       if (k < Ns && !w.pi[k].allFinite()) w.pi[k].setZero();
     }
     w.z[0].template tail<NX>() = d.x0;
-    const T floor = s.warm_start_floor;
-    init_ineq(floor, floor * data_scale_, true);
+    init_ineq(s.warm_start_floor, s.warm_start_mu * data_scale_, true);
   }
 
   // ---------------------------------------------------------------- Newton step

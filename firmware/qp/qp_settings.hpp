@@ -21,7 +21,8 @@ struct OcpQpSettings {
   bool warm_start = false;          // start from the solution passed in (primal and dual)
   T regularization = is_double ? T(1e-10) : T(1e-6);        // added to the input block of every stage Hessian
   T fraction_to_boundary = T(0.995);                        // tau in (0,1): step <= tau * distance to boundary
-  T warm_start_floor = is_double ? T(1e-4) : T(1e-3);       // warm start: slacks/multipliers raised to >= floor * scale
+  T warm_start_floor = T(1e-2);     // warm start: slacks t, s raised to >= this
+  T warm_start_mu = T(1e-2);        // warm start: every lam*t, nu*s raised to >= this * data scale
   T divergence_threshold = is_double ? T(1e12) : T(1e8);    // Infeasible if scaled multipliers exceed this
 
   static OcpQpSettings default_settings() { return OcpQpSettings{}; }
