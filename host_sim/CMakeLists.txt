@@ -32,6 +32,9 @@ target_compile_features(rocket_sim PUBLIC cxx_std_17)
 
 add_library(rocket_sim_controllers STATIC
   controllers/mpc_controller.cpp
+  controllers/mpc_controller_landing.cpp
+  controllers/mpc_controller_landing_f32.cpp
+  controllers/mpc_controller_paper.cpp
   controllers/pd_controller.cpp
   controllers/registry.cpp)
 target_link_libraries(rocket_sim_controllers PUBLIC rocket_sim PRIVATE rocket_warnings)

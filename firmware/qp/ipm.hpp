@@ -85,7 +85,7 @@ class OcpQpIpm {
 #ifdef ROCKET_QP_TRACE
       std::printf("it %2d stat %.2e eq %.2e ineq %.2e comp %.2e mu %.2e dual %.2e\n", it, double(res.stat), double(res.eq), double(res.ineq), double(res.comp), double(res.mu), double(res.dual_norm));
 #endif
-      const QpStatus step_status = iterate(s, res.mu);
+      const QpStatus step_status = iterate(s, res.mu, T(0.1) * s.tol_complementarity * res.stat_scale);
       if (step_status != QpStatus::Solved) {
         status = step_status;
         break;
@@ -119,6 +119,7 @@ class OcpQpIpm {
   struct Residuals {
     T stat = T(0), eq = T(0), ineq = T(0), comp = T(0);
     T mu = T(0);
+    T stat_scale = T(1);  // normalization of stationarity and complementarity
     T dual_norm = T(0);
     bool finite = true;
   };
@@ -367,6 +368,7 @@ class OcpQpIpm {
     res.eq = rb_max / eq_scale;
     res.ineq = rp_max / ineq_scale;
     res.comp = comp_max / stat_scale;
+    res.stat_scale = stat_scale;
     res.mu = w.num_pairs > 0 ? mu_sum / static_cast<T>(w.num_pairs) : T(0);
     res.dual_norm = dual;
     res.finite = std::isfinite(res.stat) && std::isfinite(res.eq) && std::isfinite(res.ineq) &&
@@ -600,8 +602,10 @@ class OcpQpIpm {
     return finite ? alpha : std::numeric_limits<T>::quiet_NaN();
   }
 
-  // One Mehrotra predictor-corrector iteration. Returns Solved when a step was taken.
-  QpStatus iterate(const Settings& s, T mu) {
+  // One Mehrotra predictor-corrector iteration. Returns Solved when a step was taken. The centring
+  // target never drops below mu_floor (a tenth of the complementarity tolerance): driving the
+  // products further to zero only makes lam/t, and the Newton matrix, needlessly ill-conditioned.
+  QpStatus iterate(const Settings& s, T mu, T mu_floor) {
     auto& w = ws_;
     factorize(s);
     // predictor (affine scaling): complementarity target 0
@@ -631,7 +635,7 @@ class OcpQpIpm {
       sigma = ratio * ratio * ratio;
     }
     // corrector: target sigma*mu, second-order term of the affine step
-    const T smu = sigma * mu;
+    const T smu = std::max(sigma * mu, mu_floor);
     for (std::size_t k = 0; k <= Ns; ++k) {
       const Vars& v = w.v[k];
       const Vars& d = w.dv_aff[k];

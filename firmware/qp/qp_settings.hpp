@@ -12,10 +12,10 @@ struct OcpQpSettings {
   static constexpr bool is_double = sizeof(T) >= 8;
 
   int max_iterations = 50;                                  // cap on IPM iterations (>= 0)
-  T tol_stationarity = is_double ? T(1e-8) : T(2e-4);       // scaled gradient-of-Lagrangian residual
-  T tol_equality = is_double ? T(1e-8) : T(2e-4);           // scaled dynamics residual
-  T tol_inequality = is_double ? T(1e-8) : T(2e-4);         // scaled inequality (slack) residual
-  T tol_complementarity = is_double ? T(1e-8) : T(2e-4);    // scaled max complementarity product
+  T tol_stationarity = is_double ? T(1e-8) : T(1e-5);       // scaled gradient-of-Lagrangian residual
+  T tol_equality = is_double ? T(1e-8) : T(1e-5);           // scaled dynamics residual
+  T tol_inequality = is_double ? T(1e-8) : T(1e-5);         // scaled inequality (slack) residual
+  T tol_complementarity = is_double ? T(1e-8) : T(1e-6);    // scaled max complementarity product
   T mu0 = T(1e2);                   // cold start: initial complementarity lam*t per side
   T min_step = is_double ? T(1e-10) : T(1e-6);              // step length below which MinStep is returned
   bool warm_start = false;          // start from the solution passed in (primal and dual)

@@ -34,6 +34,7 @@ struct SimulateOptions {
   bool json = false;
   bool quiet = false;
   bool require_landed = false;
+  bool print_scenario = false;  // print the resolved scenario and exit
   std::optional<double> t_max;  // overrides simulation.t_max
 };
 

@@ -34,8 +34,8 @@ void print_human_summary(std::ostream& out, const SimulationReport& r) {
   out << '\n';
   if (r.touchdown) {
     const TouchdownReport& td = *r.touchdown;
-    out << "touchdown   t = " << fmt("%.4f", td.t) << " s (t_max " << fmt("%g", r.tolerances.t_max) << " s), x = "
-        << fmt("%.4f", td.x) << " m (pad " << fmt("%g", r.target_x) << " m)\n";
+    out << "touchdown   t = " << fmt("%.4f", td.t) << " s (t_max " << fmt("%g", r.tolerances.t_max)
+        << " s), x = " << fmt("%.4f", td.x) << " m (pad " << fmt("%g", r.target_x) << " m)\n";
     tolerance_line(out, "x_err", td.x_err, r.tolerances.x_err, "m");
     tolerance_line(out, "vx", td.vx, r.tolerances.vx, "m/s");
     tolerance_line(out, "vy", td.vy, r.tolerances.vy, "m/s");
@@ -45,7 +45,8 @@ void print_human_summary(std::ostream& out, const SimulationReport& r) {
     out << "touchdown   none; final t = " << fmt("%.3f", r.t_end) << " s, x_err = " << fmt("%+.3f", r.final_x_err)
         << " m, y = " << fmt("%.3f", r.final_state(1)) << " m\n";
   }
-  out << "min height  " << fmt("%.4f", r.min_height) << " m (lowest base corner)\n";
+  const double min_height = std::abs(r.min_height) < 1e-9 ? 0.0 : r.min_height;  // no "-0.0000"
+  out << "min height  " << fmt("%.4f", min_height) << " m (lowest base corner)\n";
   out << "ticks       " << r.ticks << "    command bounds violated " << r.command_bounds_violated
       << "    non-finite commands " << r.nonfinite_commands << "    plant clamps " << r.plant_clamps << '\n';
   out << "step time   median " << fmt("%.1f", r.solve_us.median) << " us    p99 " << fmt("%.1f", r.solve_us.p99)

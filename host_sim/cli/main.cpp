@@ -82,8 +82,7 @@ int main(int argc, char** argv) {
   simulate->add_option("--plant", sim.plant, "simulated truth (default rk4)")
       ->type_name("NAME")
       ->check(CLI::IsMember(rocket::sim::plant_names()));
-  simulate->add_option("--out", sim.out_dir, "write DIR/log.csv, DIR/summary.json, DIR/plots.svg")
-      ->type_name("DIR");
+  simulate->add_option("--out", sim.out_dir, "write DIR/log.csv, DIR/summary.json, DIR/plots.svg")->type_name("DIR");
   CLI::Option* t_max_opt =
       simulate->add_option("--t-max", t_max, "simulated time limit [s] (default: simulation.t_max)")
           ->type_name("SECONDS")
@@ -91,6 +90,7 @@ int main(int argc, char** argv) {
   simulate->add_flag("--json", sim.json, "print the report as one JSON object on stdout");
   simulate->add_flag("--quiet", sim.quiet, "no progress messages on stderr");
   simulate->add_flag("--require-landed", sim.require_landed, "exit 3 unless the outcome is landed");
+  simulate->add_flag("--print-scenario", sim.print_scenario, "print the resolved scenario (JSON) and exit");
   simulate->footer(controller_footer());
 
   // verify

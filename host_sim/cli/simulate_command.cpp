@@ -6,6 +6,7 @@
 #include "host_sim/common/format.hpp"
 #include "host_sim/controllers/registry.hpp"
 #include "host_sim/plant/plant_factory.hpp"
+#include "host_sim/scenario/scenario_json.hpp"
 #include "host_sim/scenario/scenario_loader.hpp"
 #include "host_sim/sim/run_output.hpp"
 #include "host_sim/sim/simulator.hpp"
@@ -22,12 +23,16 @@ int run_simulate(const SimulateOptions& opt) {
       throw CommandError(kExitBadInput, "--t-max: " + e.detail());
     }
   }
+  if (opt.print_scenario) {
+    std::cout << scenario_to_json(scenario).dump(2) << std::endl;
+    return kExitOk;
+  }
   std::unique_ptr<Plant> plant = make_plant(opt.plant, scenario);
   std::unique_ptr<Controller> controller = make_controller(opt.controller, scenario);
 
   if (!opt.quiet) {
-    std::cerr << "rocketsim simulate: scenario '" << scenario.name << "', controller " << opt.controller
-              << ", plant " << opt.plant << ", t_max " << format_double(scenario.simulation.t_max) << " s\n";
+    std::cerr << "rocketsim simulate: scenario '" << scenario.name << "', controller " << opt.controller << ", plant "
+              << opt.plant << ", t_max " << format_double(scenario.simulation.t_max) << " s\n";
   }
   SimulationOptions sim_opt;
   sim_opt.record_log = !opt.out_dir.empty();

@@ -1,84 +1,22 @@
 #include "host_sim/controllers/mpc_controller.hpp"
 
-#include <chrono>
-#include <cmath>
-#include <string>
-
-#include "firmware/app/flight_controller.hpp"
-#include "firmware/mpc/ocp_dims.hpp"
-#include "host_sim/controllers/ocp_from_scenario.hpp"
+#include "firmware/app/controller_settings.hpp"
 
 namespace rocket::sim {
-namespace {
+namespace detail {
+std::unique_ptr<Controller> make_landing_double(const std::string& name, app::SolverMode mode);
+std::unique_ptr<Controller> make_landing_float(const std::string& name, app::SolverMode mode);
+std::unique_ptr<Controller> make_paper_double(const std::string& name, app::SolverMode mode);
+}  // namespace detail
 
-std::uint64_t steady_now_ns(void*) {
-  return static_cast<std::uint64_t>(
-      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
-          .count());
-}
-
-template <typename T, typename Dims>
-class MpcController final : public Controller {
- public:
-  MpcController(std::string name, app::SolverMode mode, bool landing)
-      : name_(std::move(name)), mode_(mode), landing_(landing), fc_(std::make_unique<Flight>()) {}
-
-  void reset(const Scenario& scenario) override {
-    const mpc::OcpConfig<T> ocp = ocp_config_from_scenario<T>(scenario, landing_);
-    app::ControllerSettings<T> settings;
-    settings.mode = mode_;
-    settings.tick = static_cast<T>(1.0 / scenario.simulation.rate_hz);
-    MonotonicClock clock;
-    clock.now_ns = &steady_now_ns;
-    fc_->configure(ocp, mpc::SqpSettings<T>{}, settings, clock);
-  }
-
-  ControllerOutput step(double /*t*/, const Vec6& measurement) override {
-    const model::State<T> x = measurement.cast<T>();
-    const app::ControlOutput<T> o = fc_->step(x);
-    ControllerOutput out;
-    out.thrust = static_cast<double>(o.command.thrust);
-    out.nozzle = static_cast<double>(o.command.nozzle);
-    out.status = app::to_string(o.status);
-    out.iterations = o.telemetry.qp_iterations;
-    out.solve_us = static_cast<double>(o.telemetry.feedback_ns) * 1e-3;
-    out.predicted_next = o.telemetry.predicted_next.template cast<double>();
-    out.cost = static_cast<double>(o.telemetry.cost);
-    out.kkt = static_cast<double>(o.telemetry.kkt);
-    return out;
-  }
-
-  std::string name() const override { return name_; }
-
- private:
-  using Flight = app::FlightController<T, Dims>;
-  std::string name_;
-  app::SolverMode mode_;
-  bool landing_;
-  std::unique_ptr<Flight> fc_;  // large (the whole static solver state): kept off the stack
-};
-
-}  // namespace
-
-std::unique_ptr<Controller> make_mpc_controller(MpcVariant variant, const Scenario& scenario) {
-  std::unique_ptr<Controller> c;
+std::unique_ptr<Controller> make_mpc_controller(MpcVariant variant, const Scenario& /*scenario*/) {
   switch (variant) {
-    case MpcVariant::Rti:
-      c = std::make_unique<MpcController<double, mpc::LandingOcpDims>>("rti", app::SolverMode::RealTimeIteration, true);
-      break;
-    case MpcVariant::Sqp:
-      c = std::make_unique<MpcController<double, mpc::LandingOcpDims>>("sqp", app::SolverMode::FullSqp, true);
-      break;
-    case MpcVariant::Paper:
-      c = std::make_unique<MpcController<double, mpc::PaperOcpDims>>("paper", app::SolverMode::FullSqp, false);
-      break;
-    case MpcVariant::RtiFloat:
-      c = std::make_unique<MpcController<float, mpc::LandingOcpDims>>("rti-f32", app::SolverMode::RealTimeIteration,
-                                                                      true);
-      break;
+    case MpcVariant::Rti: return detail::make_landing_double("rti", app::SolverMode::RealTimeIteration);
+    case MpcVariant::Sqp: return detail::make_landing_double("sqp", app::SolverMode::FullSqp);
+    case MpcVariant::Paper: return detail::make_paper_double("paper", app::SolverMode::FullSqp);
+    case MpcVariant::RtiFloat: return detail::make_landing_float("rti-f32", app::SolverMode::RealTimeIteration);
   }
-  (void)scenario;
-  return c;
+  return nullptr;
 }
 
 }  // namespace rocket::sim

@@ -23,8 +23,7 @@ ControllerOutput PdController::step(double /*t*/, const Vec6& s) {
 
   const double up = std::max(ay + vehicle_.gravity, 0.0);  // [m/s^2] required upward specific force
   const double phi = std::clamp(std::atan2(ax, up), -g.tilt_max, g.tilt_max);
-  const double thrust =
-      std::clamp(vehicle_.mass * std::hypot(ax, up), vehicle_.thrust_min, vehicle_.thrust_max);
+  const double thrust = std::clamp(vehicle_.mass * std::hypot(ax, up), vehicle_.thrust_min, vehicle_.thrust_max);
 
   const double alpha_acc = g.k_alpha * (phi - s(gen::kAlpha)) - g.k_alpha_rate * s(gen::kAlphaRate);
   double nozzle = 0.0;

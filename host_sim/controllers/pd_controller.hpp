@@ -13,16 +13,16 @@
 namespace rocket::sim {
 
 struct PdGains {
-  double kx = 0.1;           // [1/s^2] horizontal position gain
-  double kvx = 0.6;          // [1/s] horizontal velocity gain
-  double ax_max = 4.0;       // [m/s^2] horizontal acceleration limit
-  double sink_gain = 0.4;    // [1/s] vy_ref slope with height
-  double sink_min = 0.4;     // [m/s] vy_ref at y = 0
-  double sink_max = 30.0;    // [m/s] largest descent rate
-  double kvy = 1.5;          // [1/s] vertical velocity gain
-  double tilt_max = 0.6;     // [rad] largest commanded thrust direction from vertical
-  double k_alpha = 4.0;      // [1/s^2] attitude gain
-  double k_alpha_rate = 4.0; // [1/s] attitude rate gain
+  double kx = 0.1;            // [1/s^2] horizontal position gain
+  double kvx = 0.6;           // [1/s] horizontal velocity gain
+  double ax_max = 4.0;        // [m/s^2] horizontal acceleration limit
+  double sink_gain = 0.4;     // [1/s] vy_ref slope with height
+  double sink_min = 0.4;      // [m/s] vy_ref at y = 0
+  double sink_max = 30.0;     // [m/s] largest descent rate
+  double kvy = 1.5;           // [1/s] vertical velocity gain
+  double tilt_max = 0.6;      // [rad] largest commanded thrust direction from vertical
+  double k_alpha = 4.0;       // [1/s^2] attitude gain
+  double k_alpha_rate = 4.0;  // [1/s] attitude rate gain
 };
 
 class PdController final : public Controller {

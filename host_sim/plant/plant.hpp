@@ -29,18 +29,18 @@ class DisturbanceSource {
 
 // First ground contact of the body (lowest base corner at the pad height).
 struct TouchdownEvent {
-  double t = 0.0;               // [s] contact time
-  Vec6 state = Vec6::Zero();    // state at contact
-  double lowest_point = 0.0;    // [m] lowest-point height at the located contact (~0)
+  double t = 0.0;             // [s] contact time
+  Vec6 state = Vec6::Zero();  // state at contact
+  double lowest_point = 0.0;  // [m] lowest-point height at the located contact (~0)
 };
 
 // Commands that exceeded the plant's actuator limits and were clamped.
 struct ActuatorClampStats {
-  std::int64_t commands = 0;       // advance() calls that integrated
-  std::int64_t clamped = 0;        // of which with any component clamped
-  std::int64_t thrust_low = 0;     // thrust < thrust_min
-  std::int64_t thrust_high = 0;    // thrust > thrust_max
-  std::int64_t nozzle_limit = 0;   // |nozzle| > nozzle_max
+  std::int64_t commands = 0;      // advance() calls that integrated
+  std::int64_t clamped = 0;       // of which with any component clamped
+  std::int64_t thrust_low = 0;    // thrust < thrust_min
+  std::int64_t thrust_high = 0;   // thrust > thrust_max
+  std::int64_t nozzle_limit = 0;  // |nozzle| > nozzle_max
 };
 
 // What one advance() did.

@@ -54,7 +54,7 @@ class Rk4Plant final : public Plant {
 
   VehicleConfig truth_;
   model::ModelParams<double> params_;  // p = [mass, length, gravity]
-  double inertia_;                      // [kg m^2]
+  double inertia_;                     // [kg m^2]
   double max_step_;
   std::shared_ptr<const DisturbanceSource> disturbance_;
   double t_ = 0.0;

@@ -95,8 +95,8 @@ void check_alpha_bound(const std::string& section, const FormulationConfig& f) {
 void check_compiled(const std::string& key, int value, int compiled, const char* what) {
   if (value != compiled) {
     fail(ScenarioErrorKind::CompileTimeMismatch, key,
-         key + " must equal the compiled " + what + " " + std::to_string(compiled) + " (got " +
-             std::to_string(value) + "); it is a compile-time size: " + kRegenerateHint);
+         key + " must equal the compiled " + what + " " + std::to_string(compiled) + " (got " + std::to_string(value) +
+             "); it is a compile-time size: " + kRegenerateHint);
   }
 }
 
@@ -141,12 +141,9 @@ void validate(const Scenario& s) {
   check_alpha_bound("formulation.paper", s.formulation.paper);
   check_alpha_bound("formulation.landing", s.formulation.landing);
   check_compiled("formulation.paper.horizon", s.formulation.paper.horizon, kCompiledPaperHorizon, "horizon");
-  check_compiled("formulation.paper.substeps", s.formulation.paper.substeps, kCompiledPaperSubsteps,
-                 "substeps");
-  check_compiled("formulation.landing.horizon", s.formulation.landing.horizon, kCompiledLandingHorizon,
-                 "horizon");
-  check_compiled("formulation.landing.substeps", s.formulation.landing.substeps, kCompiledLandingSubsteps,
-                 "substeps");
+  check_compiled("formulation.paper.substeps", s.formulation.paper.substeps, kCompiledPaperSubsteps, "substeps");
+  check_compiled("formulation.landing.horizon", s.formulation.landing.horizon, kCompiledLandingHorizon, "horizon");
+  check_compiled("formulation.landing.substeps", s.formulation.landing.substeps, kCompiledLandingSubsteps, "substeps");
 }
 
 bool operator==(const Scenario& a, const Scenario& b) { return flatten(a) == flatten(b); }

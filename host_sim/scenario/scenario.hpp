@@ -93,11 +93,11 @@ struct DisturbanceConfig {
 
 struct Scenario {
   std::string name = "reference";
-  VehicleConfig vehicle{};      // what the controller's model assumes
+  VehicleConfig vehicle{};  // what the controller's model assumes
   InitialConfig initial;
   TargetConfig target;
   TouchdownConfig touchdown;
-  VehicleConfig plant{};        // the simulated truth; defaults equal [vehicle]
+  VehicleConfig plant{};  // the simulated truth; defaults equal [vehicle]
   FormulationsConfig formulation;
   SimulationConfig simulation;
   DisturbanceConfig disturbance;

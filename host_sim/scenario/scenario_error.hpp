@@ -24,12 +24,12 @@ class ScenarioError : public std::runtime_error {
  public:
   // file may be empty (value not from a file); line/column are 1-based, 0 when unknown.
   // detail is the message without location, e.g. "vehicle.mass must be > 0 (got -3)".
-  ScenarioError(ScenarioErrorKind kind, std::string file, std::string key, int line, int column,
-                std::string detail);
+  ScenarioError(ScenarioErrorKind kind, std::string file, std::string key, int line, int column, std::string detail);
 
   ScenarioErrorKind kind() const noexcept { return kind_; }
   const std::string& file() const noexcept { return file_; }
-  const std::string& key() const noexcept { return key_; }  // full dotted key, empty for syntax/IO errors
+  // Full dotted key ("vehicle.mass", "initial.state[2]"); empty for syntax and I/O errors.
+  const std::string& key() const noexcept { return key_; }
   int line() const noexcept { return line_; }
   int column() const noexcept { return column_; }
   const std::string& detail() const noexcept { return detail_; }

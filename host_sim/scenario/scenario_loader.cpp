@@ -33,6 +33,15 @@ Position position_of(const toml::node& node) {
   return Position{static_cast<int>(begin.line), static_cast<int>(begin.column)};
 }
 
+// Position of a key in the file (falls back to its value's position).
+Position key_position(const toml::key& key, const toml::node& value) {
+  const auto& begin = key.source().begin;
+  if (begin.line == 0) {
+    return position_of(value);
+  }
+  return Position{static_cast<int>(begin.line), static_cast<int>(begin.column)};
+}
+
 // "integer 3", "string \"abc\"", "table", ... for messages.
 std::string describe(const toml::node& node) {
   switch (node.type()) {
@@ -142,7 +151,7 @@ class Loader {
     for (const auto& [k, node] : table) {
       const std::string full = join_key(prefix, std::string(k.str()));
       std::optional<ScenarioError> err;
-      const Position pos = position_of(node);
+      const Position pos = key_position(k, node);
       // A quoted key containing '.' is never a schema key.
       const bool dotted = k.str().find('.') != std::string_view::npos;
       const bool known_table = !dotted && tables_.count(full) != 0;
@@ -164,8 +173,8 @@ class Loader {
           err.emplace(ScenarioErrorKind::UnknownKey, source_, full, pos.line, pos.column, unknown(full, prefix));
         }
       }
-      if (err && (!first || std::make_pair(err->line(), err->column()) <
-                                std::make_pair(first->line(), first->column()))) {
+      if (err &&
+          (!first || std::make_pair(err->line(), err->column()) < std::make_pair(first->line(), first->column()))) {
         first = err;
       }
     }

@@ -55,8 +55,7 @@ Scenario reference_scenario() {
   s.plant.mass = gen::kPlant.mass;
   s.plant.length = gen::kPlant.length;
   s.formulation.paper = formulation_from(gen::kPaperFormulation, kCompiledPaperHorizon, kCompiledPaperSubsteps);
-  s.formulation.landing =
-      formulation_from(gen::kLandingFormulation, kCompiledLandingHorizon, kCompiledLandingSubsteps);
+  s.formulation.landing = formulation_from(gen::kLandingFormulation, kCompiledLandingHorizon, kCompiledLandingSubsteps);
   s.simulation = SimulationConfig{};
   s.simulation.t_max = s.touchdown.t_max;
   s.disturbance = DisturbanceConfig{};

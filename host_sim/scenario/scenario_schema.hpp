@@ -29,9 +29,9 @@ struct Bounds {
   std::string describe() const;  // "> 0", ">= 0", "in (0, 0.002]", ...
 };
 
-Bounds any_value();                                          // any finite value
-Bounds greater(double lo);                                   // (lo, inf)
-Bounds at_least(double lo);                                  // [lo, inf)
+Bounds any_value();          // any finite value
+Bounds greater(double lo);   // (lo, inf)
+Bounds at_least(double lo);  // [lo, inf)
 Bounds interval(double lo, bool lo_open, double hi, bool hi_open, const char* text = nullptr);
 
 inline constexpr double kMaxPlantStep = 0.002;  // [s] largest allowed plant RK4 step
@@ -140,8 +140,7 @@ void visit_fields(Self& c, V&& v) {
   v("seed", c.seed, at_least(0.0));
   v("thrust_scale", c.thrust_scale, greater(0.0));
   v("thrust_bias", c.thrust_bias, any_value());
-  v("nozzle_bias", c.nozzle_bias, interval(-1.5707963267948966, true, 1.5707963267948966, true,
-                                           "in (-pi/2, pi/2)"));
+  v("nozzle_bias", c.nozzle_bias, interval(-1.5707963267948966, true, 1.5707963267948966, true, "in (-pi/2, pi/2)"));
   v("delay_ticks", c.delay_ticks, interval(0.0, false, 1000.0, false));
 }
 

@@ -78,8 +78,7 @@ std::unique_ptr<Controller> ControllerRegistry::make(const std::string& name, co
     throw UnknownChoiceError("unknown controller '" + name + "' (available: " + available_list() + ")");
   }
   if (!e->factory) {
-    throw NotImplementedError("controller '" + name + "' is not implemented yet (available: " +
-                              available_list() + ")");
+    throw NotImplementedError("controller '" + name + "' is not implemented yet (available: " + available_list() + ")");
   }
   return e->factory(scenario);
 }

@@ -15,14 +15,14 @@ namespace rocket::sim {
 
 // One control decision.
 struct ControllerOutput {
-  double thrust = 0.0;       // [N] commanded thrust F
-  double nozzle = 0.0;       // [rad] commanded nozzle angle theta
+  double thrust = 0.0;        // [N] commanded thrust F
+  double nozzle = 0.0;        // [rad] commanded nozzle angle theta
   std::string status = "ok";  // solver status, counted in the report's status_counts (e.g. "solved")
-  int iterations = 0;        // solver iterations this tick
+  int iterations = 0;         // solver iterations this tick
   // [us] solver time as measured by the controller itself (NaN = not reported). The simulator separately
   // times the whole step() call with std::chrono::steady_clock; that is the report's solve_us.
   double solve_us = std::numeric_limits<double>::quiet_NaN();
-  std::optional<Vec6> predicted_next;  // predicted state one control period ahead (for the log)
+  std::optional<Vec6> predicted_next;                      // predicted state one control period ahead (for the log)
   double cost = std::numeric_limits<double>::quiet_NaN();  // objective value (NaN = n/a)
   double kkt = std::numeric_limits<double>::quiet_NaN();   // KKT / optimality residual (NaN = n/a)
 };
@@ -49,8 +49,8 @@ class ControllerRegistry {
   // Registers a valid name without a factory; make() reports it as not implemented yet.
   void reserve(const std::string& name, const std::string& description);
 
-  bool contains(const std::string& name) const;   // available or reserved
-  bool available(const std::string& name) const;  // has a factory
+  bool contains(const std::string& name) const;      // available or reserved
+  bool available(const std::string& name) const;     // has a factory
   std::vector<std::string> names() const;            // all, in registration order
   std::vector<std::string> available_names() const;  // with a factory, in registration order
   std::string description(const std::string& name) const;

@@ -7,13 +7,17 @@
 namespace rocket::sim {
 
 const std::vector<std::string>& csv_columns() {
+  // clang-format off
   static const std::vector<std::string> columns = {
-      "t",          "x",          "y",          "alpha",         "vx",          "vy",
-      "alpha_rate", "thrust",     "nozzle",     "pred_x",        "pred_y",      "pred_alpha",
-      "pred_vx",    "pred_vy",    "pred_alpha_rate", "status",   "iterations",  "solve_us",
-      "cost",       "kkt",        "thrust_cmd", "nozzle_cmd",    "meas_x",      "meas_y",
-      "meas_alpha", "meas_vx",    "meas_vy",    "meas_alpha_rate", "lowest_point", "solver_us",
-      "nonfinite",  "out_of_bounds", "plant_clamped"};
+      "t",                                                                               // tick time
+      "x",          "y",          "alpha",      "vx",      "vy",      "alpha_rate",       // true state
+      "thrust",     "nozzle",                                                            // applied command
+      "pred_x",     "pred_y",     "pred_alpha", "pred_vx", "pred_vy", "pred_alpha_rate",  // prediction
+      "status",     "iterations", "solve_us",   "cost",    "kkt",                         // controller
+      "thrust_cmd", "nozzle_cmd",                                                        // raw command
+      "meas_x",     "meas_y",     "meas_alpha", "meas_vx", "meas_vy", "meas_alpha_rate",  // measurement
+      "lowest_point", "solver_us", "nonfinite", "out_of_bounds", "plant_clamped"};       // extras
+  // clang-format on
   return columns;
 }
 

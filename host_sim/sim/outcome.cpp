@@ -24,8 +24,8 @@ std::vector<std::pair<std::string, std::string>> failed_touchdown_checks(const T
   std::vector<std::pair<std::string, std::string>> failed;
   auto check = [&failed](const char* key, const char* shown, double value, double limit, const char* unit) {
     if (!(std::abs(value) <= limit)) {
-      failed.emplace_back(key, std::string(shown) + " = " + format_short(std::abs(value)) + " " + unit + " > " +
-                                   format_short(limit));
+      failed.emplace_back(
+          key, std::string(shown) + " = " + format_short(std::abs(value)) + " " + unit + " > " + format_short(limit));
     }
   };
   check("x_err", "|x - target.x|", s(gen::kX) - scenario.target.x, tol.x_err, "m");
@@ -34,8 +34,8 @@ std::vector<std::pair<std::string, std::string>> failed_touchdown_checks(const T
   check("alpha", "|alpha|", s(gen::kAlpha), tol.alpha, "rad");
   check("alpha_rate", "|alpha_rate|", s(gen::kAlphaRate), tol.alpha_rate, "rad/s");
   if (!(touchdown.t <= tol.t_max)) {
-    failed.emplace_back("t_max", "touchdown at t = " + format_short(touchdown.t) + " s > t_max " +
-                                     format_short(tol.t_max));
+    failed.emplace_back("t_max",
+                        "touchdown at t = " + format_short(touchdown.t) + " s > t_max " + format_short(tol.t_max));
   }
   return failed;
 }

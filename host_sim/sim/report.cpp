@@ -27,8 +27,8 @@ SampleStats compute_stats(std::vector<double> samples) {
 namespace {
 
 nlohmann::ordered_json stats_json(const SampleStats& st) {
-  return nlohmann::ordered_json{{"median", st.median}, {"p99", st.p99}, {"max", st.max},
-                        {"min", st.min},       {"mean", st.mean}, {"count", st.count}};
+  return nlohmann::ordered_json{{"median", st.median}, {"p99", st.p99},   {"max", st.max},
+                                {"min", st.min},       {"mean", st.mean}, {"count", st.count}};
 }
 
 nlohmann::ordered_json vec_json(const Vec6& v) {
@@ -44,7 +44,8 @@ nlohmann::ordered_json vec_json(const Vec6& v) {
 nlohmann::ordered_json to_json(const SimulationReport& r) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
   j["scenario"] = r.scenario;
-  j["scenario_file"] = r.scenario_file.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.scenario_file);
+  j["scenario_file"] =
+      r.scenario_file.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.scenario_file);
   j["controller"] = r.controller;
   j["plant"] = r.plant;
   j["outcome"] = to_string(r.outcome);
@@ -52,9 +53,9 @@ nlohmann::ordered_json to_json(const SimulationReport& r) {
   j["failed_checks"] = r.failed_checks;
   if (r.touchdown) {
     const TouchdownReport& td = *r.touchdown;
-    j["touchdown"] = nlohmann::ordered_json{{"t", td.t},         {"x", td.x},   {"vx", td.vx},
-                                    {"vy", td.vy},       {"alpha", td.alpha},
-                                    {"alpha_rate", td.alpha_rate}, {"y", td.y}, {"x_err", td.x_err}};
+    j["touchdown"] = nlohmann::ordered_json{{"t", td.t},   {"x", td.x},         {"vx", td.vx},
+                                            {"vy", td.vy}, {"alpha", td.alpha}, {"alpha_rate", td.alpha_rate},
+                                            {"y", td.y},   {"x_err", td.x_err}};
   } else {
     j["touchdown"] = nullptr;
   }
@@ -72,9 +73,12 @@ nlohmann::ordered_json to_json(const SimulationReport& r) {
   j["t_end"] = r.t_end;
   j["final_state"] = vec_json(r.final_state);
   j["final_x_err"] = r.final_x_err;
-  j["tolerances"] = nlohmann::ordered_json{{"x_err", r.tolerances.x_err}, {"vx", r.tolerances.vx},
-                                   {"vy", r.tolerances.vy},       {"alpha", r.tolerances.alpha},
-                                   {"alpha_rate", r.tolerances.alpha_rate}, {"t_max", r.tolerances.t_max}};
+  j["tolerances"] = nlohmann::ordered_json{{"x_err", r.tolerances.x_err},
+                                           {"vx", r.tolerances.vx},
+                                           {"vy", r.tolerances.vy},
+                                           {"alpha", r.tolerances.alpha},
+                                           {"alpha_rate", r.tolerances.alpha_rate},
+                                           {"t_max", r.tolerances.t_max}};
   j["target_x"] = r.target_x;
   j["rate_hz"] = r.rate_hz;
   j["plant_step"] = r.plant_step;

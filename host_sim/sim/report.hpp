@@ -47,23 +47,23 @@ struct SimulationReport {
   std::string outcome_detail;
   std::vector<std::string> failed_checks;  // [touchdown] keys that failed
   std::optional<TouchdownReport> touchdown;
-  double min_height = 0.0;  // [m] minimum lowest-point height over the run
-  std::int64_t ticks = 0;   // controller calls
+  double min_height = 0.0;                   // [m] minimum lowest-point height over the run
+  std::int64_t ticks = 0;                    // controller calls
   std::int64_t command_bounds_violated = 0;  // finite commands outside the [vehicle] limits (beyond tolerance)
   std::int64_t nonfinite_commands = 0;       // commands with a NaN / inf component
   std::int64_t plant_clamps = 0;             // commands the plant clamped to its own ([plant]) actuator limits
-  SampleStats solve_us;    // [us] wall time of Controller::step (steady_clock)
-  SampleStats iterations;  // solver iterations per tick
+  SampleStats solve_us;                      // [us] wall time of Controller::step (steady_clock)
+  SampleStats iterations;                    // solver iterations per tick
   std::map<std::string, std::int64_t> status_counts;
-  double t_end = 0.0;                     // [s] simulated time at the end (touchdown time if any)
-  Vec6 final_state = Vec6::Zero();        // true state at t_end
-  double final_x_err = 0.0;               // [m] final x - target.x
-  TouchdownConfig tolerances;             // the scenario's [touchdown]
-  double target_x = 0.0;                  // [m]
-  double rate_hz = 0.0;                   // [Hz]
-  double plant_step = 0.0;                // [s] largest plant step
+  double t_end = 0.0;                        // [s] simulated time at the end (touchdown time if any)
+  Vec6 final_state = Vec6::Zero();           // true state at t_end
+  double final_x_err = 0.0;                  // [m] final x - target.x
+  TouchdownConfig tolerances;                // the scenario's [touchdown]
+  double target_x = 0.0;                     // [m]
+  double rate_hz = 0.0;                      // [Hz]
+  double plant_step = 0.0;                   // [s] largest plant step
   std::optional<Vec6> prediction_error_max;  // max |predicted_next - true next state| per component
-  double wall_time_s = 0.0;               // [s] wall-clock duration of the whole run
+  double wall_time_s = 0.0;                  // [s] wall-clock duration of the whole run
 };
 
 // JSON object with the docs/cli.md `simulate` fields (scenario, controller, plant, outcome, touchdown or null,

@@ -44,10 +44,8 @@ void write_run_outputs(const std::string& dir, const Scenario& scenario, const S
     throw std::runtime_error(dir + ": cannot create output directory" + (ec ? ": " + ec.message() : std::string()));
   }
   write_file(root / "log.csv", [&](std::ostream& out) { write_csv_log(out, result.log); });
-  write_file(root / "summary.json",
-             [&](std::ostream& out) { out << summary_json(scenario, result).dump(2) << '\n'; });
-  write_file(root / "plots.svg",
-             [&](std::ostream& out) { out << render_svg(run_panels(scenario, result), 2); });
+  write_file(root / "summary.json", [&](std::ostream& out) { out << summary_json(scenario, result).dump(2) << '\n'; });
+  write_file(root / "plots.svg", [&](std::ostream& out) { out << render_svg(run_panels(scenario, result), 2); });
 }
 
 }  // namespace rocket::sim

@@ -26,15 +26,15 @@ inline constexpr double kCommandBoundsTolerance = 1.0e-6;
 
 // One control tick.
 struct TickRecord {
-  double t = 0.0;                     // [s] tick time
-  Vec6 state = Vec6::Zero();          // true state at t
-  Vec6 measurement = Vec6::Zero();    // what the controller received
-  Vec2 command = Vec2::Zero();        // [N, rad] raw controller output
-  Vec2 applied = Vec2::Zero();        // [N, rad] command the plant held over [t, t + 1/rate)
-  bool nonfinite = false;             // command had a NaN / inf component
-  bool out_of_bounds = false;         // finite command outside the [vehicle] limits
-  bool plant_clamped = false;         // the plant clamped the command to its actuator limits
-  std::optional<Vec6> predicted_next; // controller's prediction of the state at t + 1/rate
+  double t = 0.0;                      // [s] tick time
+  Vec6 state = Vec6::Zero();           // true state at t
+  Vec6 measurement = Vec6::Zero();     // what the controller received
+  Vec2 command = Vec2::Zero();         // [N, rad] raw controller output
+  Vec2 applied = Vec2::Zero();         // [N, rad] command the plant held over [t, t + 1/rate)
+  bool nonfinite = false;              // command had a NaN / inf component
+  bool out_of_bounds = false;          // finite command outside the [vehicle] limits
+  bool plant_clamped = false;          // the plant clamped the command to its actuator limits
+  std::optional<Vec6> predicted_next;  // controller's prediction of the state at t + 1/rate
   std::string status;
   int iterations = 0;
   double step_us = 0.0;    // [us] wall time of Controller::step

@@ -122,8 +122,7 @@ void render_panel(std::ostringstream& svg, const PlotPanel& panel, double ox, do
   svg << "<text x=\"" << px0 + pw / 2 << "\" y=\"" << oy + kPanelHeight - 6
       << "\" text-anchor=\"middle\" font-size=\"11\">" << escape(panel.x_label) << "</text>\n";
   svg << "<text x=\"" << ox + 12 << "\" y=\"" << py0 + ph / 2 << "\" text-anchor=\"middle\" font-size=\"11\" "
-      << "transform=\"rotate(-90 " << ox + 12 << " " << py0 + ph / 2 << ")\">" << escape(panel.y_label)
-      << "</text>\n";
+      << "transform=\"rotate(-90 " << ox + 12 << " " << py0 + ph / 2 << ")\">" << escape(panel.y_label) << "</text>\n";
 
   double legend_y = py0 + 12;
   for (const PlotSeries& s : panel.series) {
@@ -131,8 +130,7 @@ void render_panel(std::ostringstream& svg, const PlotPanel& panel, double ox, do
                               (s.dashed ? " stroke-dasharray=\"5,4\"" : "");
     if (s.x.size() == 1) {
       if (std::isfinite(s.x[0]) && std::isfinite(s.y[0])) {
-        svg << "<circle cx=\"" << sx(s.x[0]) << "\" cy=\"" << sy(s.y[0]) << "\" r=\"4\" fill=\"" << s.color
-            << "\"/>\n";
+        svg << "<circle cx=\"" << sx(s.x[0]) << "\" cy=\"" << sy(s.y[0]) << "\" r=\"4\" fill=\"" << s.color << "\"/>\n";
       }
     } else {
       std::ostringstream pts;
@@ -177,8 +175,8 @@ PlotSeries constant_line(double t0, double t1, double v, const std::string& labe
 
 std::string render_svg(const std::vector<PlotPanel>& panels, int columns) {
   columns = std::max(1, columns);
-  const int rows = static_cast<int>((panels.size() + static_cast<std::size_t>(columns) - 1) /
-                                    static_cast<std::size_t>(columns));
+  const int rows =
+      static_cast<int>((panels.size() + static_cast<std::size_t>(columns) - 1) / static_cast<std::size_t>(columns));
   std::ostringstream svg;
   svg.precision(6);
   svg << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";

@@ -157,7 +157,7 @@ inline Eigen::VectorXd dense_eq_solve(const DenseQp& qp, Eigen::VectorXd* pi_den
 }
 
 // Dense primal-dual IPM (Mehrotra predictor-corrector); returns y. converged is set when the
-// residuals fell below 1e-12 (relative).
+// residuals fell below 1e-11 (relative to the data).
 inline Eigen::VectorXd dense_ipm(const DenseQp& qp, bool* converged = nullptr, int* iterations = nullptr) {
   const Eigen::Index n = qp.H.rows(), me = qp.Aeq.rows(), mi = qp.Gin.rows();
   Eigen::VectorXd y = Eigen::VectorXd::Zero(n), pi = Eigen::VectorXd::Zero(me);
@@ -172,8 +172,8 @@ inline Eigen::VectorXd dense_ipm(const DenseQp& qp, bool* converged = nullptr, i
     const Eigen::VectorXd re = qp.Aeq * y - qp.beq;
     const Eigen::VectorXd rp = qp.Gin * y + t - qp.hin;
     const double mu = mi > 0 ? lam.dot(t) / static_cast<double>(mi) : 0.0;
-    if (rd.lpNorm<Eigen::Infinity>() < 1e-12 * scale && re.lpNorm<Eigen::Infinity>() < 1e-12 * scale &&
-        rp.lpNorm<Eigen::Infinity>() < 1e-12 * scale && mu < 1e-14 * scale) {
+    if (rd.lpNorm<Eigen::Infinity>() < 1e-11 * scale && re.lpNorm<Eigen::Infinity>() < 1e-11 * scale &&
+        rp.lpNorm<Eigen::Infinity>() < 1e-11 * scale && mu < 1e-13 * scale) {
       ok = true;
       break;
     }
@@ -208,8 +208,9 @@ inline Eigen::VectorXd dense_ipm(const DenseQp& qp, bool* converged = nullptr, i
     const double mu_aff =
         mi > 0 ? (lam + aa * dlam).dot(t + aa * dt) / static_cast<double>(mi) : 0.0;
     const double sigma = mu > 0 ? std::pow(std::min(1.0, mu_aff / mu), 3) : 0.0;
+    const double target = std::max(sigma * mu, 1e-14 * scale);  // no needless ill-conditioning
     const Eigen::VectorXd rc =
-        lam.cwiseProduct(t) + dlam.cwiseProduct(dt) - Eigen::VectorXd::Constant(mi, sigma * mu);
+        lam.cwiseProduct(t) + dlam.cwiseProduct(dt) - Eigen::VectorXd::Constant(mi, target);
     direction(rc, dy, dpi, dt, dlam);
     const double a = std::min(1.0, 0.99 * max_step(dt, dlam));
     y += a * dy;

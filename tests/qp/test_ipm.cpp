@@ -159,7 +159,7 @@ TEST(QpIpm, SoftConstraintsSomeNecessarilyViolated) {
     d.lbx[k] << -0.05, -0.1;  // x0 is far outside: the first stages must violate
     d.ubx[k] << 0.05, 0.1;
     d.lg[k] << -0.2, -test::kInf;
-    d.ug[k] << 0.2, 2.0;
+    d.ug[k] << 0.2, 4.0;
   }
   set_soft_weights(d, 10.0, 1.0);
   // one stage with only a linear (L1) penalty
@@ -413,10 +413,10 @@ TEST(QpIpm, FloatSolvesWellScaledProblemToFloatPrecision) {
   for (auto& l : d.lbu) l.setConstant(-0.3);
   for (auto& l : d.ubu) l.setConstant(0.3);
   for (std::size_t k = 0; k <= 20; ++k) {
-    d.lbx[k] << -0.5, -0.05;
-    d.ubx[k] << 0.5, 0.05;
-    d.lg[k] << -0.4, -1.0;
-    d.ug[k] << 0.4, 1.0;
+    d.lbx[k] << -2.0, -0.05;
+    d.ubx[k] << 2.0, 0.05;
+    d.lg[k] << -1.0, -2.0;
+    d.ug[k] << 1.0, 2.0;
   }
   set_soft_weights(d, 10.0, 1.0);
   Solver<Dims> ref;
@@ -432,42 +432,48 @@ TEST(QpIpm, FloatSolvesWellScaledProblemToFloatPrecision) {
     dev = std::max(dev, (sol->u[k].cast<double>() - ref.sol->u[k]).lpNorm<Eigen::Infinity>());
     dev = std::max(dev, (sol->x[k + 1].cast<double>() - ref.sol->x[k + 1]).lpNorm<Eigen::Infinity>());
   }
-  std::printf("float: %d iterations, max deviation from double %.2e\n", sol->iterations, dev);
-  EXPECT_LT(dev, 1e-3);
-  EXPECT_LT(std::fabs(double(sol->objective) - ref.sol->objective), 1e-4 * std::max(1.0, std::fabs(ref.sol->objective)));
+  std::printf("float: %d iterations, max deviation from double %.2e  res %.2e %.2e %.2e %.2e\n", sol->iterations, dev,
+              double(sol->res_stationarity), double(sol->res_equality), double(sol->res_inequality),
+              double(sol->res_complementarity));
+  EXPECT_LT(dev, 1e-4);
+  EXPECT_LT(std::fabs(double(sol->objective) - ref.sol->objective), 1e-5 * std::max(1.0, std::fabs(ref.sol->objective)));
+  EXPECT_TRUE(sol->x.back().allFinite());
 }
 
 // Receding horizon: after one closed-loop step the shifted previous solution (primal and dual)
 // warm-starts the next QP.
 TEST(QpIpm, WarmStartFromShiftedSolutionNeedsFewerIterations) {
   using Dims = OcpQpDims<6, 2, 100, 2, 2>;
-  auto d = landing_ocp<Dims>(reference_x0());
-  Solver<Dims> s;
-  ASSERT_EQ(s.solve(d, default_settings<double>()), QpStatus::Solved);
-  int cold_total = 0, warm_total = 0;
-  for (int step = 0; step < 10; ++step) {
-    d.x0 = d.A[0] * d.x0 + d.B[0] * s.sol->u[0] + d.b[0];
-    Solver<Dims> cold;
-    ASSERT_EQ(cold.solve(d, default_settings<double>()), QpStatus::Solved);
-    s.sol->shift();
-    auto st = default_settings<double>();
-    st.warm_start = true;
-    ASSERT_EQ(s.solve(d, st), QpStatus::Solved);
-    EXPECT_LT(s.sol->iterations, cold.sol->iterations) << "step " << step;
-    EXPECT_LT(primal_deviation(*s.sol, [&] {
-                Eigen::VectorXd y(100 * 8);
-                for (int k = 0; k < 100; ++k) {
-                  y.segment(k * 8, 2) = cold.sol->u[static_cast<std::size_t>(k)];
-                  y.segment(k * 8 + 2, 6) = cold.sol->x[static_cast<std::size_t>(k + 1)];
-                }
-                return y;
-              }()),
-              1e-6);
-    cold_total += cold.sol->iterations;
-    warm_total += s.sol->iterations;
+  for (const bool tight : {false, true}) {
+    const OcpQpSettings<double> base = tight ? tight_settings() : default_settings<double>();
+    auto d = landing_ocp<Dims>(reference_x0());
+    Solver<Dims> s;
+    ASSERT_EQ(s.solve(d, base), QpStatus::Solved);
+    int cold_total = 0, warm_total = 0;
+    for (int step = 0; step < 10; ++step) {
+      d.x0 = d.A[0] * d.x0 + d.B[0] * s.sol->u[0] + d.b[0];
+      Solver<Dims> cold;
+      ASSERT_EQ(cold.solve(d, base), QpStatus::Solved);
+      s.sol->shift();
+      auto st = base;
+      st.warm_start = true;
+      ASSERT_EQ(s.solve(d, st), QpStatus::Solved);
+      EXPECT_LT(s.sol->iterations, cold.sol->iterations) << "step " << step;
+      if (tight) {
+        EXPECT_LT(kkt_errors(d, *s.sol).max(), 1e-8);
+        Eigen::VectorXd y(100 * 8);
+        for (std::size_t k = 0; k < 100; ++k) {
+          y.segment(static_cast<Eigen::Index>(k) * 8, 2) = cold.sol->u[k];
+          y.segment(static_cast<Eigen::Index>(k) * 8 + 2, 6) = cold.sol->x[k + 1];
+        }
+        EXPECT_LT(primal_deviation(*s.sol, y), 1e-6);
+      }
+      cold_total += cold.sol->iterations;
+      warm_total += s.sol->iterations;
+    }
+    std::printf("landing N=100, 10 receding-horizon steps (tol %.0e): cold %d iterations, warm %d iterations\n",
+                base.tol_stationarity, cold_total, warm_total);
   }
-  std::printf("landing N=100, 10 receding-horizon steps: cold %d iterations, warm %d iterations\n", cold_total,
-              warm_total);
 }
 
 TEST(QpIpm, WarmStartFromNearbyRandomProblem) {

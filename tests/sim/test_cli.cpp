@@ -35,7 +35,10 @@ std::string read_file(const fs::path& p) {
 }
 
 CliRun rocketsim(const std::string& args) {
-  const fs::path err_file = temp_dir() / "stderr.txt";
+  // One capture file per test and call: CTest runs the test cases in parallel processes.
+  static int calls = 0;
+  const std::string test = testing::UnitTest::GetInstance()->current_test_info()->name();
+  const fs::path err_file = temp_dir() / (test + "_" + std::to_string(calls++) + ".stderr");
   const std::string cmd = std::string(ROCKETSIM_PATH) + " " + args + " 2>" + err_file.string();
   CliRun run;
   FILE* pipe = popen(cmd.c_str(), "r");
@@ -131,6 +134,18 @@ TEST(SimCli, ScenarioFileAndOutDirectory) {
   EXPECT_EQ(summary["outcome"], j["outcome"]);
   EXPECT_EQ(summary["scenario_config"]["touchdown"]["t_max"], 2.0);
   EXPECT_TRUE(fs::exists(out / "plots.svg"));
+}
+
+TEST(SimCli, PrintScenario) {
+  const fs::path scen = write_scenario("print.toml", "[vehicle]\nmass = 42.0\n");
+  const CliRun r = rocketsim("simulate --print-scenario --t-max 12 --scenario " + scen.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["vehicle"]["mass"], 42.0);
+  EXPECT_EQ(j["plant"]["mass"], 42.0);
+  EXPECT_EQ(j["simulation"]["t_max"], 12.0);
+  EXPECT_EQ(j["initial"]["state"].size(), 6U);
+  EXPECT_TRUE(j["formulation"]["landing"].contains("soft_l2"));
 }
 
 TEST(SimCli, BadOptionIsNamed) {

@@ -56,10 +56,10 @@ TEST(SimCsv, HeaderAndOneRowPerTick) {
   std::string line;
   ASSERT_TRUE(std::getline(in, line));
   const std::vector<std::string> header = split(line);
-  const std::vector<std::string> expected_start = {
-      "t",      "x",      "y",          "alpha",   "vx",      "vy",         "alpha_rate",
-      "thrust", "nozzle", "pred_x",     "pred_y",  "pred_alpha", "pred_vx", "pred_vy",
-      "pred_alpha_rate",  "status",     "iterations", "solve_us", "cost",   "kkt"};
+  const std::vector<std::string> expected_start = {"t",      "x",          "y",        "alpha",   "vx",
+                                                   "vy",     "alpha_rate", "thrust",   "nozzle",  "pred_x",
+                                                   "pred_y", "pred_alpha", "pred_vx",  "pred_vy", "pred_alpha_rate",
+                                                   "status", "iterations", "solve_us", "cost",    "kkt"};
   ASSERT_GE(header.size(), expected_start.size());
   for (std::size_t i = 0; i < expected_start.size(); ++i) {
     EXPECT_EQ(header[i], expected_start[i]);
@@ -88,11 +88,11 @@ TEST(SimCsv, CellsMatchTheTickRecords) {
   const std::vector<std::string> row0 = split(line);
   EXPECT_EQ(std::stod(row0[1]), s.initial.state(0));  // x
   EXPECT_EQ(std::stod(row0[3]), s.initial.state(2));  // alpha
-  EXPECT_EQ(std::stod(row0[7]), 300.0);                // applied thrust
+  EXPECT_EQ(std::stod(row0[7]), 300.0);               // applied thrust
   EXPECT_EQ(std::stod(row0[9]), s.initial.state(0));  // pred_x (prediction = measurement)
-  EXPECT_EQ(row0[16], "2");                            // iterations
-  EXPECT_EQ(row0[18], "");                             // cost not reported
-  EXPECT_EQ(std::stod(row0[19]), 1e-7);                // kkt
+  EXPECT_EQ(row0[16], "2");                           // iterations
+  EXPECT_EQ(row0[18], "");                            // cost not reported
+  EXPECT_EQ(std::stod(row0[19]), 1e-7);               // kkt
   std::getline(in, line);
   const std::vector<std::string> row1 = split(line);
   EXPECT_EQ(row1[9], "");  // no prediction on odd ticks

@@ -105,18 +105,16 @@ Vec6 manoeuvre(double step) {
 }
 
 TEST(SimPlant, StepSizeIndependenceToRk4Accuracy) {
-  const Vec6 s2 = manoeuvre(0.002);
-  const Vec6 s1 = manoeuvre(0.001);
-  const Vec6 s05 = manoeuvre(0.0005);
-  const double d1 = (s2 - s1).cwiseAbs().maxCoeff();
-  const double d05 = (s1 - s05).cwiseAbs().maxCoeff();
-  // 1 ms and 0.5 ms agree to RK4 accuracy ...
-  EXPECT_LT(d05, 1e-8) << "d(1ms, 0.5ms) = " << d05;
-  EXPECT_GT(d05, 0.0);
-  // ... and the difference shrinks with the fourth power of the step (ratio 16 when halving).
-  const double ratio = d1 / d05;
-  EXPECT_GT(ratio, 12.0) << "d(2ms,1ms) = " << d1 << ", d(1ms,0.5ms) = " << d05;
-  EXPECT_LT(ratio, 20.0) << "d(2ms,1ms) = " << d1 << ", d(1ms,0.5ms) = " << d05;
+  // 1 ms and 0.5 ms agree to RK4 accuracy (the difference is at the rounding level of ~600 m positions).
+  const double d_fine = (manoeuvre(0.001) - manoeuvre(0.0005)).cwiseAbs().maxCoeff();
+  EXPECT_LT(d_fine, 1e-9) << "d(1ms, 0.5ms) = " << d_fine;
+  // The integrator is fourth order: with steps large enough to be above rounding, halving the step divides
+  // the difference by 16.
+  const double d_coarse = (manoeuvre(0.02) - manoeuvre(0.01)).cwiseAbs().maxCoeff();
+  const double d_mid = (manoeuvre(0.01) - manoeuvre(0.005)).cwiseAbs().maxCoeff();
+  const double ratio = d_coarse / d_mid;
+  EXPECT_GT(ratio, 14.0) << "d(20ms,10ms) = " << d_coarse << ", d(10ms,5ms) = " << d_mid;
+  EXPECT_LT(ratio, 18.0) << "d(20ms,10ms) = " << d_coarse << ", d(10ms,5ms) = " << d_mid;
 }
 
 TEST(SimPlant, ZeroOrderHoldOverOnePeriod) {

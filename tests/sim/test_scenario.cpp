@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "firmware/generated/mission_constants.hpp"
 #include "host_sim/scenario/scenario.hpp"
 #include "host_sim/scenario/scenario_error.hpp"
 #include "host_sim/scenario/scenario_json.hpp"
@@ -35,17 +36,17 @@ TEST(SimScenario, ReferenceTomlEqualsReferenceScenario) {
   EXPECT_NO_THROW(validate(ref));
   const Scenario loaded = load_scenario(kSource + "/codegen/missions/reference.toml");
   EXPECT_TRUE(loaded == ref) << scenario_to_json(loaded).dump(1) << "\nvs\n" << scenario_to_json(ref).dump(1);
-  // Spot checks against the mission file text.
+  // Spot checks (contract values of docs/cli.md; tunable weights are compared with the generated constants).
   EXPECT_EQ(loaded.name, "reference");
   EXPECT_EQ(loaded.vehicle.mass, 30.0);
   EXPECT_EQ(loaded.vehicle.nozzle_max, 0.4);
   EXPECT_EQ(loaded.initial.state(2), 1.04);
   EXPECT_EQ(loaded.target.x, 400.0);
   EXPECT_EQ(loaded.formulation.paper.horizon, 5);
-  EXPECT_EQ(loaded.formulation.paper.Qf(2), 4e7);
+  EXPECT_EQ(loaded.formulation.paper.Qf(2), gen::kPaperFormulation.Qf[2]);
   EXPECT_FALSE(loaded.formulation.paper.ground_floor_enabled);
   EXPECT_TRUE(loaded.formulation.landing.ground_floor_enabled);
-  EXPECT_EQ(loaded.formulation.landing.y_ref, -30.0);
+  EXPECT_EQ(loaded.formulation.landing.y_ref, gen::kLandingFormulation.y_ref);
   EXPECT_EQ(loaded.simulation.t_max, loaded.touchdown.t_max);
 }
 
@@ -62,9 +63,7 @@ TEST(SimScenario, EqualityDetectsEveryField) {
   EXPECT_TRUE(changed != ref);
 }
 
-TEST(SimScenario, EmptyFileIsTheReference) {
-  EXPECT_TRUE(parse_scenario("", "empty.toml") == reference_scenario());
-}
+TEST(SimScenario, EmptyFileIsTheReference) { EXPECT_TRUE(parse_scenario("", "empty.toml") == reference_scenario()); }
 
 TEST(SimScenario, PlantDefaultsToTheFilesVehicle) {
   const Scenario s = parse_scenario("[vehicle]\nmass = 40\nthrust_max = 800.5\n", "scen.toml");
@@ -191,7 +190,8 @@ TEST(SimScenario, OutOfRangeNamesKeyAndValue) {
   EXPECT_EQ(parse_error("[vehicle]\nnozzle_max = 0.0\n").kind(), ScenarioErrorKind::OutOfRange);
   EXPECT_EQ(parse_error("[touchdown]\nvx = -0.1\n").key(), "touchdown.vx");
   EXPECT_EQ(parse_error("[touchdown]\nx_err = 0.0\n").key(), "touchdown.x_err");
-  EXPECT_EQ(parse_error("[formulation.landing]\nQ = [1.0, 1.0, -1.0, 1.0, 1.0, 1.0]\n").key(), "formulation.landing.Q[2]");
+  EXPECT_EQ(parse_error("[formulation.landing]\nQ = [1.0, 1.0, -1.0, 1.0, 1.0, 1.0]\n").key(),
+            "formulation.landing.Q[2]");
   const ScenarioError step = parse_error("[simulation]\nplant_step = 0.005\n");
   EXPECT_EQ(step.key(), "simulation.plant_step");
   EXPECT_NE(std::string(step.what()).find("must be in (0, 0.002]"), std::string::npos);
@@ -215,8 +215,7 @@ TEST(SimScenario, NonFiniteValues) {
   const ScenarioError n = parse_error("[initial]\nstate = [0.0, 1.0, nan, 0.0, 0.0, 0.0]\n");
   EXPECT_EQ(n.kind(), ScenarioErrorKind::NonFinite);
   EXPECT_EQ(n.key(), "initial.state[2]");
-  EXPECT_NE(std::string(n.what()).find("scen.toml:2:20: initial.state[2] must be finite (got nan)"),
-            std::string::npos);
+  EXPECT_NE(std::string(n.what()).find("scen.toml:2:20: initial.state[2] must be finite (got nan)"), std::string::npos);
 }
 
 TEST(SimScenario, SyntaxErrorGivesLineAndColumn) {
@@ -234,8 +233,7 @@ TEST(SimScenario, CompileTimeSizesMustMatch) {
   EXPECT_EQ(e.kind(), ScenarioErrorKind::CompileTimeMismatch);
   EXPECT_EQ(e.key(), "formulation.landing.horizon");
   const std::string msg = e.what();
-  EXPECT_NE(msg.find("scen.toml:2:11: formulation.landing.horizon must equal the compiled horizon"),
-            std::string::npos)
+  EXPECT_NE(msg.find("scen.toml:2:11: formulation.landing.horizon must equal the compiled horizon"), std::string::npos)
       << msg;
   EXPECT_NE(msg.find("compile-time"), std::string::npos);
   EXPECT_NE(msg.find("regenerate"), std::string::npos);
@@ -249,14 +247,13 @@ TEST(SimScenario, MissingFileNamesIt) {
     FAIL() << "no error";
   } catch (const ScenarioError& e) {
     EXPECT_EQ(e.kind(), ScenarioErrorKind::Io);
-    EXPECT_EQ(std::string(e.what()).rfind("/nonexistent/dir/scen.toml: cannot open scenario file", 0), 0U)
-        << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind("/nonexistent/dir/scen.toml: cannot open scenario file", 0), 0U) << e.what();
   }
 }
 
 TEST(SimScenario, MessagesAreOneLine) {
-  for (const char* text : {"[vehicle]\nmas = 3\n", "[vehicle\n", "[vehicle]\nmass = -1\n",
-                           "[formulation.paper]\nhorizon = 7\n"}) {
+  for (const char* text :
+       {"[vehicle]\nmas = 3\n", "[vehicle\n", "[vehicle]\nmass = -1\n", "[formulation.paper]\nhorizon = 7\n"}) {
     EXPECT_EQ(std::string(parse_error(text).what()).find('\n'), std::string::npos) << text;
   }
 }

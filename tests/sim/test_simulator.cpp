@@ -72,9 +72,7 @@ TEST(SimLoop, OffPadTouchdownIsHardLanding) {
 TEST(SimLoop, HoverIsTimeout) {
   Scenario s = drop_scenario(100.0);
   s.simulation.t_max = 2.0;
-  ScriptedController c([&s](int, double, const Vec6&) {
-    return command(s.vehicle.mass * s.vehicle.gravity, 0.0);
-  });
+  ScriptedController c([&s](int, double, const Vec6&) { return command(s.vehicle.mass * s.vehicle.gravity, 0.0); });
   const SimulationResult r = run(s, c);
   EXPECT_EQ(r.report.outcome, Outcome::kTimeout);
   EXPECT_FALSE(r.report.touchdown);
@@ -152,10 +150,10 @@ TEST(SimLoop, OutOfBoundsCommandsAreCountedAndClamped) {
   const double tiny = 0.5 * kCommandBoundsTolerance * s.vehicle.thrust_max;
   ScriptedController c([&s, tiny](int tick, double, const Vec6&) {
     switch (tick) {
-      case 0: return command(700.0, 0.0);                          // thrust above
-      case 1: return command(100.0, -0.5);                         // nozzle beyond
-      case 2: return command(s.vehicle.thrust_max + tiny, 0.0);    // within tolerance: not counted
-      case 3: return command(-1.0, 0.0);                           // thrust below
+      case 0: return command(700.0, 0.0);                        // thrust above
+      case 1: return command(100.0, -0.5);                       // nozzle beyond
+      case 2: return command(s.vehicle.thrust_max + tiny, 0.0);  // within tolerance: not counted
+      case 3: return command(-1.0, 0.0);                         // thrust below
       default: return command(300.0, 0.0);
     }
   });

@@ -1,0 +1,11 @@
+#include "firmware/mpc/ocp_dims.hpp"
+#include "host_sim/controllers/mpc_controller.hpp"
+#include "host_sim/controllers/mpc_controller_impl.hpp"
+
+namespace rocket::sim::detail {
+
+std::unique_ptr<Controller> make_landing_float(const std::string& name, app::SolverMode mode) {
+  return std::make_unique<MpcController<float, mpc::LandingOcpDims>>(name, mode, true);
+}
+
+}  // namespace rocket::sim::detail
