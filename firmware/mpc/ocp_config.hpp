@@ -2,6 +2,8 @@
 // Runtime description of one optimal-control formulation: interval, weights, references,
 // constraints, vehicle. Sizes are compile-time (ocp_dims.hpp); everything here may change at run time.
 
+#include <cstddef>
+
 #include <Eigen/Core>
 
 #include "firmware/generated/mission_constants.hpp"
@@ -44,10 +46,10 @@ struct OcpConfig {
 
 namespace detail {
 
-template <typename T, int R>
-Eigen::Matrix<T, R, 1> from_array(const double (&values)[R]) {
-  Eigen::Matrix<T, R, 1> v;
-  for (int i = 0; i < R; ++i) v[i] = static_cast<T>(values[static_cast<std::size_t>(i)]);
+template <typename T, std::size_t R>
+Eigen::Matrix<T, static_cast<int>(R), 1> from_array(const double (&values)[R]) {
+  Eigen::Matrix<T, static_cast<int>(R), 1> v;
+  for (std::size_t i = 0; i < R; ++i) v[static_cast<Eigen::Index>(i)] = static_cast<T>(values[i]);
   return v;
 }
 
