@@ -4,6 +4,7 @@ project(rocket_mpc VERSION 0.1.0 LANGUAGES CXX)
 # Build options
 option(ROCKET_BUILD_HOST "Build the desktop simulator, Ipopt reference and tests" ON)
 option(ROCKET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ROCKET_REQUIRE_IPOPT "Fail configuration when Ipopt (host verification only) is missing" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -25,6 +26,20 @@ endif()
 add_subdirectory(firmware)
 
 if(ROCKET_BUILD_HOST)
+  # Ipopt: offline verification on the host only; it never links into firmware/.
+  find_package(PkgConfig)
+  if(PkgConfig_FOUND)
+    pkg_check_modules(IPOPT IMPORTED_TARGET ipopt)
+  endif()
+  if(TARGET PkgConfig::IPOPT)
+    message(STATUS "Ipopt ${IPOPT_VERSION}: host verification enabled")
+  elseif(ROCKET_REQUIRE_IPOPT)
+    message(FATAL_ERROR "Ipopt not found (pkg-config ipopt); install coinor-libipopt-dev (scripts/install-deps.sh)")
+  else()
+    message(STATUS "Ipopt not found (pkg-config ipopt): the Ipopt reference and its tests are not built; "
+                   "install coinor-libipopt-dev to enable them")
+  endif()
+
   enable_testing()
   add_subdirectory(codegen)
   add_subdirectory(host_sim)

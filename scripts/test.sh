@@ -3,6 +3,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh host
-cmake --preset host-debug >/dev/null
+extra=()
+if [ -n "${CI:-}" ]; then extra+=(-DROCKET_REQUIRE_IPOPT=ON); fi  # CI must have the Ipopt reference
+cmake --preset host-debug "${extra[@]}" >/dev/null
 cmake --build --preset host-debug
 ctest --preset host-debug "$@"
