@@ -82,9 +82,6 @@ class OcpQpIpm {
         status = QpStatus::Infeasible;
         break;
       }
-#ifdef ROCKET_QP_TRACE
-      std::printf("it %2d stat %.2e eq %.2e ineq %.2e comp %.2e mu %.2e dual %.2e\n", it, double(res.stat), double(res.eq), double(res.ineq), double(res.comp), double(res.mu), double(res.dual_norm));
-#endif
       const QpStatus step_status = iterate(s, res.mu, T(0.1) * s.tol_complementarity * res.stat_scale);
       if (step_status != QpStatus::Solved) {
         status = step_status;
@@ -93,6 +90,12 @@ class OcpQpIpm {
     }
     sol.iterations = it;
     write_solution(d, sol);
+    if (!solution_finite(sol)) {  // only for a non-finite start point (overflowing data)
+      sol.set_zero();
+      sol.x[0] = d.x0;
+      sol.objective = T(0);
+      status = QpStatus::NonFinite;
+    }
     sol.status = status;
     return status;
   }
@@ -147,9 +150,10 @@ class OcpQpIpm {
     return std::isfinite(Z) && std::isfinite(z) && Z >= T(0) && z >= T(0) && (Z > T(0) || z > T(0));
   }
 
-  bool validate(const Data& d, const Settings& s) const {
+  ROCKET_QP_NOINLINE bool validate(const Data& d, const Settings& s) const {
     if (s.max_iterations < 0 || !(s.fraction_to_boundary > T(0) && s.fraction_to_boundary < T(1)) ||
-        !(s.mu0 > T(0)) || !(s.regularization >= T(0)))
+        !(s.mu0 > T(0)) || !(s.regularization >= T(0)) || !(s.min_step >= T(0)) ||
+        !(s.warm_start_floor > T(0)) || !(s.warm_start_mu > T(0)) || !(s.divergence_threshold > T(0)))
       return false;
     if (!d.x0.allFinite()) return false;
     for (std::size_t i = 0; i < static_cast<std::size_t>(NBX); ++i)
@@ -183,7 +187,7 @@ class OcpQpIpm {
   }
 
   // ---------------------------------------------------------------- data in stage form
-  void load(const Data& d) {
+  ROCKET_QP_NOINLINE void load(const Data& d) {
     auto& w = ws_;
     idxbx_ = d.idxbx;
     T scale = T(1);
@@ -206,6 +210,7 @@ class OcpQpIpm {
         w.bdata[k] = d.b[k];
         rws_.BA[k].template leftCols<NU>() = d.B[k];
         rws_.BA[k].template rightCols<NX>() = d.A[k];
+        rws_.BAt[k] = rws_.BA[k].transpose();
       }
       if (k == 0) g.template tail<NX>().setZero();  // x_0 is fixed: its gradient is a constant
       scale = std::max(scale, g.template lpNorm<Eigen::Infinity>());
@@ -291,51 +296,55 @@ class OcpQpIpm {
   static T safe_max_abs(const Arr& a) { return a.abs().maxCoeff(); }
 
   // ---------------------------------------------------------------- residuals
-  Residuals compute_residuals() {
+  // All residuals of the current iterate (stored in the workspace) and their scaled inf-norms.
+  // Norms are accumulated element-wise and reduced once at the end.
+  ROCKET_QP_NOINLINE Residuals compute_residuals() {
     auto& w = ws_;
     Residuals res;
-    T rz_max = T(0), stat_scale = T(1), rb_max = T(0), eq_scale = T(1), rp_max = T(0), ineq_scale = T(1);
-    T comp_max = T(0), mu_sum = T(0), dual = T(0);
+    Vec<NZ> rz_acc = Vec<NZ>::Zero(), sz_acc = Vec<NZ>::Zero();  // |residual|, |terms|
+    Arr rs_acc = Arr::Zero(), ss_acc = Arr::Zero();                // soft stationarity
+    Arr rp_acc = Arr::Zero(), sp_acc = Arr::Zero();                // inequality rows
+    Arr comp_acc = Arr::Zero(), dual_acc = Arr::Zero();
+    Vec<NX> rb_acc = Vec<NX>::Zero(), sb_acc = Vec<NX>::Zero();    // dynamics
+    Vec<NX> pi_acc = Vec<NX>::Zero();
+    T mu_sum = T(0);
     for (std::size_t k = 0; k <= Ns; ++k) {
       const Vec<NZ>& z = w.z[k];
       const Vars& v = w.v[k];
-      Vec<NZ> Hz = w.Hdata[k].lazyProduct(z);
-      Vec<NZ> rz = Hz + w.gdata[k];
-      if (k == 0) Hz.template tail<NX>().setZero();
-      stat_scale = std::max({stat_scale, Hz.template lpNorm<Eigen::Infinity>(),
-                             w.gdata[k].template lpNorm<Eigen::Infinity>()});
+      Vec<NZ>& rz = w.rz[k];
+      Vec<NZ> term = w.Hdata[k].lazyProduct(z);  // H z
+      rz = term + w.gdata[k];
+      if (k == 0) term.template tail<NX>().setZero();
+      sz_acc = sz_acc.cwiseMax(term.cwiseAbs()).cwiseMax(w.gdata[k].cwiseAbs());
       if (k < Ns) {
-        Vec<NZ> Bpi = rws_.BA[k].transpose().lazyProduct(w.pi[k]);
-        if (k == 0) Bpi.template tail<NX>().setZero();
-        rz += Bpi;
-        stat_scale = std::max(stat_scale, Bpi.template lpNorm<Eigen::Infinity>());
-        dual = std::max(dual, w.pi[k].template lpNorm<Eigen::Infinity>());
+        term.noalias() = rws_.BAt[k].lazyProduct(w.pi[k]);  // [B'; A'] pi_k
+        if (k == 0) term.template tail<NX>().setZero();
+        rz += term;
+        sz_acc = sz_acc.cwiseMax(term.cwiseAbs());
+        pi_acc = pi_acc.cwiseMax(w.pi[k].cwiseAbs());
       }
       if (k > 0) {
         rz.template tail<NX>() -= w.pi[k - 1];
-        stat_scale = std::max(stat_scale, w.pi[k - 1].template lpNorm<Eigen::Infinity>());
+        sz_acc.template tail<NX>() = sz_acc.template tail<NX>().cwiseMax(w.pi[k - 1].cwiseAbs());
       }
-      Vec<NZ> Gl = Vec<NZ>::Zero();
-      add_rows_transpose(k, v.lam_l - v.lam_u, Gl);
-      if (k == 0) Gl.template tail<NX>().setZero();
-      rz -= Gl;
+      term.setZero();
+      add_rows_transpose(k, v.lam_l - v.lam_u, term);  // G'(lam_l - lam_u)
+      if (k == 0) term.template tail<NX>().setZero();
+      rz -= term;
       if (k == 0) rz.template tail<NX>().setZero();
-      stat_scale = std::max(stat_scale, Gl.template lpNorm<Eigen::Infinity>());
-      w.rz[k] = rz;
-      rz_max = std::max(rz_max, rz.template lpNorm<Eigen::Infinity>());
+      sz_acc = sz_acc.cwiseMax(term.cwiseAbs());
+      rz_acc = rz_acc.cwiseMax(rz.cwiseAbs());
 
       // soft-slack stationarity: zl + Zl s_l - lam_l - nu_l
       const Arr& msl = w.msl[k];
       const Arr& msu = w.msu[k];
-      w.rsl[k] = msl * (w.zl[k] + w.Zl[k] * v.s_l - v.lam_l - v.nu_l);
-      w.rsu[k] = msu * (w.zu[k] + w.Zu[k] * v.s_u - v.lam_u - v.nu_u);
-      rz_max = std::max({rz_max, safe_max_abs(w.rsl[k]), safe_max_abs(w.rsu[k])});
-      stat_scale = std::max({stat_scale, safe_max_abs(w.zl[k]), safe_max_abs(w.zu[k]),
-                             safe_max_abs(w.Zl[k] * v.s_l), safe_max_abs(w.Zu[k] * v.s_u),
-                             safe_max_abs(msl * v.lam_l), safe_max_abs(msu * v.lam_u), safe_max_abs(v.nu_l),
-                             safe_max_abs(v.nu_u)});
-      dual = std::max({dual, safe_max_abs(v.lam_l), safe_max_abs(v.lam_u), safe_max_abs(v.nu_l),
-                       safe_max_abs(v.nu_u)});
+      const Arr Zsl = w.Zl[k] * v.s_l, Zsu = w.Zu[k] * v.s_u;
+      w.rsl[k] = msl * (w.zl[k] + Zsl - v.lam_l - v.nu_l);
+      w.rsu[k] = msu * (w.zu[k] + Zsu - v.lam_u - v.nu_u);
+      rs_acc = rs_acc.max(w.rsl[k].abs()).max(w.rsu[k].abs());
+      ss_acc = ss_acc.max(w.zl[k].abs()).max(w.zu[k].abs()).max(Zsl.abs()).max(Zsu.abs()).max(msl * v.lam_l)
+                   .max(msu * v.lam_u).max(v.nu_l).max(v.nu_u);
+      dual_acc = dual_acc.max(v.lam_l).max(v.lam_u).max(v.nu_l).max(v.nu_u);
 
       // primal inequality residuals
       const Arr& ml = w.ml[k];
@@ -344,35 +353,34 @@ class OcpQpIpm {
       rows(k, z, row);
       w.rpl[k] = ml * (row - w.lb[k] + v.s_l - v.t_l);
       w.rpu[k] = mu * (w.ub[k] - row + v.s_u - v.t_u);
-      rp_max = std::max({rp_max, safe_max_abs(w.rpl[k]), safe_max_abs(w.rpu[k])});
-      const Arr present = ml.max(mu);
-      ineq_scale = std::max({ineq_scale, safe_max_abs(present * row), safe_max_abs(ml * w.lb[k]),
-                             safe_max_abs(mu * w.ub[k]), safe_max_abs(v.s_l), safe_max_abs(v.s_u)});
+      rp_acc = rp_acc.max(w.rpl[k].abs()).max(w.rpu[k].abs());
+      sp_acc = sp_acc.max((ml.max(mu) * row).abs()).max((ml * w.lb[k]).abs()).max((mu * w.ub[k]).abs())
+                   .max(v.s_l).max(v.s_u);
 
       // complementarity
       const Arr cl = v.lam_l * v.t_l, cu = v.lam_u * v.t_u, nl = v.nu_l * v.s_l, nu = v.nu_u * v.s_u;
-      comp_max = std::max({comp_max, cl.maxCoeff(), cu.maxCoeff(), nl.maxCoeff(), nu.maxCoeff()});
-      mu_sum += cl.sum() + cu.sum() + nl.sum() + nu.sum();
+      comp_acc = comp_acc.max(cl).max(cu).max(nl).max(nu);
+      mu_sum += (cl + cu + nl + nu).sum();
 
       // dynamics
       if (k < Ns) {
-        Vec<NX> Az = rws_.BA[k].lazyProduct(z);
+        const Vec<NX> Az = rws_.BA[k].lazyProduct(z);
         w.rb[k] = Az + w.bdata[k] - w.z[k + 1].template tail<NX>();
-        rb_max = std::max(rb_max, w.rb[k].template lpNorm<Eigen::Infinity>());
-        eq_scale = std::max({eq_scale, Az.template lpNorm<Eigen::Infinity>(),
-                             w.bdata[k].template lpNorm<Eigen::Infinity>(),
-                             w.z[k + 1].template tail<NX>().template lpNorm<Eigen::Infinity>()});
+        rb_acc = rb_acc.cwiseMax(w.rb[k].cwiseAbs());
+        sb_acc = sb_acc.cwiseMax(Az.cwiseAbs()).cwiseMax(w.bdata[k].cwiseAbs())
+                     .cwiseMax(w.z[k + 1].template tail<NX>().cwiseAbs());
       }
     }
-    res.stat = rz_max / stat_scale;
-    res.eq = rb_max / eq_scale;
-    res.ineq = rp_max / ineq_scale;
-    res.comp = comp_max / stat_scale;
+    const T stat_scale = std::max({T(1), sz_acc.maxCoeff(), ss_acc.maxCoeff()});
+    res.stat = std::max(rz_acc.maxCoeff(), rs_acc.maxCoeff()) / stat_scale;
+    res.eq = rb_acc.maxCoeff() / std::max(T(1), sb_acc.maxCoeff());
+    res.ineq = rp_acc.maxCoeff() / std::max(T(1), sp_acc.maxCoeff());
+    res.comp = comp_acc.maxCoeff() / stat_scale;
     res.stat_scale = stat_scale;
     res.mu = w.num_pairs > 0 ? mu_sum / static_cast<T>(w.num_pairs) : T(0);
-    res.dual_norm = dual;
+    res.dual_norm = std::max(dual_acc.maxCoeff(), pi_acc.maxCoeff());
     res.finite = std::isfinite(res.stat) && std::isfinite(res.eq) && std::isfinite(res.ineq) &&
-                 std::isfinite(res.comp) && std::isfinite(res.mu);
+                 std::isfinite(res.comp) && std::isfinite(res.mu) && std::isfinite(res.dual_norm);
     return res;
   }
 
@@ -380,7 +388,7 @@ class OcpQpIpm {
   static Arr soft_safe(const Arr& m, const Arr& s) { return (m > T(0)).select(s, Arr::Ones()); }
 
   // Slack/multiplier initialization of every stage from the current z and soft slacks s.
-  void init_ineq(T floor_t, T floor_l, bool keep_dual) {
+  ROCKET_QP_NOINLINE void init_ineq(T floor_t, T floor_l, bool keep_dual) {
     auto& w = ws_;
     for (std::size_t k = 0; k <= Ns; ++k) {
       Vars& v = w.v[k];
@@ -419,7 +427,7 @@ class OcpQpIpm {
   // dynamics (a dynamically consistent point whose rows sit near their bounds / box centres, cf.
   // the least-squares start of Mehrotra-type solvers). Slacks: t = max(row - lb + s, 1), soft
   // slacks absorb violations; multipliers lam = mu0 / t.
-  void init_cold(const Data& d, const Settings& s) {
+  ROCKET_QP_NOINLINE void init_cold(const Data& d, const Settings& s) {
     auto& w = ws_;
     for (std::size_t k = 0; k <= Ns; ++k) {
       auto& H = rws_.H[k];
@@ -473,7 +481,7 @@ class OcpQpIpm {
     }
   }
 
-  void init_warm(const Data& d, const Settings& s, const Solution& sol) {
+  ROCKET_QP_NOINLINE void init_warm(const Data& d, const Settings& s, const Solution& sol) {
     auto& w = ws_;
     for (std::size_t k = 0; k <= Ns; ++k) {
       if (k < Ns) {
@@ -519,18 +527,26 @@ class OcpQpIpm {
 
   // ---------------------------------------------------------------- Newton step
   // Barrier terms and the Riccati factorization for the current iterate.
-  void factorize(const Settings& s) {
+  ROCKET_QP_NOINLINE void factorize(const Settings& s) {
     auto& w = ws_;
     for (std::size_t k = 0; k <= Ns; ++k) {
       const Vars& v = w.v[k];
-      w.sig_l[k] = v.lam_l / v.t_l;
-      w.sig_u[k] = v.lam_u / v.t_u;
       const Arr& msl = w.msl[k];
       const Arr& msu = w.msu[k];
-      w.gam_l[k] = (msl > T(0)).select(w.Zl[k] + w.sig_l[k] + v.nu_l / soft_safe(msl, v.s_l), Arr::Ones());
-      w.gam_u[k] = (msu > T(0)).select(w.Zu[k] + w.sig_u[k] + v.nu_u / soft_safe(msu, v.s_u), Arr::Ones());
-      const Arr sig_eff = w.sig_l[k] - msl * w.sig_l[k].square() / w.gam_l[k] + w.sig_u[k] -
-                          msu * w.sig_u[k].square() / w.gam_u[k];
+      w.inv_t_l[k] = v.t_l.inverse();
+      w.inv_t_u[k] = v.t_u.inverse();
+      w.inv_s_l[k] = msl * soft_safe(msl, v.s_l).inverse();
+      w.inv_s_u[k] = msu * soft_safe(msu, v.s_u).inverse();
+      w.inv_lam_l[k] = w.ml[k] * soft_safe(w.ml[k], v.lam_l).inverse();
+      w.inv_lam_u[k] = w.mu[k] * soft_safe(w.mu[k], v.lam_u).inverse();
+      w.inv_nu_l[k] = msl * soft_safe(msl, v.nu_l).inverse();
+      w.inv_nu_u[k] = msu * soft_safe(msu, v.nu_u).inverse();
+      w.sig_l[k] = v.lam_l * w.inv_t_l[k];
+      w.sig_u[k] = v.lam_u * w.inv_t_u[k];
+      w.inv_gam_l[k] = (msl > T(0)).select(w.Zl[k] + w.sig_l[k] + v.nu_l * w.inv_s_l[k], Arr::Ones()).inverse();
+      w.inv_gam_u[k] = (msu > T(0)).select(w.Zu[k] + w.sig_u[k] + v.nu_u * w.inv_s_u[k], Arr::Ones()).inverse();
+      const Arr sig_eff = w.sig_l[k] * (T(1) - msl * w.sig_l[k] * w.inv_gam_l[k]) +
+                          w.sig_u[k] * (T(1) - msu * w.sig_u[k] * w.inv_gam_u[k]);
       auto& H = rws_.H[k];
       H = w.Hdata[k];
       if (k < Ns)
@@ -544,68 +560,59 @@ class OcpQpIpm {
 
   // Right-hand side from the complementarity targets (rcl.. in the workspace), Riccati solve and
   // recovery of the inequality steps into dvars.
-  void solve_newton(std::array<Vars, Ns + 1>& dvars) {
+  ROCKET_QP_NOINLINE void solve_newton(std::array<Vars, Ns + 1>& dvars) {
     auto& w = ws_;
     for (std::size_t k = 0; k <= Ns; ++k) {
-      const Vars& v = w.v[k];
       const Arr& msl = w.msl[k];
       const Arr& msu = w.msu[k];
-      w.w_l[k] = msl * (w.rsl[k] + w.rnl[k] / soft_safe(msl, v.s_l) + w.rcl[k] / v.t_l + w.sig_l[k] * w.rpl[k]);
-      w.w_u[k] = msu * (w.rsu[k] + w.rnu[k] / soft_safe(msu, v.s_u) + w.rcu[k] / v.t_u + w.sig_u[k] * w.rpu[k]);
-      const Arr h_l = w.rcl[k] / v.t_l + w.sig_l[k] * w.rpl[k] - w.sig_l[k] * w.w_l[k] / w.gam_l[k];
-      const Arr h_u = w.rcu[k] / v.t_u + w.sig_u[k] * w.rpu[k] - w.sig_u[k] * w.w_u[k] / w.gam_u[k];
+      const Arr ct_l = w.rcl[k] * w.inv_t_l[k] + w.sig_l[k] * w.rpl[k];
+      const Arr ct_u = w.rcu[k] * w.inv_t_u[k] + w.sig_u[k] * w.rpu[k];
+      w.w_l[k] = msl * (w.rsl[k] + w.rnl[k] * w.inv_s_l[k] + ct_l);
+      w.w_u[k] = msu * (w.rsu[k] + w.rnu[k] * w.inv_s_u[k] + ct_u);
+      const Arr h = (ct_l - w.sig_l[k] * w.w_l[k] * w.inv_gam_l[k]) - (ct_u - w.sig_u[k] * w.w_u[k] * w.inv_gam_u[k]);
       w.grad[k] = w.rz[k];
-      add_rows_transpose(k, h_l - h_u, w.grad[k]);
+      add_rows_transpose(k, h, w.grad[k]);
     }
     riccati_solve(rws_, w.grad, w.rb, Vec<NX>::Zero().eval(), w.dz, w.dpi);
     for (std::size_t k = 0; k <= Ns; ++k) {
       const Vars& v = w.v[k];
       Vars& d = dvars[k];
-      const Arr& msl = w.msl[k];
-      const Arr& msu = w.msu[k];
       Arr& dr = w.drow[k];
       rows(k, w.dz[k], dr);
-      d.s_l = msl * (-(w.w_l[k] + w.sig_l[k] * dr) / w.gam_l[k]);
-      d.s_u = msu * (-(w.w_u[k] - w.sig_u[k] * dr) / w.gam_u[k]);
+      d.s_l = -w.msl[k] * (w.w_l[k] + w.sig_l[k] * dr) * w.inv_gam_l[k];
+      d.s_u = -w.msu[k] * (w.w_u[k] - w.sig_u[k] * dr) * w.inv_gam_u[k];
       d.t_l = w.ml[k] * (dr + d.s_l + w.rpl[k]);
-      d.t_u = w.mu[k] * (-dr + d.s_u + w.rpu[k]);
-      d.lam_l = w.ml[k] * (-(w.rcl[k] + v.lam_l * d.t_l) / v.t_l);
-      d.lam_u = w.mu[k] * (-(w.rcu[k] + v.lam_u * d.t_u) / v.t_u);
-      d.nu_l = msl * (-(w.rnl[k] + v.nu_l * d.s_l) / soft_safe(msl, v.s_l));
-      d.nu_u = msu * (-(w.rnu[k] + v.nu_u * d.s_u) / soft_safe(msu, v.s_u));
+      d.t_u = w.mu[k] * (d.s_u + w.rpu[k] - dr);
+      d.lam_l = -(w.rcl[k] + v.lam_l * d.t_l) * w.inv_t_l[k];
+      d.lam_u = -(w.rcu[k] + v.lam_u * d.t_u) * w.inv_t_u[k];
+      d.nu_l = -(w.rnl[k] + v.nu_l * d.s_l) * w.inv_s_l[k];
+      d.nu_u = -(w.rnu[k] + v.nu_u * d.s_u) * w.inv_s_u[k];
     }
   }
 
-  static T max_step_arr(const Arr& x, const Arr& dx, T alpha) {
-    for (int i = 0; i < NI; ++i)
-      if (dx(i) < T(0)) alpha = std::min(alpha, -x(i) / dx(i));
-    return alpha;
-  }
-  // Largest alpha in [0,1] keeping all t, lam, s, nu >= 0; NaN if the step is not finite.
-  T max_step(const std::array<Vars, Ns + 1>& dvars) const {
-    T alpha = T(1);
-    bool finite = true;
+  // Largest alpha in [0,1] keeping all t, lam, s, nu >= 0 (uses the reciprocals of the current
+  // iterate from factorize()); NaN if the step is not finite.
+  ROCKET_QP_NOINLINE T max_step(const std::array<Vars, Ns + 1>& dvars) const {
+    const auto& w = ws_;
+    Arr acc = Arr::Zero();  // max of -dx/x
+    T check = T(0);         // sum of the primal-dual step, non-finite if any entry is
     for (std::size_t k = 0; k <= Ns; ++k) {
-      const Vars& v = ws_.v[k];
       const Vars& d = dvars[k];
-      alpha = max_step_arr(v.t_l, d.t_l, alpha);
-      alpha = max_step_arr(v.t_u, d.t_u, alpha);
-      alpha = max_step_arr(v.lam_l, d.lam_l, alpha);
-      alpha = max_step_arr(v.lam_u, d.lam_u, alpha);
-      alpha = max_step_arr(v.s_l, d.s_l, alpha);
-      alpha = max_step_arr(v.s_u, d.s_u, alpha);
-      alpha = max_step_arr(v.nu_l, d.nu_l, alpha);
-      alpha = max_step_arr(v.nu_u, d.nu_u, alpha);
-      finite = finite && (d.t_l + d.t_u + d.lam_l + d.lam_u + d.s_l + d.s_u + d.nu_l + d.nu_u).isFinite().all() &&
-               ws_.dz[k].allFinite() && (k == Ns || ws_.dpi[k].allFinite());
+      acc = acc.max(-d.t_l * w.inv_t_l[k]).max(-d.t_u * w.inv_t_u[k]).max(-d.lam_l * w.inv_lam_l[k])
+                .max(-d.lam_u * w.inv_lam_u[k]).max(-d.s_l * w.inv_s_l[k]).max(-d.s_u * w.inv_s_u[k])
+                .max(-d.nu_l * w.inv_nu_l[k]).max(-d.nu_u * w.inv_nu_u[k]);
+      check += (d.t_l + d.t_u + d.lam_l + d.lam_u + d.s_l + d.s_u + d.nu_l + d.nu_u).sum() + w.dz[k].sum();
+      if (k < Ns) check += w.dpi[k].sum();
     }
-    return finite ? alpha : std::numeric_limits<T>::quiet_NaN();
+    const T m = acc.maxCoeff();
+    if (!std::isfinite(check) || !std::isfinite(m)) return std::numeric_limits<T>::quiet_NaN();
+    return m > T(1) ? T(1) / m : T(1);
   }
 
   // One Mehrotra predictor-corrector iteration. Returns Solved when a step was taken. The centring
   // target never drops below mu_floor (a tenth of the complementarity tolerance): driving the
   // products further to zero only makes lam/t, and the Newton matrix, needlessly ill-conditioned.
-  QpStatus iterate(const Settings& s, T mu, T mu_floor) {
+  ROCKET_QP_NOINLINE QpStatus iterate(const Settings& s, T mu, T mu_floor) {
     auto& w = ws_;
     factorize(s);
     // predictor (affine scaling): complementarity target 0
@@ -648,18 +655,6 @@ class OcpQpIpm {
     const T alpha_max = max_step(w.dv);
     if (std::isnan(alpha_max)) return QpStatus::NonFinite;
     const T alpha = std::min(T(1), s.fraction_to_boundary * alpha_max);
-#ifdef ROCKET_QP_TRACE
-    for (std::size_t k = 0; k <= Ns; ++k) {
-      const Vars& v = w.v[k]; const Vars& d = w.dv[k];
-      const Arr* xs[8] = {&v.t_l,&v.t_u,&v.lam_l,&v.lam_u,&v.s_l,&v.s_u,&v.nu_l,&v.nu_u};
-      const Arr* ds[8] = {&d.t_l,&d.t_u,&d.lam_l,&d.lam_u,&d.s_l,&d.s_u,&d.nu_l,&d.nu_u};
-      const char* nm[8] = {"t_l","t_u","lam_l","lam_u","s_l","s_u","nu_l","nu_u"};
-      for (int j = 0; j < 8; ++j) for (int i = 0; i < NI; ++i)
-        if ((*ds[j])(i) < 0 && -(*xs[j])(i) / (*ds[j])(i) <= alpha_max * T(1.0000001))
-          std::printf("   limit %s k=%zu row=%d x=%.3e dx=%.3e row=%.3e drow=%.3e\n", nm[j], k, i, double((*xs[j])(i)), double((*ds[j])(i)), double(w.row[k](i)), double(w.drow[k](i)));
-    }
-    std::printf("   alpha_aff %.3e sigma %.3e alpha %.3e\n", double(alpha_aff), double(sigma), double(alpha));
-#endif
     if (alpha < s.min_step) return QpStatus::MinStep;
     for (std::size_t k = 0; k <= Ns; ++k) {
       w.z[k] += alpha * w.dz[k];
@@ -679,7 +674,21 @@ class OcpQpIpm {
   }
 
   // ---------------------------------------------------------------- output
-  void write_solution(const Data& d, Solution& sol) const {
+  static bool solution_finite(const Solution& sol) {
+    bool ok = std::isfinite(sol.objective) && std::isfinite(sol.res_stationarity) && std::isfinite(sol.res_equality) &&
+              std::isfinite(sol.res_inequality) && std::isfinite(sol.res_complementarity);
+    for (std::size_t k = 0; k <= Ns; ++k) {
+      ok = ok && sol.x[k].allFinite() && sol.lam_lbx[k].allFinite() && sol.lam_ubx[k].allFinite() &&
+           sol.lam_lg[k].allFinite() && sol.lam_ug[k].allFinite() && sol.sl_bx[k].allFinite() &&
+           sol.su_bx[k].allFinite() && sol.sl_g[k].allFinite() && sol.su_g[k].allFinite();
+      if (k < Ns)
+        ok = ok && sol.u[k].allFinite() && sol.pi[k].allFinite() && sol.lam_lbu[k].allFinite() &&
+             sol.lam_ubu[k].allFinite();
+    }
+    return ok;
+  }
+
+  ROCKET_QP_NOINLINE void write_solution(const Data& d, Solution& sol) const {
     const auto& w = ws_;
     T obj = T(0);
     for (std::size_t k = 0; k <= Ns; ++k) {

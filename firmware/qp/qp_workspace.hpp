@@ -17,14 +17,15 @@ struct RiccatiWorkspace {
   static constexpr int NX = Dims::nx, NU = Dims::nu, NZ = Dims::nz;
   static constexpr std::size_t Ns = static_cast<std::size_t>(Dims::horizon);
 
-  // Inputs of the factorization (filled by the caller).
+  // Inputs of the factorization (filled by the caller; BAt = BA' via riccati_set_dynamics()).
   std::array<Eigen::Matrix<T, NZ, NZ>, Ns + 1> H;   // nz x nz stage Hessians [R S; S' Q] (k = N: only the Q block)
   std::array<Eigen::Matrix<T, NX, NZ>, Ns> BA;      // nx x nz dynamics [B A]
+  std::array<Eigen::Matrix<T, NZ, NX>, Ns> BAt;     // nz x nx its transpose (column-major products)
 
   // Factorization.
   std::array<Eigen::Matrix<T, NX, NX>, Ns + 1> P;   // nx x nx cost-to-go Hessians (P_0 not formed)
-  std::array<Eigen::Matrix<T, NU, NU>, Ns> L;       // nu x nu lower Cholesky factor of R + B'PB (+S terms)
-  std::array<Eigen::Matrix<T, NU, NX>, Ns> LiS;     // nu x nx  L^{-1} (S + B'PA)
+  std::array<Eigen::Matrix<T, NU, NU>, Ns> L;       // nu x nu lower Cholesky factor of M_uu = R + B'PB
+  std::array<Eigen::Matrix<T, NX, NU>, Ns> L21;     // nx x nu  M_xu L^{-T}  (M_xu = S' + A'PB)
   std::array<Eigen::Matrix<T, NU, NX>, Ns> K;       // nu x nx  feedback gains u = K x + k
   int num_pivot_fallbacks = 0;                      // pivots replaced in the last factorization
 
@@ -74,8 +75,12 @@ struct IpmWorkspace {
   std::array<Arr, Ns + 1> rpl, rpu, rsl, rsu;          // primal (slack) and soft-stationarity residuals
 
   // Newton system (barrier terms eliminated into the stage Hessians / gradients).
+  std::array<Arr, Ns + 1> inv_t_l, inv_t_u;            // 1/t
+  std::array<Arr, Ns + 1> inv_s_l, inv_s_u;            // 1/s on soft sides, 0 elsewhere
+  std::array<Arr, Ns + 1> inv_lam_l, inv_lam_u;        // 1/lam on present sides, 0 elsewhere
+  std::array<Arr, Ns + 1> inv_nu_l, inv_nu_u;          // 1/nu on soft sides, 0 elsewhere
   std::array<Arr, Ns + 1> sig_l, sig_u;                // lam/t
-  std::array<Arr, Ns + 1> gam_l, gam_u;                // Zl + lam/t + nu/s on soft rows, 1 elsewhere
+  std::array<Arr, Ns + 1> inv_gam_l, inv_gam_u;        // 1/(Zl + lam/t + nu/s) on soft sides, 1 elsewhere
   std::array<Arr, Ns + 1> w_l, w_u;                    // soft-row condensed right-hand sides
   std::array<Arr, Ns + 1> rcl, rcu, rnl, rnu;          // complementarity right-hand sides
   std::array<Eigen::Matrix<T, NZ, 1>, Ns + 1> grad;    // Riccati gradient

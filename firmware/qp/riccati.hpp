@@ -6,12 +6,13 @@
 //
 // i.e. the linear system  H_k z_k + g_k + BA_k' pi_k - [0; pi_{k-1}] = 0  plus the dynamics.
 // The IPM calls it with the barrier-augmented Hessians for its Newton step; it is usable on its
-// own (fill ws.H and ws.BA, factorize once, solve for any number of right-hand sides).
+// own (fill ws.H and ws.BA, call riccati_set_dynamics(), factorize once, solve for any number of
+// right-hand sides).
 //
 // Factorization, backward k = N-1..0 ("classical" form, P_k only needs to be PSD):
 //   M_k = H_k + BA_k' P_{k+1} BA_k                    nz x nz
 //   L_k L_k' = M_k,uu                                 nu x nu Cholesky (pivot fallback)
-//   LiS_k = L_k^{-1} M_k,ux   K_k = -L_k^{-T} LiS_k   P_k = M_k,xx - LiS_k' LiS_k
+//   L21_k = M_k,xu L_k^{-T}   K_k = -(L21_k L_k^{-1})'   P_k = M_k,xx - L21_k L21_k'
 // Cost O(N (nx+nu)^3); no dense KKT matrix is ever formed.
 
 #include <array>
@@ -22,6 +23,17 @@
 
 #include "firmware/qp/qp_data.hpp"
 #include "firmware/qp/qp_workspace.hpp"
+
+// Large stage loops (here and in ipm.hpp) are kept out of line: it bounds the size of the
+// functions the compiler has to optimize (instrumented test builds otherwise take many minutes and
+// gigabytes per translation unit). Define ROCKET_QP_NOINLINE empty to let the compiler decide.
+#ifndef ROCKET_QP_NOINLINE
+#if defined(__GNUC__)
+#define ROCKET_QP_NOINLINE __attribute__((noinline))
+#else
+#define ROCKET_QP_NOINLINE
+#endif
+#endif
 
 namespace rocket::qp {
 
@@ -53,57 +65,78 @@ int small_cholesky(const Eigen::MatrixBase<Derived>& M, Eigen::Matrix<T, NU, NU>
   return fallbacks;
 }
 
-// y = L^{-1} y (forward substitution), rows of y are right-hand sides' rows.
-template <typename T, int NU, int NC>
-void forward_subst(const Eigen::Matrix<T, NU, NU>& L, Eigen::Matrix<T, NU, NC>& y) {
-  for (int i = 0; i < NU; ++i) {
-    for (int l = 0; l < i; ++l) y.row(i) -= L(i, l) * y.row(l);
-    y.row(i) *= T(1) / L(i, i);
+// X = X L^{-T} in place (column-wise forward substitution; X is nr x nu).
+template <typename T, int NU, int NR>
+void solve_right_lt(const Eigen::Matrix<T, NU, NU>& L, Eigen::Matrix<T, NR, NU>& X) {
+  for (int j = 0; j < NU; ++j) {
+    for (int l = 0; l < j; ++l) X.col(j) -= L(j, l) * X.col(l);
+    X.col(j) *= T(1) / L(j, j);
   }
 }
 
-// y = L^{-T} y (backward substitution).
-template <typename T, int NU, int NC>
-void backward_subst_t(const Eigen::Matrix<T, NU, NU>& L, Eigen::Matrix<T, NU, NC>& y) {
+// X = X L^{-1} in place (column-wise backward substitution; X is nr x nu).
+template <typename T, int NU, int NR>
+void solve_right_l(const Eigen::Matrix<T, NU, NU>& L, Eigen::Matrix<T, NR, NU>& X) {
+  for (int j = NU - 1; j >= 0; --j) {
+    for (int l = j + 1; l < NU; ++l) X.col(j) -= L(l, j) * X.col(l);
+    X.col(j) *= T(1) / L(j, j);
+  }
+}
+
+// y = L^{-1} y and y = L^{-T} y for one vector.
+template <typename T, int NU>
+void solve_l(const Eigen::Matrix<T, NU, NU>& L, Eigen::Matrix<T, NU, 1>& y) {
+  for (int i = 0; i < NU; ++i) {
+    T s = y(i);
+    for (int l = 0; l < i; ++l) s -= L(i, l) * y(l);
+    y(i) = s / L(i, i);
+  }
+}
+template <typename T, int NU>
+void solve_lt(const Eigen::Matrix<T, NU, NU>& L, Eigen::Matrix<T, NU, 1>& y) {
   for (int i = NU - 1; i >= 0; --i) {
-    for (int l = i + 1; l < NU; ++l) y.row(i) -= L(l, i) * y.row(l);
-    y.row(i) *= T(1) / L(i, i);
+    T s = y(i);
+    for (int l = i + 1; l < NU; ++l) s -= L(l, i) * y(l);
+    y(i) = s / L(i, i);
   }
 }
 
 }  // namespace detail
 
-// Factorize with ws.H and ws.BA. Returns the number of Cholesky pivots that had to be replaced
-// (0 for a strictly convex reduced problem).
+// Refresh ws.BAt from ws.BA (call after changing the dynamics).
 template <typename T, typename Dims>
-int riccati_factorize(RiccatiWorkspace<T, Dims>& ws, T pivot_min) {
+void riccati_set_dynamics(RiccatiWorkspace<T, Dims>& ws) {
+  for (std::size_t k = 0; k < ws.BA.size(); ++k) ws.BAt[k] = ws.BA[k].transpose();
+}
+
+// Factorize with ws.H, ws.BA / ws.BAt. Returns the number of Cholesky pivots that had to be
+// replaced (0 for a strictly convex reduced problem).
+template <typename T, typename Dims>
+ROCKET_QP_NOINLINE int riccati_factorize(RiccatiWorkspace<T, Dims>& ws, T pivot_min) {
   constexpr int NX = Dims::nx, NU = Dims::nu, NZ = Dims::nz;
   constexpr std::size_t Ns = static_cast<std::size_t>(Dims::horizon);
   int fallbacks = 0;
   ws.P[Ns] = ws.H[Ns].template bottomRightCorner<NX, NX>();
+  Eigen::Matrix<T, NX, NZ> PBA;
+  Eigen::Matrix<T, NZ, NZ> M;
   for (std::size_t kk = Ns; kk-- > 0;) {
-    const Eigen::Matrix<T, NX, NZ>& BA = ws.BA[kk];
-    const Eigen::Matrix<T, NX, NZ> PBA = ws.P[kk + 1].lazyProduct(BA);
-    Eigen::Matrix<T, NZ, NZ> M = ws.H[kk];
-    M.noalias() += BA.transpose().lazyProduct(PBA);
+    PBA.noalias() = ws.P[kk + 1].lazyProduct(ws.BA[kk]);
+    M = ws.H[kk];
+    M.noalias() += ws.BAt[kk].lazyProduct(PBA);
     fallbacks += detail::small_cholesky<T, NU>(M.template topLeftCorner<NU, NU>(), ws.L[kk], pivot_min);
-    // LiS = L^{-1} M_ux  (M_ux = S + B'PA), K = -L^{-T} LiS.
-    ws.LiS[kk] = M.template topRightCorner<NU, NX>();
-    detail::forward_subst<T, NU, NX>(ws.L[kk], ws.LiS[kk]);
-    ws.K[kk] = ws.LiS[kk];
-    detail::backward_subst_t<T, NU, NX>(ws.L[kk], ws.K[kk]);
-    ws.K[kk] = -ws.K[kk];
+    Eigen::Matrix<T, NX, NU>& L21 = ws.L21[kk];
+    L21 = M.template bottomLeftCorner<NX, NU>();
+    detail::solve_right_lt<T, NU, NX>(ws.L[kk], L21);
+    // K' = -L21 L^{-1}
+    Eigen::Matrix<T, NX, NU> Kt = -L21;
+    detail::solve_right_l<T, NU, NX>(ws.L[kk], Kt);
+    ws.K[kk] = Kt.transpose();
     if (kk > 0) {
       Eigen::Matrix<T, NX, NX>& P = ws.P[kk];
       P = M.template bottomRightCorner<NX, NX>();
-      P.noalias() -= ws.LiS[kk].transpose().lazyProduct(ws.LiS[kk]);
+      P.noalias() -= L21.lazyProduct(L21.transpose());
       // Keep P exactly symmetric (round-off would otherwise accumulate over the horizon).
-      for (int i = 0; i < NX; ++i)
-        for (int j = 0; j < i; ++j) {
-          const T s = T(0.5) * (P(i, j) + P(j, i));
-          P(i, j) = s;
-          P(j, i) = s;
-        }
+      P = (T(0.5) * (P + P.transpose())).eval();
     }
   }
   ws.num_pivot_fallbacks = fallbacks;
@@ -114,7 +147,7 @@ int riccati_factorize(RiccatiWorkspace<T, Dims>& ws, T pivot_min) {
 // dynamics offsets c and initial state x0, with the last factorization. Writes z (z_0's x part =
 // x0, z_N's u part = 0) and the dynamics multipliers pi.
 template <typename T, typename Dims>
-void riccati_solve(RiccatiWorkspace<T, Dims>& ws,
+ROCKET_QP_NOINLINE void riccati_solve(RiccatiWorkspace<T, Dims>& ws,
                    const std::array<Eigen::Matrix<T, Dims::nz, 1>, static_cast<std::size_t>(Dims::horizon) + 1>& g,
                    const std::array<Eigen::Matrix<T, Dims::nx, 1>, static_cast<std::size_t>(Dims::horizon)>& c,
                    const Eigen::Matrix<T, Dims::nx, 1>& x0,
@@ -123,18 +156,21 @@ void riccati_solve(RiccatiWorkspace<T, Dims>& ws,
   constexpr int NX = Dims::nx, NU = Dims::nu, NZ = Dims::nz;
   constexpr std::size_t Ns = static_cast<std::size_t>(Dims::horizon);
   ws.p[Ns] = g[Ns].template tail<NX>();
+  Eigen::Matrix<T, NX, 1> pbar;
+  Eigen::Matrix<T, NZ, 1> gk;
+  Eigen::Matrix<T, NU, 1> y;
   for (std::size_t kk = Ns; kk-- > 0;) {
-    Eigen::Matrix<T, NX, 1> pbar = ws.p[kk + 1];
+    pbar = ws.p[kk + 1];
     pbar.noalias() += ws.P[kk + 1].lazyProduct(c[kk]);
-    Eigen::Matrix<T, NZ, 1> gk = g[kk];
-    gk.noalias() += ws.BA[kk].transpose().lazyProduct(pbar);
-    Eigen::Matrix<T, NU, 1> y = gk.template head<NU>();
-    detail::forward_subst<T, NU, 1>(ws.L[kk], y);
+    gk = g[kk];
+    gk.noalias() += ws.BAt[kk].lazyProduct(pbar);
+    y = gk.template head<NU>();
+    detail::solve_l<T, NU>(ws.L[kk], y);
     if (kk > 0) {
       ws.p[kk] = gk.template tail<NX>();
-      ws.p[kk].noalias() -= ws.LiS[kk].transpose().lazyProduct(y);
+      ws.p[kk].noalias() -= ws.L21[kk].lazyProduct(y);
     }
-    detail::backward_subst_t<T, NU, 1>(ws.L[kk], y);
+    detail::solve_lt<T, NU>(ws.L[kk], y);
     ws.kff[kk] = -y;
   }
   z[0].template tail<NX>() = x0;
@@ -184,6 +220,7 @@ void riccati_load(const OcpQpData<T, Dims>& d, RiccatiWorkspace<T, Dims>& ws,
     g[k].template tail<NX>() = d.q[k];
     c[k] = d.b[k];
   }
+  riccati_set_dynamics(ws);
   ws.H[Ns].setZero();
   ws.H[Ns].template bottomRightCorner<NX, NX>() = d.Q[Ns];
   g[Ns].setZero();

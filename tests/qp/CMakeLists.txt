@@ -1,10 +1,25 @@
 # QP solver tests (firmware/qp) and the QP timing executable (built, not registered as a test).
-rocket_add_test(qp_riccati_test SOURCES test_riccati.cpp)
-rocket_add_test(qp_ipm_test SOURCES test_ipm.cpp)
+
+# Dense reference methods (dynamic sizes, compiled once).
+add_library(qp_test_reference STATIC dense_reference.cpp)
+target_link_libraries(qp_test_reference PRIVATE rocket_warnings PUBLIC rocket_firmware)
+
+rocket_add_test(qp_riccati_test SOURCES test_riccati.cpp LIBS qp_test_reference)
+rocket_add_test(qp_ipm_kkt_test SOURCES test_ipm_kkt.cpp LIBS qp_test_reference)
+rocket_add_test(qp_ipm_landing_test SOURCES test_ipm_landing.cpp LIBS qp_test_reference)
+rocket_add_test(qp_ipm_misc_test SOURCES test_ipm_misc.cpp LIBS qp_test_reference)
 
 # Zero-heap check: counts global operator new and, through the linker's --wrap, malloc/calloc/realloc.
 rocket_add_test(qp_alloc_test SOURCES test_alloc.cpp)
 target_link_options(qp_alloc_test PRIVATE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
 
+# Timing (Release): project flags, plus an AVX2/FMA build for comparison with AVX2-tuned solvers.
 add_executable(qp_timing qp_timing_main.cpp)
 target_link_libraries(qp_timing PRIVATE rocket_warnings rocket_firmware)
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag("-mavx2 -mfma" ROCKET_QP_HAVE_AVX2)
+if(ROCKET_QP_HAVE_AVX2)
+  add_executable(qp_timing_avx2 qp_timing_main.cpp)
+  target_link_libraries(qp_timing_avx2 PRIVATE rocket_warnings rocket_firmware)
+  target_compile_options(qp_timing_avx2 PRIVATE -mavx2 -mfma)
+endif()

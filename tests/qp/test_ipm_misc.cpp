@@ -1,0 +1,134 @@
+// IPM: infeasible hard problem made feasible by soft rows, float instantiation, warm start on a random problem, status strings.
+#include "tests/qp/ipm_test_util.hpp"
+
+namespace rocket::qp::test {
+namespace {
+
+// Hard state bound that no input can satisfy at stage 1 (p1 = p0 + v0 regardless of u).
+template <typename Dims>
+OcpQpData<double, Dims> unreachable_bound_problem(bool soft) {
+  OcpQpData<double, Dims> d;
+  for (std::size_t k = 0; k < 10; ++k) {
+    d.A[k] << 1.0, 1.0, 0.0, 1.0;
+    d.B[k] << 0.0, 1.0;
+    d.R[k](0, 0) = 1.0;
+    d.Q[k] = Eigen::Matrix2d::Identity();
+    d.lbu[k](0) = -1.0;
+    d.ubu[k](0) = 1.0;
+  }
+  d.Q[10] = Eigen::Matrix2d::Identity();
+  d.idxbx = {0};
+  d.soft_bx = {soft};
+  for (std::size_t k = 0; k <= 10; ++k) {
+    d.ubx[k](0) = 1.0;
+    d.Zu_bx[k](0) = 100.0;
+    d.zu_bx[k](0) = 10.0;
+  }
+  d.x0 << 0.0, 10.0;
+  return d;
+}
+
+TEST(QpIpm, HardInfeasibleBecomesFeasibleWithSoftConstraints) {
+  using Dims = OcpQpDims<2, 1, 10, 1, 0>;
+  Solver<Dims> hard;
+  const QpStatus st = hard.solve(unreachable_bound_problem<Dims>(false), default_settings<double>());
+  EXPECT_EQ(st, QpStatus::Infeasible) << to_string(st);
+  std::printf("hard-infeasible problem: %s after %d iterations\n", to_string(st), hard.sol->iterations);
+  EXPECT_TRUE(all_finite(*hard.sol));
+
+  const auto d = unreachable_bound_problem<Dims>(true);
+  Solver<Dims> soft;
+  ASSERT_EQ(soft.solve(d, tight_settings()), QpStatus::Solved);
+  EXPECT_GT(soft.sol->su_bx[1](0), 1.0);  // the bound is violated by the slack
+  const KktErrors e = kkt_errors(d, *soft.sol);
+  EXPECT_LT(e.max(), 1e-8);
+  EXPECT_GE(e.violated_soft, 1);
+  const Eigen::VectorXd y = dense_ipm(build_dense(d));
+  EXPECT_LT(primal_deviation(*soft.sol, y), 1e-6);
+}
+
+TEST(QpIpm, FloatSolvesWellScaledProblemToFloatPrecision) {
+  using Dims = OcpQpDims<4, 2, 20, 2, 2>;
+  auto d = random_ocp<Dims>(901u);
+  random_general_rows(d, 902u);
+  d.idxbx = {0, 2};
+  d.soft_bx = {false, true};
+  d.soft_g = {true, false};
+  d.x0 << 0.5, -0.3, 0.2, 0.1;
+  for (auto& l : d.lbu) l.setConstant(-0.3);
+  for (auto& l : d.ubu) l.setConstant(0.3);
+  for (std::size_t k = 0; k <= 20; ++k) {
+    d.lbx[k] << -2.0, -0.05;
+    d.ubx[k] << 2.0, 0.05;
+    d.lg[k] << -1.0, -2.0;
+    d.ug[k] << 1.0, 2.0;
+  }
+  set_soft_weights(d, 10.0, 1.0);
+  Solver<Dims> ref;
+  ASSERT_EQ(ref.solve(d, tight_settings()), QpStatus::Solved);
+  ASSERT_GT(kkt_errors(d, *ref.sol).active, 5);
+
+  const auto f = to_float(d);
+  auto ipm = std::make_unique<OcpQpIpm<float, Dims>>();
+  auto sol = std::make_unique<OcpQpSolution<float, Dims>>();
+  ASSERT_EQ(ipm->solve(f, default_settings<float>(), *sol), QpStatus::Solved);
+  double dev = 0.0;
+  for (std::size_t k = 0; k < 20; ++k) {
+    dev = std::max(dev, (sol->u[k].cast<double>() - ref.sol->u[k]).lpNorm<Eigen::Infinity>());
+    dev = std::max(dev, (sol->x[k + 1].cast<double>() - ref.sol->x[k + 1]).lpNorm<Eigen::Infinity>());
+  }
+  std::printf("float: %d iterations, max deviation from double %.2e  res %.2e %.2e %.2e %.2e\n", sol->iterations, dev,
+              double(sol->res_stationarity), double(sol->res_equality), double(sol->res_inequality),
+              double(sol->res_complementarity));
+  EXPECT_LT(dev, 1e-4);
+  EXPECT_LT(std::fabs(double(sol->objective) - ref.sol->objective), 1e-5 * std::max(1.0, std::fabs(ref.sol->objective)));
+  EXPECT_TRUE(sol->x.back().allFinite());
+}
+
+TEST(QpIpm, WarmStartFromNearbyRandomProblem) {
+  using Dims = OcpQpDims<4, 2, 20, 2, 2>;
+  auto d = random_ocp<Dims>(1001u);
+  random_general_rows(d, 1002u);
+  d.idxbx = {0, 1};
+  d.soft_g = {true, true};
+  set_soft_weights(d, 10.0, 1.0);
+  d.x0 << 0.5, -0.3, 0.2, 0.1;
+  for (auto& l : d.lbu) l.setConstant(-0.3);
+  for (auto& l : d.ubu) l.setConstant(0.3);
+  for (std::size_t k = 0; k <= 20; ++k) {
+    d.lbx[k].setConstant(-0.6);
+    d.ubx[k].setConstant(0.6);
+    d.lg[k].setConstant(-0.5);
+    d.ug[k].setConstant(0.5);
+  }
+  Solver<Dims> s;
+  ASSERT_EQ(s.solve(d, default_settings<double>()), QpStatus::Solved);
+  auto d2 = d;
+  d2.x0 += Eigen::Vector4d(0.01, -0.02, 0.01, 0.0);
+  for (auto& qk : d2.q) qk *= 1.01;
+  Solver<Dims> cold;
+  ASSERT_EQ(cold.solve(d2, default_settings<double>()), QpStatus::Solved);
+  auto st = default_settings<double>();
+  st.warm_start = true;
+  ASSERT_EQ(s.solve(d2, st), QpStatus::Solved);
+  std::printf("random nearby problem: cold %d iterations, warm %d iterations\n", cold.sol->iterations,
+              s.sol->iterations);
+  EXPECT_LT(s.sol->iterations, cold.sol->iterations);
+}
+
+TEST(QpIpm, StatusStringsAndDefaults) {
+  EXPECT_STREQ(to_string(QpStatus::Solved), "solved");
+  EXPECT_STREQ(to_string(QpStatus::MaxIterations), "max_iterations");
+  EXPECT_STREQ(to_string(QpStatus::MinStep), "min_step");
+  EXPECT_STREQ(to_string(QpStatus::NonFinite), "non_finite");
+  EXPECT_STREQ(to_string(QpStatus::Infeasible), "infeasible");
+  EXPECT_STREQ(to_string(QpStatus::InvalidInput), "invalid_input");
+  const auto sd = default_settings<double>();
+  const auto sf = OcpQpSettings<float>::default_settings();
+  EXPECT_FALSE(sd.warm_start);
+  EXPECT_GT(sd.max_iterations, 10);
+  EXPECT_GT(sf.tol_stationarity, sd.tol_stationarity);
+}
+
+}  // namespace
+}  // namespace rocket::qp::test
