@@ -61,6 +61,20 @@ class FlightController {
     reset();
   }
 
+  // Pre-flight initialization, outside the control loop (no time budget): solves the OCP from a cold
+  // guess at the expected initial state with up to `sqp_iterations` full-SQP iterations, so that the
+  // first tick is already a warm-started real-time iteration. Returns the status of that solve; on
+  // failure the controller stays uninitialized and the first step() starts cold.
+  mpc::SqpStatus initialize(const State& x_expected, int sqp_iterations) {
+    reset();
+    if (check_measurement(x_expected, settings_) != MeasurementStatus::Valid) return mpc::SqpStatus::InvalidInput;
+    solver_.cold_start(x_expected);
+    const mpc::SqpStatus st = solver_.solve(x_expected, sqp_iterations);
+    initialized_ = mpc::usable(st) && command_finite();
+    prepared_ = false;
+    return st;
+  }
+
   // Forget the plan: the next step() starts cold.
   void reset() {
     initialized_ = false;

@@ -2,7 +2,7 @@
 // Generated from codegen/missions/reference.toml by codegen/generate.py. DO NOT EDIT.
 // To change it, edit the mission file or codegen/*.py and run
 // `cmake --build <build> --target regenerate` (docs/adding-a-vehicle.md).
-// inputs-sha256: b896d085576d9e56761fc27b7ad189fbe957c526678fb1c5b4b8c22751f1681f
+// inputs-sha256: d0f5da79caf06305c24e499e7c4a4edd19613724b2c2e5e10ec90d2234efd247
 // (SHA-256 over the mission file bytes and the generator sources codegen/*.py)
 #pragma once
 

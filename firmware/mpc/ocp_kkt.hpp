@@ -2,7 +2,8 @@
 // KKT residual of the nonlinear OCP at a primal point (x, u) with the multipliers of a QP solution.
 // The QP built at (x, u) has the NLP's gradients and constraint Jacobians there, so evaluating its
 // optimality conditions at d = 0 gives the NLP's (multiplier signs as in qp_solution.hpp):
-//   stationarity   grad f + J' multipliers, relative to max(1, |grad f|)
+//   stationarity   grad f + J' multipliers, relative to max(1, largest |term| of that sum) (a sum of
+//                  large terms that cancel is only known to the precision of its terms)
 //   equality       max |F(x_k, u_k) - x_{k+1}|, relative to max(1, |x|)
 //   inequality     largest violation of a hard side (soft sides are absorbed by optimal slacks)
 //   complementarity largest |lambda * gap| and slack sign condition, relative to max(1, |grad f|, |lambda|)
@@ -52,7 +53,7 @@ KktResidual<T> ocp_kkt_residual(const qp::OcpQpData<T, typename Dims::Qp>& d, co
                                 const qp::OcpQpSolution<T, typename Dims::Qp>& m) {
   constexpr int N = Dims::horizon, NX = Dims::nx, NU = Dims::nu, NG = Dims::ng;
   KktResidual<T> r;
-  T grad_scale = T(1), x_scale = T(1), max_viol = T(0), max_comp = T(0), max_lam = T(1), max_stat = T(0);
+  T grad_scale = T(1), term_scale = T(1), x_scale = T(1), max_viol = T(0), max_comp = T(0), max_lam = T(1), max_stat = T(0);
   for (int k = 0; k <= N; ++k) {
     const auto sk = static_cast<std::size_t>(k);
     x_scale = std::fmax(x_scale, x[sk].cwiseAbs().maxCoeff());
@@ -60,8 +61,15 @@ KktResidual<T> ocp_kkt_residual(const qp::OcpQpData<T, typename Dims::Qp>& d, co
     Eigen::Matrix<T, NX, 1> gx = d.Q[sk] * x[sk] + d.q[sk];
     if (k < N) gx += d.S[sk].transpose() * u[sk];
     grad_scale = std::fmax(grad_scale, gx.cwiseAbs().maxCoeff());
-    if (k < N) gx += d.A[sk].transpose() * m.pi[sk];
-    if (k > 0) gx -= m.pi[sk - 1];
+    if (k < N) {
+      const Eigen::Matrix<T, NX, 1> Api = d.A[sk].transpose() * m.pi[sk];
+      term_scale = std::fmax(term_scale, Api.cwiseAbs().maxCoeff());
+      gx += Api;
+    }
+    if (k > 0) {
+      term_scale = std::fmax(term_scale, m.pi[sk - 1].cwiseAbs().maxCoeff());
+      gx -= m.pi[sk - 1];
+    }
     if (k > 0) {
       for (int i = 0; i < Dims::nbx; ++i) {
         const auto si = static_cast<std::size_t>(i);
@@ -78,7 +86,10 @@ KktResidual<T> ocp_kkt_residual(const qp::OcpQpData<T, typename Dims::Qp>& d, co
     if (k < N) {
       gu = d.R[sk] * u[sk] + d.S[sk] * x[sk] + d.r[sk];
       grad_scale = std::fmax(grad_scale, gu.cwiseAbs().maxCoeff());
-      gu += d.B[sk].transpose() * m.pi[sk] - (m.lam_lbu[sk] - m.lam_ubu[sk]);
+      const Eigen::Matrix<T, NU, 1> Bpi = d.B[sk].transpose() * m.pi[sk];
+      term_scale = std::fmax(term_scale, Bpi.cwiseAbs().maxCoeff());
+      term_scale = std::fmax(term_scale, (m.lam_lbu[sk] - m.lam_ubu[sk]).cwiseAbs().maxCoeff());
+      gu += Bpi - (m.lam_lbu[sk] - m.lam_ubu[sk]);
       for (int i = 0; i < NU; ++i) {
         detail::side_residual(u[sk][i] - d.lbu[sk][i], m.lam_lbu[sk][i], false, T(0), T(0), max_viol, max_comp,
                               max_lam);
@@ -107,7 +118,7 @@ KktResidual<T> ocp_kkt_residual(const qp::OcpQpData<T, typename Dims::Qp>& d, co
   }
   T max_defect = T(0);
   for (int k = 0; k < N; ++k) max_defect = std::fmax(max_defect, defects[static_cast<std::size_t>(k)].cwiseAbs().maxCoeff());
-  r.stationarity = max_stat / grad_scale;
+  r.stationarity = max_stat / std::fmax(grad_scale, term_scale);
   r.equality = max_defect / x_scale;
   r.inequality = max_viol / x_scale;
   r.complementarity = max_comp / std::fmax(grad_scale, max_lam);

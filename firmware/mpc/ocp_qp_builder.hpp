@@ -8,11 +8,10 @@
 #include <cmath>
 #include <limits>
 
-#include <Eigen/Eigenvalues>
-
 #include "firmware/generated/rocket_dims.hpp"
 #include "firmware/model/rk4_integrator.hpp"
 #include "firmware/mpc/ocp_config.hpp"
+#include "firmware/mpc/symmetric_eigen.hpp"
 #include "firmware/qp/qp_data.hpp"
 
 namespace rocket::mpc {
@@ -116,12 +115,13 @@ void set_stage_exact_hessian(int k, const OcpConfig<T>& c, const model::State<T>
   model::StateInputHessian<T> M = H_dyn;
   M.template topLeftCorner<NX, NX>() += d.Q[sk];
   M.template bottomRightCorner<NU, NU>() += d.R[sk];
-  Eigen::SelfAdjointEigenSolver<model::StateInputHessian<T>> eig(M);
-  Eigen::Matrix<T, NX + NU, 1> lambda = eig.eigenvalues();
+  Eigen::Matrix<T, NX + NU, 1> lambda;
+  model::StateInputHessian<T> V;
+  (void)symmetric_eigen<T, NX + NU>(M, lambda, V);
   const T floor = min_eigenvalue * std::fmax(T(1), lambda.cwiseAbs().maxCoeff());
   if (lambda.minCoeff() < floor) {
     lambda = lambda.cwiseMax(floor);
-    M = eig.eigenvectors() * lambda.asDiagonal() * eig.eigenvectors().transpose();
+    M = V * lambda.asDiagonal() * V.transpose();
   }
   Eigen::Matrix<T, NX + NU, 1> z;
   z << xbar, ubar;

@@ -10,6 +10,17 @@ enum class HessianMode : unsigned char {
   Exact,        // cost Hessian + sum_k Hessian of pi_k' F_k, projected stage-wise onto the PD cone
 };
 
+// QP settings for the SQP: the IPM defaults, with a warm-start complementarity floor of 100 x the cost
+// gradient scale. A shifted primal-dual warm start is often wrong about which constraints are active
+// (early in the descent, every tick); starting that far from the boundary keeps the IPM robust and
+// costs fewer iterations than a tight floor (reference landing: median 7 per tick against 10 at 1e-2).
+template <typename T>
+qp::OcpQpSettings<T> sqp_qp_settings() {
+  qp::OcpQpSettings<T> s;
+  s.warm_start_mu = T(100);
+  return s;
+}
+
 template <typename T>
 struct SqpSettings {
   static constexpr bool is_double = sizeof(T) >= 8;
@@ -19,15 +30,17 @@ struct SqpSettings {
   T armijo = T(1e-4);                                   // sufficient-decrease fraction of the merit
   T backtrack = T(0.5);                                 // step reduction per line-search trial
   int max_backtracks = 20;                              // line-search trials per iteration
-  T merit_penalty_margin = T(1.1);                      // nu = margin * max |pi| (L1 merit on defects)
+  T merit_penalty_margin = T(1.1);                      // L1 merit: weight of each defect >= margin * |its pi|
   HessianMode rti_hessian = HessianMode::GaussNewton;   // Hessian of feedback()
   HessianMode full_hessian = HessianMode::Exact;        // Hessian of solve() once close (see exact_below_kkt)
   T exact_below_kkt = T(1e-3);                          // full mode: Gauss-Newton until the KKT residual is below
+  int exact_after_iterations = 1000;                    // ... or until this many SQP iterations
   T full_qp_tolerance = is_double ? T(1e-10) : T(1e-5); // full mode: all four QP tolerances
   T merit_noise = is_double ? T(1e-11) : T(1e-5);       // relative merit change treated as round-off
   T hessian_min_eigenvalue = is_double ? T(1e-8) : T(1e-5);  // projection floor, relative to max(1, |H|)
-  qp::OcpQpSettings<T> qp{};                            // settings of every QP solve
-  int rti_qp_max_iterations = 30;                       // RTI: QP iteration cap per tick
+  qp::OcpQpSettings<T> qp = sqp_qp_settings<T>();                            // settings of every QP solve
+  int rti_qp_max_iterations = 20;                       // RTI: QP iteration cap per tick (bounds the tick)
+  T rti_qp_tolerance = is_double ? T(1e-6) : T(1e-5);   // RTI: all four QP tolerances (<= 0: settings.qp's)
   int cold_qp_max_iterations = 200;                     // first solve / after reset: cold-start cap
 };
 

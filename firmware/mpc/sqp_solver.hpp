@@ -120,7 +120,7 @@ class SqpSolver {
     stats_ = SqpStats<T>{};
     stats_.sqp_iterations = 1;
     const int cap = has_duals_ ? settings_.rti_qp_max_iterations : settings_.cold_qp_max_iterations;
-    const qp::QpStatus qs = solve_qp(x0, cap);
+    const qp::QpStatus qs = solve_qp(x0, cap, settings_.rti_qp_tolerance);
     stats_.step = T(1);
     if (!qp_usable(qs)) return SqpStatus::QpFailed;
     for (std::size_t k = 0; k <= Ns; ++k) x_[k] = qp_sol_.x[k];
@@ -136,18 +136,21 @@ class SqpSolver {
     const int cap_sqp = max_iterations >= 0 ? max_iterations : settings_.max_iterations;
     stats_ = SqpStats<T>{};
     x_[0] = x0;
-    T nu = T(0);
     for (int it = 0;; ++it) {
       if (!linearize(false)) return SqpStatus::NonFinite;
       stats_.objective = nlp_objective(x_, u_);
       if (has_duals_) {
-        stats_.kkt = ocp_kkt_residual<T, Dims>(data_, x_, u_, defects_, qp_sol_).max();
+        if (it == 0) multipliers_ = qp_sol_;  // warm start: the previous solution's multipliers
+        stats_.kkt = ocp_kkt_residual<T, Dims>(data_, x_, u_, defects_, multipliers_).max();
         if (stats_.kkt <= settings_.kkt_tolerance) return SqpStatus::Solved;
-        // Far from a solution the Gauss-Newton model steps further; close to it the exact Hessian
-        // converges quadratically.
-        if (settings_.full_hessian == HessianMode::Exact && stats_.kkt <= settings_.exact_below_kkt) {
+        // Far from a solution the Gauss-Newton model steps further; close to it (or once Gauss-Newton
+        // stalls) the exact Hessian converges quadratically.
+        if (settings_.full_hessian == HessianMode::Exact &&
+            (stats_.kkt <= settings_.exact_below_kkt || it >= settings_.exact_after_iterations)) {
           add_exact_hessian();
         }
+      } else if (it == 0) {
+        multipliers_.set_zero();
       }
       const T model_at_iterate = ocp_objective<T, Dims>(data_, x_, u_);
       if (it >= cap_sqp) return SqpStatus::MaxIterations;
@@ -162,18 +165,17 @@ class SqpSolver {
       const qp::QpStatus qs = solve_qp(x0, cap, qp_tol);
       if (!qp_usable(qs)) return SqpStatus::QpFailed;
 
-      // L1 merit phi = J + nu * sum_k |defect_k|_1, nu above the largest multiplier.
-      T max_pi = T(0);
-      for (std::size_t k = 0; k < Ns; ++k) max_pi = std::fmax(max_pi, qp_sol_.pi[k].cwiseAbs().maxCoeff());
-      nu = std::fmax(nu, settings_.merit_penalty_margin * max_pi);
-      const T defect_l1 = sum_defects_l1();
-      const T phi0 = stats_.objective + nu * defect_l1;
-      const T predicted = model_at_iterate - qp_sol_.objective + nu * defect_l1;  // QP model decrease
+      // Weighted L1 merit phi = J + sum_k w_k' |defect_k|, one weight per defect component kept above
+      // its multiplier (Powell's update: weights may come down, never below margin * |pi|).
+      update_merit_weights(it == 0);
+      const T defect_l1 = weighted_defects_l1(defects_);
+      const T phi0 = stats_.objective + defect_l1;
+      const T predicted = model_at_iterate - qp_sol_.objective + defect_l1;  // QP model decrease
       T alpha = T(1);
       bool accepted = false;
       for (int bt = 0; bt <= settings_.max_backtracks; ++bt) {
         trial(alpha);
-        const T phi = nlp_objective(xt_, ut_) + nu * trial_defects_l1();
+        const T phi = nlp_objective(xt_, ut_) + trial_defects_l1();
         const T noise = settings_.merit_noise * std::fmax(T(1), std::fabs(phi0));
         if (std::isfinite(phi) && (phi <= phi0 - settings_.armijo * alpha * std::fmax(predicted, T(0)) + noise)) {
           accepted = true;
@@ -184,9 +186,10 @@ class SqpSolver {
       if (!accepted) return SqpStatus::LineSearchFailed;
       x_ = xt_;
       u_ = ut_;
+      blend_multipliers(alpha);
       stats_.step = alpha;
 #ifdef SQP_TRACE
-      SQP_TRACE(it, stats_.kkt, stats_.objective, phi0, predicted, alpha, qp_sol_.iterations, stats_.max_defect, nu);
+      SQP_TRACE(it, stats_.kkt, stats_.objective, phi0, predicted, alpha, qp_sol_.iterations, stats_.max_defect, T(0));
 #endif
     }
   }
@@ -235,11 +238,28 @@ class SqpSolver {
     return std::isfinite(max_defect);
   }
 
+  // Multiplier iterate after a step of length alpha towards the QP's multipliers.
+  void blend_multipliers(T alpha) {
+    QpSolution& m = multipliers_;
+    const QpSolution& q = qp_sol_;
+    for (std::size_t k = 0; k <= Ns; ++k) {
+      if (k < Ns) {
+        m.pi[k] += alpha * (q.pi[k] - m.pi[k]);
+        m.lam_lbu[k] += alpha * (q.lam_lbu[k] - m.lam_lbu[k]);
+        m.lam_ubu[k] += alpha * (q.lam_ubu[k] - m.lam_ubu[k]);
+      }
+      m.lam_lbx[k] += alpha * (q.lam_lbx[k] - m.lam_lbx[k]);
+      m.lam_ubx[k] += alpha * (q.lam_ubx[k] - m.lam_ubx[k]);
+      m.lam_lg[k] += alpha * (q.lam_lg[k] - m.lam_lg[k]);
+      m.lam_ug[k] += alpha * (q.lam_ug[k] - m.lam_ug[k]);
+    }
+  }
+
   // Replaces the stage costs of data_ by the projected exact Lagrangian Hessian at the iterate.
   void add_exact_hessian() {
     for (std::size_t k = 0; k < Ns; ++k) {
       model::StateInputHessian<T> H;
-      model::rk4_step_lagrangian_hessian<Dims::substeps>(x_[k], u_[k], params_, config_.interval, qp_sol_.pi[k], H);
+      model::rk4_step_lagrangian_hessian<Dims::substeps>(x_[k], u_[k], params_, config_.interval, multipliers_.pi[k], H);
       set_stage_exact_hessian<T, Dims>(static_cast<int>(k), config_, x_[k], u_[k], H, settings_.hessian_min_eigenvalue,
                                        data_);
     }
@@ -286,9 +306,17 @@ class SqpSolver {
     qp_sol_.su_g[k] = qp_sol_.su_g[from];
   }
 
-  T sum_defects_l1() const {
+  void update_merit_weights(bool first) {
+    const T m = settings_.merit_penalty_margin;
+    for (std::size_t k = 0; k < Ns; ++k) {
+      const State lower = m * qp_sol_.pi[k].cwiseAbs();
+      merit_weights_[k] = first ? lower : State(lower.cwiseMax(T(0.5) * (merit_weights_[k] + lower)));
+    }
+  }
+
+  T weighted_defects_l1(const std::array<State, Ns>& d) const {
     T s = T(0);
-    for (std::size_t k = 0; k < Ns; ++k) s += defects_[k].template lpNorm<1>();
+    for (std::size_t k = 0; k < Ns; ++k) s += merit_weights_[k].dot(d[k].cwiseAbs());
     return s;
   }
 
@@ -302,7 +330,7 @@ class SqpSolver {
     T s = T(0);
     for (std::size_t k = 0; k < Ns; ++k) {
       const State next = model::rk4_step<Dims::substeps>(xt_[k], ut_[k], params_, config_.interval);
-      s += (next - xt_[k + 1]).template lpNorm<1>();
+      s += merit_weights_[k].dot((next - xt_[k + 1]).cwiseAbs());
     }
     return s;
   }
@@ -315,9 +343,11 @@ class SqpSolver {
   StateTrajectory xt_{};      // line-search trial point
   InputTrajectory ut_{};
   std::array<State, Ns> defects_{};  // F(x_k, u_k) - x_{k+1} at the current iterate
+  std::array<State, Ns> merit_weights_{};  // full mode: L1 merit weight of each defect component
   QpData data_{};
   bool exact_in_data_ = false;  // data_ holds exact-Hessian stage costs
-  QpSolution qp_sol_{};       // QP solution; its duals are the iterate's multipliers
+  QpSolution qp_sol_{};       // last QP solution (the warm start of the next QP)
+  QpSolution multipliers_{};  // full mode: multiplier iterate (damped like the primal step)
   qp::OcpQpIpm<T, QpDims> qp_{};
   SqpStats<T> stats_{};
   bool has_duals_ = false;    // qp_sol_ holds multipliers usable as a warm start

@@ -260,7 +260,6 @@ class OcpQpIpm {
       for (int i = 0; i < NG; ++i)
         set_row(OG + i, d.lg[k](i), d.ug[k](i), d.soft_g[static_cast<std::size_t>(i)], d.Zl_g[k](i), d.Zu_g[k](i),
                 d.zl_g[k](i), d.zu_g[k](i));
-      scale = std::max({scale, w.zl[k].abs().maxCoeff(), w.zu[k].abs().maxCoeff()});
       pairs += static_cast<int>(ml.sum() + mu.sum() + msl.sum() + msu.sum());
     }
     w.num_pairs = pairs;
@@ -371,8 +370,10 @@ class OcpQpIpm {
                      .cwiseMax(w.z[k + 1].template tail<NX>().cwiseAbs());
       }
     }
-    const T stat_scale = std::max({T(1), sz_acc.maxCoeff(), ss_acc.maxCoeff()});
-    res.stat = std::max(rz_acc.maxCoeff(), rs_acc.maxCoeff()) / stat_scale;
+    // Each block relative to its own terms: the soft-slack rows to the slack penalties (possibly much
+    // larger than the cost gradient), everything else to the cost and multiplier terms.
+    const T stat_scale = std::max(T(1), sz_acc.maxCoeff());
+    res.stat = std::max(rz_acc.maxCoeff() / stat_scale, rs_acc.maxCoeff() / std::max(T(1), ss_acc.maxCoeff()));
     res.eq = rb_acc.maxCoeff() / std::max(T(1), sb_acc.maxCoeff());
     res.ineq = rp_acc.maxCoeff() / std::max(T(1), sp_acc.maxCoeff());
     res.comp = comp_acc.maxCoeff() / stat_scale;

@@ -33,6 +33,8 @@ class MpcController final : public Controller {
     MonotonicClock clock;
     clock.now_ns = &steady_now_ns;
     fc_->configure(ocp, mpc::SqpSettings<T>{}, settings, clock);
+    // Pre-flight: the plan for the expected start state is solved before the first tick.
+    (void)fc_->initialize(scenario.initial.state.template cast<T>(), settings.init_sqp_iterations);
   }
 
   ControllerOutput step(double /*t*/, const Vec6& measurement) override {
