@@ -5,6 +5,7 @@ project(rocket_mpc VERSION 0.1.0 LANGUAGES CXX)
 option(ROCKET_BUILD_HOST "Build the desktop simulator, Ipopt reference and tests" ON)
 option(ROCKET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ROCKET_REQUIRE_IPOPT "Fail configuration when Ipopt (host verification only) is missing" OFF)
+option(ROCKET_BUILD_TARGETS "Build the flight target images and target-side tests (cross presets)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -24,6 +25,11 @@ if(ROCKET_SANITIZE)
 endif()
 
 add_subdirectory(firmware)
+
+if(ROCKET_BUILD_TARGETS)
+  enable_testing()
+  add_subdirectory(firmware/targets)
+endif()
 
 if(ROCKET_BUILD_HOST)
   # Ipopt: offline verification on the host only; it never links into firmware/.

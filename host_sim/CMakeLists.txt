@@ -22,8 +22,9 @@ add_library(rocket_sim STATIC
   sim/outcome.cpp
   sim/report.cpp
   sim/run_output.cpp
-  sim/simulator.cpp
-  sim/svg_plots.cpp)
+  sim/run_plots.cpp
+  sim/simulator.cpp)
+include(${CMAKE_CURRENT_SOURCE_DIR}/sim/run_plots.cmake)  # ROCKET_PLOT_PYTHON / ROCKET_PLOT_SCRIPT for sim/run_plots.cpp
 target_include_directories(rocket_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rocket_sim
   PUBLIC rocket_firmware Eigen3::Eigen nlohmann_json::nlohmann_json
@@ -39,6 +40,18 @@ add_library(rocket_sim_controllers STATIC
   controllers/registry.cpp)
 target_link_libraries(rocket_sim_controllers PUBLIC rocket_sim PRIVATE rocket_warnings)
 
+# Ipopt reference (host verification only, never in firmware/), built only when pkg-config finds Ipopt:
+#   rocket_ipopt   the landing TNLP, its solver wrapper and the "ipopt" controller (host_sim/ipopt/)
+#   rocket_verify  the `rocketsim verify` harness (host_sim/verify/)
+if(TARGET PkgConfig::IPOPT)
+  add_library(rocket_ipopt STATIC ipopt/landing_tnlp.cpp ipopt/ipopt_solver.cpp controllers/ipopt_controller.cpp)
+  target_link_libraries(rocket_ipopt PUBLIC rocket_sim PRIVATE PkgConfig::IPOPT rocket_warnings)
+  add_library(rocket_verify STATIC verify/verify.cpp)
+  target_link_libraries(rocket_verify PUBLIC rocket_ipopt rocket_sim_controllers PRIVATE rocket_warnings)
+  target_link_libraries(rocket_sim_controllers PRIVATE rocket_ipopt)
+  target_compile_definitions(rocket_sim_controllers PRIVATE ROCKET_HAVE_IPOPT=1)
+endif()
+
 add_executable(rocketsim
   cli/main.cpp
   cli/human_summary.cpp
@@ -46,3 +59,13 @@ add_executable(rocketsim
   cli/stub_commands.cpp)
 target_link_libraries(rocketsim PRIVATE rocket_sim_controllers CLI11::CLI11 rocket_warnings)
 target_compile_definitions(rocketsim PRIVATE ROCKET_VERSION="${PROJECT_VERSION}")
+target_sources(rocketsim PRIVATE cli/verify_command.cpp)
+# rocketsim pil: the controller on the emulated flight target (host_sim/pil/, docs/targets.md)
+target_sources(rocketsim PRIVATE cli/pil_command.cpp pil/tcp_link.cpp pil/qemu_process.cpp pil/pil_controller.cpp
+               pil/native_twin.cpp)
+target_compile_definitions(rocketsim PRIVATE ROCKET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_source_files_properties(pil/native_twin.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+if(TARGET PkgConfig::IPOPT)
+  target_link_libraries(rocketsim PRIVATE rocket_verify)
+  target_compile_definitions(rocketsim PRIVATE ROCKET_HAVE_IPOPT=1)
+endif()

@@ -10,7 +10,7 @@ function(rocket_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
 endfunction()
 
-foreach(area model qp mpc app sim codegen)
+foreach(area model qp mpc app sim codegen ipopt comm)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

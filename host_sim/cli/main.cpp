@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "host_sim/cli/commands.hpp"
+#include "host_sim/cli/pil_command.hpp"
+#include "host_sim/cli/verify_command.hpp"
 #include "host_sim/common/errors.hpp"
 #include "host_sim/controllers/registry.hpp"
 #include "host_sim/plant/plant_factory.hpp"
@@ -82,7 +84,7 @@ int main(int argc, char** argv) {
   simulate->add_option("--plant", sim.plant, "simulated truth (default rk4)")
       ->type_name("NAME")
       ->check(CLI::IsMember(rocket::sim::plant_names()));
-  simulate->add_option("--out", sim.out_dir, "write DIR/log.csv, DIR/summary.json, DIR/plots.svg")->type_name("DIR");
+  simulate->add_option("--out", sim.out_dir, "write DIR/log.csv, DIR/summary.json and PNG figures")->type_name("DIR");
   CLI::Option* t_max_opt =
       simulate->add_option("--t-max", t_max, "simulated time limit [s] (default: simulation.t_max)")
           ->type_name("SECONDS")
@@ -93,12 +95,26 @@ int main(int argc, char** argv) {
   simulate->add_flag("--print-scenario", sim.print_scenario, "print the resolved scenario (JSON) and exit");
   simulate->footer(controller_footer());
 
-  // verify
-  std::string verify_scenario;
-  bool verify_json = false;
+  // verify (docs/verification.md)
+  rocket::sim::cli::VerifyCommandOptions ver;
   CLI::App* verify = app.add_subcommand("verify", "converged SQP against Ipopt on the discretized problem");
-  verify->add_option("--scenario", verify_scenario, "scenario file (TOML)")->type_name("FILE");
-  verify->add_flag("--json", verify_json, "print the result as one JSON object on stdout");
+  verify->add_option("--scenario", ver.scenario_file, "scenario file (TOML)")->type_name("FILE");
+  verify->add_flag("--json", ver.json, "print the result as one JSON object on stdout");
+  verify->add_option("--samples", ver.samples, "at most N sample states (default: all)")
+      ->type_name("N")
+      ->check(CLI::PositiveNumber);
+  verify->add_option("--random", ver.random, "random envelope points besides the 64 corners (default 16)")
+      ->type_name("N")
+      ->check(CLI::NonNegativeNumber);
+  verify->add_option("--every", ver.every, "trajectory sample period [s] (default 1)")
+      ->type_name("SECONDS")
+      ->check(CLI::PositiveNumber);
+  verify->add_option("--lead", ver.lead, "RTI closed loop before an envelope sample [s] (default 1)")
+      ->type_name("SECONDS")
+      ->check(CLI::NonNegativeNumber);
+  verify->add_flag("--closed-loop", ver.closed_loop, "also fly the RTI and Ipopt-every-tick landings and compare");
+  verify->add_flag("--require-agree", ver.require_agree, "exit 3 unless every sample agrees");
+  verify->add_flag("--quiet", ver.quiet, "no per-sample progress on stderr");
 
   // bench
   long bench_ticks = 0;
@@ -146,6 +162,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"cortex-m7"}));
   pil->add_option("--scenario", pil_scenario, "scenario file (TOML)")->type_name("FILE");
   pil->add_flag("--json", pil_json, "print the result as one JSON object on stdout");
+  std::string pil_firmware;
+  pil->add_option("--firmware", pil_firmware, "target image (default: build/cortex-m7/firmware/targets/rocket_pil_mps2)")
+      ->type_name("FILE");
 
   try {
     app.parse(argc, argv);
@@ -164,7 +183,7 @@ int main(int argc, char** argv) {
       return rocket::sim::cli::run_simulate(sim);
     }
     if (verify->parsed()) {
-      rocket::sim::cli::not_implemented("verify");
+      return rocket::sim::cli::run_verify_command(ver);
     }
     if (bench->parsed()) {
       rocket::sim::cli::not_implemented("bench");
@@ -173,7 +192,7 @@ int main(int argc, char** argv) {
       rocket::sim::cli::not_implemented("montecarlo");
     }
     if (pil->parsed()) {
-      rocket::sim::cli::not_implemented("pil");
+      return rocket::sim::cli::run_pil({pil_target, pil_scenario, pil_firmware, pil_json});
     }
     return report_error(json_requested, ExitCode::kExitBadInput, "a subcommand is required");
   } catch (const CommandError& e) {

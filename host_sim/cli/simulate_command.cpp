@@ -1,4 +1,5 @@
 // rocketsim simulate: one closed-loop landing.
+#include <filesystem>
 #include <iostream>
 
 #include "host_sim/cli/commands.hpp"
@@ -42,13 +43,21 @@ int run_simulate(const SimulateOptions& opt) {
   const SimulationResult named = simulate(scenario, *controller, *plant, sim_opt);
 
   if (!opt.out_dir.empty()) {
+    PlotResult plots;
     try {
-      write_run_outputs(opt.out_dir, scenario, named);
+      plots = write_run_outputs(opt.out_dir, scenario, named);
     } catch (const std::exception& e) {
       throw CommandError(kExitRuntimeError, std::string("--out: ") + e.what());
     }
+    if (!plots.written) {  // the CSV and JSON are written: a warning, not an error (exit code unchanged)
+      std::cerr << "rocketsim simulate: warning: " << plots.warning << "\n";
+    }
     if (!opt.quiet) {
-      std::cerr << "rocketsim simulate: wrote " << opt.out_dir << "/{log.csv,summary.json,plots.svg}\n";
+      std::cerr << "rocketsim simulate: wrote " << opt.out_dir << "/{log.csv,summary.json";
+      for (const std::string& f : plots.files) {
+        std::cerr << ',' << std::filesystem::path(f).filename().string();
+      }
+      std::cerr << "}\n";
     }
   }
   if (opt.json) {

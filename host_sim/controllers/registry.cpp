@@ -2,6 +2,9 @@
 
 #include "host_sim/controllers/mpc_controller.hpp"
 #include "host_sim/controllers/pd_controller.hpp"
+#if ROCKET_HAVE_IPOPT
+#include "host_sim/controllers/ipopt_controller.hpp"
+#endif
 
 namespace rocket::sim {
 
@@ -14,7 +17,12 @@ void register_builtin_controllers(ControllerRegistry& registry) {
                [](const Scenario& s) { return make_mpc_controller(MpcVariant::Paper, s); });
   registry.add("rti-f32", "real-time iteration MPC in single precision, landing formulation",
                [](const Scenario& s) { return make_mpc_controller(MpcVariant::RtiFloat, s); });
-  registry.reserve("ipopt", "Ipopt on the discretized landing problem (reference, not real-time)");
+#if ROCKET_HAVE_IPOPT
+  registry.add("ipopt", "Ipopt on the discretized landing problem every tick (reference, not real-time)",
+               [](const Scenario& s) { return make_ipopt_controller(s); });
+#else
+  registry.reserve("ipopt", "Ipopt on the discretized landing problem (reference, not real-time; build without Ipopt)");
+#endif
   registry.add("pd", "baseline cascaded PD law (host only; not expected to land within tolerances)",
                [](const Scenario&) { return std::make_unique<PdController>(); });
 }

@@ -9,7 +9,6 @@
 
 #include "host_sim/scenario/scenario_json.hpp"
 #include "host_sim/sim/csv_log.hpp"
-#include "host_sim/sim/svg_plots.hpp"
 
 namespace rocket::sim {
 
@@ -36,7 +35,8 @@ void write_file(const std::filesystem::path& path, Writer&& writer) {
 
 }  // namespace
 
-void write_run_outputs(const std::string& dir, const Scenario& scenario, const SimulationResult& result) {
+PlotResult write_run_outputs(const std::string& dir, const Scenario& scenario, const SimulationResult& result,
+                             const PlotCommand& plots) {
   const std::filesystem::path root(dir);
   std::error_code ec;
   std::filesystem::create_directories(root, ec);
@@ -45,7 +45,8 @@ void write_run_outputs(const std::string& dir, const Scenario& scenario, const S
   }
   write_file(root / "log.csv", [&](std::ostream& out) { write_csv_log(out, result.log); });
   write_file(root / "summary.json", [&](std::ostream& out) { out << summary_json(scenario, result).dump(2) << '\n'; });
-  write_file(root / "plots.svg", [&](std::ostream& out) { out << render_svg(run_panels(scenario, result), 2); });
+  // The data is on disk before the figures are attempted: a missing matplotlib costs the figures only.
+  return write_run_plots(root.string(), plots);
 }
 
 }  // namespace rocket::sim

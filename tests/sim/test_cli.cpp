@@ -133,7 +133,10 @@ TEST(SimCli, ScenarioFileAndOutDirectory) {
   const nlohmann::json summary = nlohmann::json::parse(read_file(out / "summary.json"));
   EXPECT_EQ(summary["outcome"], j["outcome"]);
   EXPECT_EQ(summary["scenario_config"]["touchdown"]["t_max"], 2.0);
-  EXPECT_TRUE(fs::exists(out / "plots.svg"));
+  // Figures: the PNGs, or (python / matplotlib missing) one warning line and the data above.
+  EXPECT_TRUE(fs::exists(out / "trajectory.png") || r.err.find("warning: plots not written") != std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(out / "plots.svg"));
 }
 
 TEST(SimCli, PrintScenario) {
@@ -197,8 +200,8 @@ TEST(SimCli, MissingScenarioFileIsNamed) {
 }
 
 TEST(SimCli, UnimplementedSubcommandsFailClearly) {
-  for (const char* args : {"verify --json", "bench --ticks 10 --json", "montecarlo --runs 3 --json",
-                           "pil --target cortex-m7 --json", "simulate --controller pd --plant chipmunk --json"}) {
+  for (const char* args : {"bench --ticks 10 --json", "montecarlo --runs 3 --json",
+                           "simulate --controller pd --plant chipmunk --json"}) {
     const CliRun r = rocketsim(args);
     EXPECT_EQ(r.exit_code, 4) << args;
     EXPECT_TRUE(one_line(r.err)) << args << ": " << r.err;

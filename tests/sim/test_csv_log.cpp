@@ -106,7 +106,10 @@ TEST(SimCsv, RunDirectoryFiles) {
   const SimulationResult r = short_run(s);
   const std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "sim_csv_run_dir" / "nested";
   std::filesystem::remove_all(dir);
-  write_run_outputs(dir.string(), s, r);
+  // No interpreter: the figures are skipped with a warning, the data is still written.
+  const PlotResult plots = write_run_outputs(dir.string(), s, r, PlotCommand{});
+  EXPECT_FALSE(plots.written);
+  EXPECT_NE(plots.warning.find("plots not written"), std::string::npos) << plots.warning;
   std::ifstream csv(dir / "log.csv");
   ASSERT_TRUE(csv);
   int lines = 0;
@@ -121,10 +124,6 @@ TEST(SimCsv, RunDirectoryFiles) {
   EXPECT_EQ(j["ticks"], 25);
   EXPECT_EQ(j["scenario_config"]["vehicle"]["mass"], 30.0);
   EXPECT_EQ(j["scenario_config"]["formulation"]["landing"]["horizon"], 100);
-  std::ifstream svg(dir / "plots.svg");
-  ASSERT_TRUE(svg);
-  std::getline(svg, line);
-  EXPECT_EQ(line.rfind("<?xml", 0), 0U);
   std::filesystem::remove_all(dir.parent_path());
 }
 

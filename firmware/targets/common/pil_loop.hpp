@@ -1,0 +1,149 @@
+#pragma once
+// The flight software main loop of the target images: frames in over a byte link, the flight controller
+// on every measurement, command + telemetry frames out. Link: `bool read_byte(std::uint8_t&, std::uint32_t
+// timeout_ms)` (false on timeout) and `void write(const std::uint8_t*, std::size_t)`.
+//
+// Safety: only frames that pass the decoder (sync, type, length, CRC) and the sequence check are acted
+// on; a measurement before a valid Config is ignored. When measurements stop for link_timeout_ms, the
+// controller is stepped with an invalid (NaN) measurement every tick period, which flies the previous
+// plan and then the safe law (FlightController's fallbacks); those commands carry LinkState::Fallback.
+
+#include <cstdint>
+#include <limits>
+
+#include "firmware/app/flight_controller.hpp"
+#include "firmware/comm/messages.hpp"
+#include "firmware/targets/common/board.hpp"
+#include "firmware/targets/common/config_from_message.hpp"
+
+namespace rocket::targets {
+
+template <typename T, typename Dims, typename Link>
+class PilLoop {
+ public:
+  using Flight = app::FlightController<T, Dims>;
+
+  PilLoop(Flight& flight, Link& link) : flight_(flight), link_(link) {}
+
+  // Runs forever (the host ends the emulator).
+  [[noreturn]] void run() {
+    for (;;) poll_once();
+  }
+
+  // One receive step: a byte (or a timeout) and whatever it completes.
+  void poll_once() {
+    std::uint8_t b = 0;
+    const std::uint32_t timeout = measuring_ ? (in_fallback_ ? tick_ms_ : config_.link_timeout_ms) : 0U;
+    if (!link_.read_byte(b, timeout)) {
+      decoder_.abort_partial();
+      if (measuring_) fallback_tick();
+      return;
+    }
+    comm::DecodeResult r = decoder_.push(b);
+    while (r != comm::DecodeResult::NeedMore) {
+      if (r == comm::DecodeResult::FrameReady) handle(decoder_.frame());
+      r = decoder_.poll();
+    }
+  }
+
+  const comm::LinkErrorCounters& errors() const { return decoder_.errors(); }
+
+ private:
+  void handle(const comm::Frame& f) {
+    comm::LinkErrorCounters& err = decoder_.errors();
+    if (f.type == comm::MessageType::Config) {
+      comm::ConfigMsg m;
+      if (!comm::decode(f.payload.data(), f.length, m)) {
+        ++err.bad_length;  // well-framed but invalid content
+        return;
+      }
+      sequence_.reset();
+      (void)sequence_.accept(f.seq, err);
+      config_ = m;
+      tick_ms_ = static_cast<std::uint32_t>(m.tick * 1000.0 + 0.5);
+      flight_.configure(ocp_from_config<T>(m), mpc::SqpSettings<T>{}, settings_from_config<T>(m), board_clock());
+      configured_ = true;
+      measuring_ = false;
+      in_fallback_ = false;
+      return;
+    }
+    if (f.type != comm::MessageType::Measurement || !configured_) {
+      ++err.bad_type;  // a target-to-host type, or a measurement before any Config
+      return;
+    }
+    if (!sequence_.accept(f.seq, err)) return;
+    comm::MeasurementMsg m;
+    if (!comm::decode(f.payload.data(), f.length, m)) {
+      ++err.bad_length;
+      return;
+    }
+    model::State<T> x;
+    for (int i = 0; i < 6; ++i) x[i] = static_cast<T>(m.state[static_cast<std::size_t>(i)]);
+    measuring_ = true;
+    in_fallback_ = false;
+    last_tick_ = m.tick;
+    step_and_reply(x, m.tick, comm::LinkState::Ok);
+  }
+
+  void fallback_tick() {
+    in_fallback_ = true;
+    ++last_tick_;
+    model::State<T> nan_state;
+    nan_state.setConstant(std::numeric_limits<T>::quiet_NaN());
+    step_and_reply(nan_state, last_tick_, comm::LinkState::Fallback);
+  }
+
+  void step_and_reply(const model::State<T>& x, std::uint32_t tick, comm::LinkState link) {
+    const std::uint64_t c0 = cost_counter();
+    const app::ControlOutput<T> o = flight_.step(x);
+    const std::uint64_t c1 = cost_counter();
+    comm::CommandMsg cmd;
+    cmd.tick = tick;
+    cmd.thrust = static_cast<double>(o.command.thrust);
+    cmd.nozzle = static_cast<double>(o.command.nozzle);
+    cmd.status = static_cast<std::uint8_t>(o.status);
+    cmd.link = link;
+    std::uint8_t buf[comm::kMaxFrame];
+    std::size_t n = comm::encode_message(comm::MessageType::Command, tx_seq_++, cmd, buf, sizeof buf);
+    link_.write(buf, n);
+
+    const comm::LinkErrorCounters& e = decoder_.errors();
+    comm::TelemetryMsg t;
+    t.tick = tick;
+    const double feedback_fraction =
+        o.telemetry.total_ns > 0U ? static_cast<double>(o.telemetry.feedback_ns) / static_cast<double>(o.telemetry.total_ns) : 1.0;
+    t.cost_total = static_cast<std::uint32_t>(c1 - c0);
+    t.cost_feedback = static_cast<std::uint32_t>(feedback_fraction * static_cast<double>(c1 - c0));
+    t.sqp_status = static_cast<std::uint8_t>(o.telemetry.sqp_status);
+    t.qp_status = static_cast<std::uint8_t>(o.telemetry.qp_status);
+    t.measurement = static_cast<std::uint8_t>(o.telemetry.measurement);
+    t.qp_iterations = comm::saturate16(static_cast<std::uint32_t>(o.telemetry.qp_iterations));
+    t.sqp_iterations = comm::saturate16(static_cast<std::uint32_t>(o.telemetry.sqp_iterations));
+    t.consecutive_failures = comm::saturate16(static_cast<std::uint32_t>(o.telemetry.consecutive_failures));
+    t.kkt = static_cast<double>(o.telemetry.kkt);
+    t.cost = static_cast<double>(o.telemetry.cost);
+    t.frames_ok = decoder_.frames_ok();
+    t.bad_crc = comm::saturate16(e.bad_crc);
+    t.bad_length = comm::saturate16(e.bad_length);
+    t.bad_type = comm::saturate16(e.bad_type);
+    t.bad_sequence = comm::saturate16(e.bad_sequence);
+    t.truncated = comm::saturate16(e.truncated);
+    t.stack_used = stack_used();
+    n = comm::encode_message(comm::MessageType::Telemetry, tx_seq_++, t, buf, sizeof buf);
+    link_.write(buf, n);
+  }
+
+  Flight& flight_;
+  Link& link_;
+  comm::FrameDecoder decoder_{};
+  comm::SequenceCheck sequence_{};
+  comm::ConfigMsg config_{};
+  std::uint32_t tick_ms_ = 20;
+  std::uint32_t last_tick_ = 0;
+  std::uint16_t tx_seq_ = 0;
+  bool configured_ = false;
+  bool measuring_ = false;
+  bool in_fallback_ = false;
+};
+
+}  // namespace rocket::targets

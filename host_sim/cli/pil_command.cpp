@@ -1,0 +1,164 @@
+// rocketsim pil: the landing with the controller in the Cortex-M7 image under qemu-system-arm, the host
+// plant in lockstep over the UART link; then the same controller natively for comparison.
+#include "host_sim/cli/pil_command.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <vector>
+
+#include "firmware/targets/common/target_formulation.hpp"
+#include "host_sim/cli/commands.hpp"
+#include "host_sim/cli/human_summary.hpp"
+#include "host_sim/pil/native_twin.hpp"
+#include "host_sim/pil/pil_controller.hpp"
+#include "host_sim/pil/qemu_process.hpp"
+#include "host_sim/pil/tcp_link.hpp"
+#include "host_sim/plant/plant_factory.hpp"
+#include "host_sim/scenario/scenario_loader.hpp"
+#include "host_sim/sim/simulator.hpp"
+
+#ifndef ROCKET_SOURCE_DIR
+#define ROCKET_SOURCE_DIR "."
+#endif
+
+namespace rocket::sim::cli {
+namespace {
+
+constexpr double kAssumedCpi = 1.5;       // cycles per instruction assumed for a real Cortex-M7 (docs/targets.md)
+constexpr double kCoreHz = 480.0e6;       // [Hz] e.g. STM32H7
+constexpr int kReplyTimeoutMs = 30000;    // per tick (the emulator is slow, not the target)
+
+std::string default_firmware() {
+  if (const char* env = std::getenv("ROCKET_PIL_FIRMWARE")) return env;
+  return std::string(ROCKET_SOURCE_DIR) + "/build/cortex-m7/firmware/targets/rocket_pil_mps2";
+}
+
+// The target controller with the native twin fed the same measurements alongside (shadow): separates
+// round-off (libm, compiler) from closed-loop amplification in the comparison.
+class ShadowedTarget final : public Controller {
+ public:
+  ShadowedTarget(Controller& target, Controller& shadow) : target_(target), shadow_(shadow) {}
+  void reset(const Scenario& s) override {
+    target_.reset(s);
+    shadow_.reset(s);
+  }
+  ControllerOutput step(double t, const Vec6& measurement) override {
+    ControllerOutput out = target_.step(t, measurement);
+    const ControllerOutput ref = shadow_.step(t, measurement);
+    max_thrust_diff_ = std::max(max_thrust_diff_, std::fabs(out.thrust - ref.thrust));
+    max_nozzle_diff_ = std::max(max_nozzle_diff_, std::fabs(out.nozzle - ref.nozzle));
+    if (out.status != ref.status) ++status_mismatches_;
+    return out;
+  }
+  std::string name() const override { return target_.name(); }
+  double max_thrust_diff() const { return max_thrust_diff_; }  // [N]
+  double max_nozzle_diff() const { return max_nozzle_diff_; }  // [rad]
+  int status_mismatches() const { return status_mismatches_; }
+
+ private:
+  Controller& target_;
+  Controller& shadow_;
+  double max_thrust_diff_ = 0.0;
+  double max_nozzle_diff_ = 0.0;
+  int status_mismatches_ = 0;
+};
+
+double median_of(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+int run_pil(const PilOptions& opt) {
+  if (opt.target != "cortex-m7") throw CommandError(kExitBadInput, "--target: unknown target '" + opt.target + "'");
+  const Scenario scenario = opt.scenario_file.empty() ? reference_scenario() : load_scenario(opt.scenario_file);
+  const std::string elf = opt.firmware.empty() ? default_firmware() : opt.firmware;
+  if (!std::ifstream(elf).good()) {
+    throw CommandError(kExitBadInput, "--firmware: no target image at '" + elf +
+                                          "' (build it: cmake --preset cortex-m7 && cmake --build --preset cortex-m7)");
+  }
+
+  // The PIL run.
+  pil::TcpLink link;
+  const int port = link.listen_loopback();
+  pil::QemuProcess qemu;
+  qemu.start("mps2-an500", elf, port);
+  link.accept_one(20000);
+  std::cerr << "rocketsim pil: target " << opt.target << " (" << elf << ") connected on 127.0.0.1:" << port << "\n";
+  pil::PilController target(link, opt.target, kReplyTimeoutMs);
+  std::unique_ptr<Controller> shadow = pil::make_native_twin();
+  ShadowedTarget shadowed(target, *shadow);
+  std::unique_ptr<Plant> plant = make_plant("rk4", scenario);
+  SimulationOptions sim_opt;
+  sim_opt.controller_name = "rti";
+  sim_opt.plant_name = "rk4";
+  sim_opt.scenario_file = opt.scenario_file;
+  SimulationResult pil_run;
+  try {
+    pil_run = simulate(scenario, shadowed, *plant, sim_opt);
+  } catch (const std::runtime_error& e) {
+    throw CommandError(kExitRuntimeError, e.what());
+  }
+  qemu.stop();
+
+  // The native twin: same formulation and configuration path, host libm and compiler.
+  std::unique_ptr<Controller> twin = pil::make_native_twin();
+  std::unique_ptr<Plant> plant2 = make_plant("rk4", scenario);
+  const SimulationResult native = simulate(scenario, *twin, *plant2, sim_opt);
+
+  const std::size_t n = std::min(pil_run.log.size(), native.log.size());
+  double max_diff = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    max_diff = std::max(max_diff, (pil_run.log[i].state - native.log[i].state).cwiseAbs().maxCoeff());
+  }
+  std::vector<double> instr;
+  for (const auto& t : target.telemetry()) instr.push_back(static_cast<double>(t.cost_total));
+  const double instr_median = median_of(instr);
+  const double instr_max = instr.empty() ? 0.0 : *std::max_element(instr.begin(), instr.end());
+  const double instr_max_after_first =
+      instr.size() < 2 ? 0.0 : *std::max_element(instr.begin() + 1, instr.end());
+  std::uint32_t stack_used = 0;
+  for (const auto& t : target.telemetry()) stack_used = std::max(stack_used, t.stack_used);
+  const comm::TelemetryMsg last = target.telemetry().empty() ? comm::TelemetryMsg{} : target.telemetry().back();
+
+  nlohmann::ordered_json j = to_json(pil_run.report);
+  j["target"] = opt.target;
+  j["instructions_per_tick"] = {{"median", instr_median}, {"max", instr_max},
+                                {"max_after_first_tick", instr_max_after_first}};
+  j["max_state_diff_vs_native"] = max_diff;
+  j["ticks_compared"] = n;
+  j["same_input_command_diff"] = {{"thrust_N", shadowed.max_thrust_diff()},
+                                  {"nozzle_rad", shadowed.max_nozzle_diff()},
+                                  {"status_mismatches", shadowed.status_mismatches()}};
+  j["native"] = {{"outcome", to_string(native.report.outcome)}, {"ticks", native.report.ticks}};
+  j["formulation"] = {{"horizon", targets::kTargetHorizon}, {"substeps", targets::kTargetSubsteps},
+                      {"interval", targets::target_landing_config<double>().interval}};
+  const double cycles = instr_median * kAssumedCpi;
+  j["estimated_ms_per_tick_480mhz"] = {{"cpi", kAssumedCpi},
+                                       {"median", cycles / kCoreHz * 1e3},
+                                       {"max_after_first_tick", instr_max_after_first * kAssumedCpi / kCoreHz * 1e3}};
+  j["target_stack_bytes"] = stack_used;
+  j["link_errors"] = {{"target", {{"frames_ok", last.frames_ok}, {"bad_crc", last.bad_crc},
+                                  {"bad_length", last.bad_length}, {"bad_type", last.bad_type},
+                                  {"bad_sequence", last.bad_sequence}, {"truncated", last.truncated}}},
+                      {"host", {{"bad_crc", target.host_errors().bad_crc},
+                                {"bad_length", target.host_errors().bad_length},
+                                {"bad_type", target.host_errors().bad_type},
+                                {"bad_sequence", target.host_errors().bad_sequence}}}};
+  if (opt.json) {
+    std::cout << j.dump(2) << std::endl;
+  } else {
+    print_human_summary(std::cout, pil_run.report);
+    std::cout << "target " << opt.target << ": instructions per tick median " << instr_median << ", max " << instr_max
+              << " (after the first tick " << instr_max_after_first << "); max state difference vs native "
+              << max_diff << "\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace rocket::sim::cli

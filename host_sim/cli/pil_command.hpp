@@ -1,0 +1,19 @@
+// rocketsim pil: the reference landing with the controller on the emulated flight target (docs/targets.md).
+#pragma once
+
+#include <string>
+
+namespace rocket::sim::cli {
+
+struct PilOptions {
+  std::string target = "cortex-m7";
+  std::string scenario_file;  // empty: built-in reference scenario
+  std::string firmware;       // target image; empty: $ROCKET_PIL_FIRMWARE, else build/cortex-m7/.../rocket_pil_mps2
+  bool json = false;
+};
+
+// Runs the PIL landing and its native twin; returns the exit code. Throws CommandError on bad input or
+// when the target cannot be started.
+int run_pil(const PilOptions& options);
+
+}  // namespace rocket::sim::cli

@@ -1,0 +1,153 @@
+#include "host_sim/ipopt/ipopt_solver.hpp"
+
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+
+#include "host_sim/ipopt/landing_tnlp.hpp"
+
+namespace rocket::ipopt {
+
+std::string to_status_string(int application_return_status) {
+  switch (static_cast<Ipopt::ApplicationReturnStatus>(application_return_status)) {
+    case Ipopt::Solve_Succeeded: return "solved";
+    case Ipopt::Solved_To_Acceptable_Level: return "acceptable";
+    case Ipopt::Infeasible_Problem_Detected: return "infeasible";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "search_direction_too_small";
+    case Ipopt::Diverging_Iterates: return "diverging";
+    case Ipopt::User_Requested_Stop: return "user_stop";
+    case Ipopt::Feasible_Point_Found: return "feasible_point_found";
+    case Ipopt::Maximum_Iterations_Exceeded: return "max_iterations";
+    case Ipopt::Restoration_Failed: return "restoration_failed";
+    case Ipopt::Error_In_Step_Computation: return "step_computation_error";
+    case Ipopt::Maximum_CpuTime_Exceeded: return "max_cpu_time";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "too_few_degrees_of_freedom";
+    case Ipopt::Invalid_Problem_Definition: return "invalid_problem";
+    case Ipopt::Invalid_Option: return "invalid_option";
+    case Ipopt::Invalid_Number_Detected: return "invalid_number";
+    case Ipopt::Unrecoverable_Exception: return "unrecoverable_exception";
+    case Ipopt::NonIpopt_Exception_Thrown: return "non_ipopt_exception";
+    case Ipopt::Insufficient_Memory: return "insufficient_memory";
+    case Ipopt::Internal_Error: return "internal_error";
+  }
+  return "unknown";
+}
+
+struct IpoptLandingSolver::Impl {
+  mpc::OcpConfig<double> config;
+  IpoptOptions options;
+  Ipopt::SmartPtr<LandingTnlp> tnlp;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+
+  // No console journal: Ipopt's banner and log never reach stdout (JSON-emitting commands).
+  Impl(const mpc::OcpConfig<double>& config_in, const IpoptOptions& o)
+      : config(config_in), options(o), tnlp(new LandingTnlp(config_in)), app(new Ipopt::IpoptApplication(false)) {
+    Ipopt::OptionsList& opt = *app->Options();
+    opt.SetStringValue("linear_solver", o.linear_solver);
+    opt.SetStringValue("hessian_approximation", "exact");
+    opt.SetNumericValue("tol", o.tol);
+    opt.SetNumericValue("constr_viol_tol", o.constr_viol_tol);
+    opt.SetNumericValue("compl_inf_tol", o.compl_inf_tol);
+    opt.SetNumericValue("dual_inf_tol", o.dual_inf_tol);
+    opt.SetIntegerValue("acceptable_iter", 0);  // no "acceptable" termination
+    opt.SetIntegerValue("max_iter", o.max_iter);
+    opt.SetIntegerValue("print_level", o.print_level);
+    opt.SetNumericValue("bound_relax_factor", o.bound_relax_factor);
+    if (o.warm_start) {
+      opt.SetNumericValue("bound_push", o.warm_bound_push);
+      opt.SetNumericValue("bound_frac", o.warm_bound_push);
+      opt.SetNumericValue("mu_init", o.warm_mu_init);
+    }
+    if (!o.output_file.empty()) {
+      opt.SetStringValue("output_file", o.output_file);
+      opt.SetIntegerValue("file_print_level", 5);
+    }
+    if (app->Initialize(std::string()) != Ipopt::Solve_Succeeded) {  // no ipopt.opt: options are all here
+      throw std::runtime_error("Ipopt: initialization failed (options)");
+    }
+  }
+};
+
+IpoptLandingSolver::IpoptLandingSolver(const mpc::OcpConfig<double>& config, const IpoptOptions& options)
+    : impl_(std::make_unique<Impl>(config, options)) {}
+
+IpoptLandingSolver::~IpoptLandingSolver() = default;
+
+const mpc::OcpConfig<double>& IpoptLandingSolver::config() const { return impl_->config; }
+
+int IpoptLandingSolver::variable_count() const { return impl_->tnlp->n(); }
+
+int IpoptLandingSolver::constraint_count() const { return impl_->tnlp->m(); }
+
+IpoptResult IpoptLandingSolver::solve(const State& x0, const StateTrajectory& x_guess, const InputTrajectory& u_guess) {
+  Impl& im = *impl_;
+  im.tnlp->set_problem(x0, x_guess, u_guess);
+  const auto t0 = std::chrono::steady_clock::now();
+  const Ipopt::ApplicationReturnStatus rs = im.app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(im.tnlp)));
+  const auto t1 = std::chrono::steady_clock::now();
+  IpoptResult r;
+  r.solve_us = std::chrono::duration<double, std::micro>(t1 - t0).count();
+  r.return_status = static_cast<int>(rs);
+  r.status = to_status_string(r.return_status);
+  r.solved = rs == Ipopt::Solve_Succeeded;
+  const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = im.app->Statistics();
+  if (Ipopt::IsValid(stats)) {
+    r.iterations = stats->IterationCount();
+    stats->Infeasibilities(r.dual_inf, r.constr_viol, r.complementarity, r.kkt_error);
+  }
+  if (im.tnlp->has_solution()) {
+    r.x = im.tnlp->solution_states();
+    r.u = im.tnlp->solution_inputs();
+    r.objective = im.tnlp->solution_objective();
+  } else {
+    r.x = x_guess;
+    r.x[0] = x0;
+    r.u = u_guess;
+    r.solved = false;
+  }
+  return r;
+}
+
+DerivativeTestResult IpoptLandingSolver::derivative_test(const State& x0, const StateTrajectory& x_guess,
+                                                         const InputTrajectory& u_guess, const std::string& log_file,
+                                                         double relative_tol, double perturbation) {
+  DerivativeTestResult result;
+  // A separate application: the checker's options must not leak into the reference solves.
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
+  Ipopt::OptionsList& opt = *app->Options();
+  opt.SetStringValue("linear_solver", impl_->options.linear_solver);
+  opt.SetStringValue("derivative_test", "second-order");
+  opt.SetStringValue("derivative_test_print_all", "no");
+  opt.SetNumericValue("derivative_test_tol", relative_tol);
+  opt.SetNumericValue("derivative_test_perturbation", perturbation);
+  opt.SetNumericValue("point_perturbation_radius", 0.0);
+  opt.SetIntegerValue("max_iter", 0);
+  opt.SetIntegerValue("print_level", 0);
+  opt.SetNumericValue("bound_push", impl_->options.warm_bound_push);
+  opt.SetNumericValue("bound_frac", impl_->options.warm_bound_push);
+  opt.SetStringValue("output_file", log_file);
+  opt.SetIntegerValue("file_print_level", 5);
+  if (app->Initialize(std::string()) != Ipopt::Solve_Succeeded) return result;
+  impl_->tnlp->set_problem(x0, x_guess, u_guess);
+  app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(impl_->tnlp)));
+  app = nullptr;  // closes the log file
+  result.ran = true;
+  std::ifstream in(log_file);
+  std::stringstream text;
+  text << in.rdbuf();
+  result.log = text.str();
+  if (result.log.find("No errors detected by derivative checker.") != std::string::npos) {
+    result.errors = 0;
+  } else {
+    const std::string key = "Derivative checker detected ";
+    const std::size_t at = result.log.find(key);
+    if (at != std::string::npos) result.errors = std::stoi(result.log.substr(at + key.size()));
+  }
+  return result;
+}
+
+}  // namespace rocket::ipopt

@@ -1,0 +1,44 @@
+#include "host_sim/pil/native_twin.hpp"
+
+#include "firmware/app/flight_controller.hpp"
+#include "firmware/targets/common/config_from_message.hpp"
+#include "host_sim/pil/target_config.hpp"
+
+namespace rocket::sim::pil {
+namespace {
+
+class NativeTwin final : public Controller {
+ public:
+  NativeTwin() : fc_(std::make_unique<Flight>()) {}
+
+  void reset(const Scenario& scenario) override {
+    const comm::ConfigMsg m = config_from_scenario(scenario);
+    fc_->configure(targets::ocp_from_config<double>(m), mpc::SqpSettings<double>{},
+                   targets::settings_from_config<double>(m), MonotonicClock{});
+  }
+
+  ControllerOutput step(double /*t*/, const Vec6& measurement) override {
+    const model::State<double> x = measurement;
+    const app::ControlOutput<double> o = fc_->step(x);
+    ControllerOutput out;
+    out.thrust = o.command.thrust;
+    out.nozzle = o.command.nozzle;
+    out.status = app::to_string(o.status);
+    out.iterations = o.telemetry.qp_iterations;
+    out.cost = o.telemetry.cost;
+    out.kkt = o.telemetry.kkt;
+    return out;
+  }
+
+  std::string name() const override { return "native-target-formulation"; }
+
+ private:
+  using Flight = app::FlightController<double, targets::TargetLandingDims>;
+  std::unique_ptr<Flight> fc_;  // large: off the stack
+};
+
+}  // namespace
+
+std::unique_ptr<Controller> make_native_twin() { return std::make_unique<NativeTwin>(); }
+
+}  // namespace rocket::sim::pil

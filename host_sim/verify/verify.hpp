@@ -1,0 +1,125 @@
+// `rocketsim verify`: the firmware SQP (full mode, warm-started) against the Ipopt reference on the same
+// discretized landing OCP, at states along the reference landing and across the landing envelope
+// (docs/verification.md).
+//
+// At every sample state x0 both solvers start from THE SAME primal guess: the RTI controller's plan at x0
+// (the firmware FlightController flown in closed loop by sim::simulate(); at the sample tick a copy of its
+// solver takes the RTI feedback step at x0, exactly as the controller does). The SQP copy then runs
+// solve(x0, sqp_max_iterations) from that plan and its duals; Ipopt gets the plan's states and inputs.
+// Compared: max_k,i |u_sqp - u_ipopt|_ki / range_i (range = thrust_max - thrust_min, 2 nozzle_max) and
+// |J_sqp - J_ipopt| / max(1, |J_ipopt|) with J = mpc::nlp_objective; agree = both within the tolerances.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "host_sim/common/types.hpp"
+#include "host_sim/ipopt/ipopt_solver.hpp"
+#include "host_sim/scenario/scenario.hpp"
+#include "host_sim/sim/report.hpp"
+
+namespace rocket::verify {
+
+using sim::Vec2;
+using sim::Vec6;
+
+struct VerifyOptions {
+  double trajectory_every = 1.0;    // [s] sample period along the reference landing (first sample at this time)
+  double envelope_lead = 1.0;       // [s] RTI closed loop flown from an envelope point before its sample
+  bool envelope_corners = true;     // the 64 corners of the landing envelope (docs/cli.md)
+  int envelope_random = 16;         // fixed-seed uniform points inside the envelope
+  std::uint64_t seed = 20261213;    // seed of those points
+  int max_samples = 0;              // > 0: at most this many samples, evenly spread over both sets
+  int sqp_max_iterations = 200;     // SqpSolver::solve cap
+  double du_tolerance = 1e-6;       // agree: max_du_rel <= this
+  double cost_tolerance = 1e-8;     // agree: cost_rel <= this
+  ipopt::IpoptOptions ipopt{};      // the reference's options
+  bool closed_loop = false;         // also fly RTI and Ipopt-every-tick landings of the scenario and compare
+  std::function<void(const std::string&)> progress;  // one line per sample (optional; e.g. to stderr)
+};
+
+// One compared state.
+struct SampleResult {
+  std::string kind;     // "trajectory", "corner" or "random"
+  std::string label;    // e.g. "t=3.00" or "corner 17"
+  double t = 0.0;       // [s] time of the sample in its closed-loop run
+  Vec6 x0 = Vec6::Zero();  // the sample state
+  std::string rti_status;  // status of the RTI feedback that produced the shared guess
+  // SQP (firmware, full mode)
+  std::string sqp_status;
+  bool sqp_converged = false;
+  int sqp_iterations = 0;
+  int sqp_qp_iterations = 0;
+  double sqp_kkt = 0.0;   // the SQP's scaled NLP KKT residual (mpc::ocp_kkt_residual)
+  double sqp_us = 0.0;    // [us] wall time of SqpSolver::solve
+  double sqp_cost = 0.0;  // J (mpc::nlp_objective)
+  double sqp_defect = 0.0;  // [state units] max |F(x_k, u_k) - x_{k+1}| of the returned plan
+  // Ipopt
+  std::string ipopt_status;
+  bool ipopt_converged = false;
+  int ipopt_iterations = 0;
+  double ipopt_kkt = 0.0;        // Ipopt's unscaled overall NLP error
+  double ipopt_dual_inf = 0.0;   // unscaled
+  double ipopt_constr_viol = 0.0;
+  double ipopt_compl = 0.0;
+  double ipopt_us = 0.0;    // [us] wall time of the Ipopt solve
+  double ipopt_cost = 0.0;  // J (mpc::nlp_objective at Ipopt's solution)
+  double ipopt_defect = 0.0;  // [state units] max |F(x_k, u_k) - x_{k+1}| of Ipopt's solution
+  // comparison
+  double du_rel = 0.0;      // max |du| / input range over the horizon
+  double dx_max = 0.0;      // [state units] max |dx| over the horizon (information)
+  double cost_rel = 0.0;    // |J_sqp - J_ipopt| / max(1, |J_ipopt|)
+  bool agree = false;
+};
+
+// RTI landing vs Ipopt-every-tick landing of one scenario.
+struct ClosedLoopComparison {
+  sim::SimulationReport rti;
+  sim::SimulationReport ipopt;
+  double max_position_deviation = 0.0;  // [m] max over common ticks of |(x, y)_rti - (x, y)_ipopt|
+  double max_deviation_t = 0.0;         // [s] where
+  sim::SampleStats rti_solve_us;        // [us] controller-reported: RTI feedback time per tick
+  sim::SampleStats ipopt_solve_us;      // [us] wall time of the Ipopt solve per tick
+  sim::SampleStats ipopt_iterations;
+  double median_ratio = 0.0;            // ipopt median / rti median
+  double max_ratio = 0.0;               // ipopt max / rti max
+};
+
+struct VerifyReport {
+  std::string scenario;
+  VerifyOptions options;
+  std::vector<SampleResult> samples;
+  int agree = 0;
+  int sqp_converged = 0;
+  int ipopt_converged = 0;
+  double max_du_rel = 0.0;
+  double max_cost_rel = 0.0;
+  double sqp_us_median = 0.0;
+  double ipopt_us_median = 0.0;
+  std::optional<ClosedLoopComparison> closed_loop;
+};
+
+// The envelope sample points: the 64 corners (if enabled) then the random points.
+std::vector<std::pair<std::string, Vec6>> envelope_points(const VerifyOptions& options);
+
+// Compares the solvers at the state reached after `lead` seconds [s] of RTI closed loop from `start`
+// (lead = 0: at `start`, the guess then being the controller's first-tick cold start + SQP).
+SampleResult verify_from(const sim::Scenario& scenario, const Vec6& start, double lead, const VerifyOptions& options,
+                         const std::string& kind = "state", const std::string& label = "");
+
+// The whole run.
+VerifyReport run_verify(const sim::Scenario& scenario, const VerifyOptions& options);
+
+// Closed-loop RTI vs Ipopt-every-tick landing of the scenario.
+ClosedLoopComparison compare_closed_loop(const sim::Scenario& scenario, const ipopt::IpoptOptions& options);
+
+nlohmann::ordered_json to_json(const SampleResult& s);
+nlohmann::ordered_json to_json(const VerifyReport& report);  // docs/cli.md verify fields + samples_detail
+std::string to_table(const VerifyReport& report);            // human-readable summary and per-sample table
+
+}  // namespace rocket::verify

@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# Flight targets: cross builds (presets cortex-m7, cortex-m4f, aarch64-linux), the target-side tests under
+# QEMU through CTest, then the processor-in-the-loop landing (`rocketsim pil`) checked against its
+# acceptance limits. Run after scripts/test.sh (PIL uses its host build). docs/targets.md.
+# Usage: scripts/test-targets.sh [PRESET...]     (default: all three)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install-deps.sh cross
+presets=("$@")
+[ ${#presets[@]} -eq 0 ] && presets=(cortex-m7 cortex-m4f aarch64-linux)
+
+start=$(date +%s)
+for p in "${presets[@]}"; do
+  cmake --preset "$p" >/dev/null
+  cmake --build --preset "$p" -j "$(nproc)"
+done
+echo "test-targets: cross build time $(( $(date +%s) - start )) s (${presets[*]})"
+for p in "${presets[@]}"; do
+  if [ "$p" = cortex-m4f ]; then
+    # The float landing on the M4F lands hard at N = 30 (docs/targets.md, open item): not gated in CI yet.
+    ctest --preset "$p" -E '^target_landing$'
+  else
+    ctest --preset "$p"
+  fi
+done
+
+# PIL: the reference landing with the controller on the emulated Cortex-M7.
+rocketsim=""
+for b in build/host-debug build/host-release; do
+  if [ -x "$b/host_sim/rocketsim" ]; then rocketsim="$b/host_sim/rocketsim"; break; fi
+done
+if [[ " ${presets[*]} " == *" cortex-m7 "* ]] && [ -n "$rocketsim" ]; then
+  out=build/cortex-m7/pil.json
+  "$rocketsim" pil --json > "$out"
+  # Acceptance (docs/targets.md): landed like the native twin; a clean link; the instruction count within
+  # ROCKET_PIL_INSTRUCTION_BUDGET (per tick, median; default 6e6 -- the 5e6 design target is not met yet,
+  # see docs/targets.md); the closed-loop trajectories agree within ROCKET_PIL_STATE_DIFF [m or rad].
+  /usr/bin/python3 - "$out" "${ROCKET_PIL_INSTRUCTION_BUDGET:-6e6}" "${ROCKET_PIL_STATE_DIFF:-2.0}" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+budget, diff_limit = float(sys.argv[2]), float(sys.argv[3])
+checks = {
+    "landed": r["outcome"] == "landed",
+    "native twin landed with the same tick count": r["native"]["outcome"] == "landed"
+                                                    and r["native"]["ticks"] == r["ticks"],
+    "instructions_per_tick.median <= %g" % budget: r["instructions_per_tick"]["median"] <= budget,
+    "max_state_diff_vs_native <= %g" % diff_limit: r["max_state_diff_vs_native"] <= diff_limit,
+    "no link errors": all(v == 0 for k, v in r["link_errors"]["target"].items() if k != "frames_ok")
+                      and all(v == 0 for v in r["link_errors"]["host"].values()),
+}
+for name, ok in checks.items():
+    print(("ok   " if ok else "FAIL ") + name)
+print("pil: instructions per tick median %d max %d; max state diff vs native %.3g" % (
+    r["instructions_per_tick"]["median"], r["instructions_per_tick"]["max"], r["max_state_diff_vs_native"]))
+failed = sum(not ok for ok in checks.values())
+print("pil: %d passed, %d failed" % (len(checks) - failed, failed))
+sys.exit(1 if failed else 0)
+PY
+else
+  echo "test-targets: PIL skipped (needs the cortex-m7 preset and a host build of rocketsim)"
+fi

@@ -1,0 +1,63 @@
+// `rocketsim verify --json` on a tiny sample set and `simulate --controller ipopt` for a few ticks.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out;
+};
+
+CliRun rocketsim(const std::string& args) {
+  const std::string cmd = std::string(ROCKETSIM_PATH) + " " + args + " 2>/dev/null";
+  CliRun run;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (pipe == nullptr) {
+    ADD_FAILURE() << "popen failed: " << cmd;
+    return run;
+  }
+  char buf[4096];
+  std::size_t n = 0;
+  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) run.out.append(buf, n);
+  const int status = pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+TEST(IpoptCli, VerifyJsonSmoke) {
+  const CliRun r = rocketsim("verify --json --samples 2 --random 0");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);  // stdout is exactly one JSON object
+  for (const char* key : {"samples", "agree", "max_du_rel", "max_cost_rel", "sqp_us_median", "ipopt_us_median",
+                          "samples_detail"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["samples"], 2);
+  ASSERT_EQ(j["samples_detail"].size(), 2U);
+  EXPECT_EQ(j["samples_detail"][0]["kind"], "trajectory");
+  EXPECT_EQ(j["samples_detail"][1]["kind"], "corner");
+  for (const auto& s : j["samples_detail"]) {
+    EXPECT_TRUE(s["sqp"].contains("status"));
+    EXPECT_TRUE(s["ipopt"].contains("iterations"));
+    EXPECT_GT(s["ipopt"]["us"].get<double>(), 0.0);
+  }
+  EXPECT_GE(j["agree"].get<int>(), 0);
+}
+
+TEST(IpoptCli, SimulateWithIpoptController) {
+  const CliRun r = rocketsim("simulate --controller ipopt --t-max 0.2 --json --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["controller"], "ipopt");
+  EXPECT_GE(j["ticks"].get<int>(), 10);
+  EXPECT_EQ(j["nonfinite_commands"], 0);
+  EXPECT_EQ(j["status_counts"]["solved"], j["ticks"]);
+}
+
+}  // namespace
