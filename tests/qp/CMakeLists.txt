@@ -18,14 +18,17 @@ rocket_add_test(qp_alloc_test SOURCES test_alloc.cpp)
 target_link_options(qp_alloc_test PRIVATE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
 
 # Timing (Release): project flags, plus an AVX2/FMA build for comparison with AVX2-tuned solvers.
-add_executable(qp_timing qp_timing_main.cpp)
-target_link_libraries(qp_timing PRIVATE rocket_warnings rocket_firmware)
-include(CheckCXXCompilerFlag)
-check_cxx_compiler_flag("-mavx2 -mfma" ROCKET_QP_HAVE_AVX2)
-if(ROCKET_QP_HAVE_AVX2)
-  add_executable(qp_timing_avx2 qp_timing_main.cpp)
-  target_link_libraries(qp_timing_avx2 PRIVATE rocket_warnings rocket_firmware)
-  target_compile_options(qp_timing_avx2 PRIVATE -mavx2 -mfma)
+# Not built with sanitizers (timings there mean nothing).
+if(NOT ROCKET_SANITIZE)
+  add_executable(qp_timing qp_timing_main.cpp)
+  target_link_libraries(qp_timing PRIVATE rocket_warnings rocket_firmware)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag("-mavx2 -mfma" ROCKET_QP_HAVE_AVX2)
+  if(ROCKET_QP_HAVE_AVX2)
+    add_executable(qp_timing_avx2 qp_timing_main.cpp)
+    target_link_libraries(qp_timing_avx2 PRIVATE rocket_warnings rocket_firmware)
+    target_compile_options(qp_timing_avx2 PRIVATE -mavx2 -mfma)
+  endif()
 endif()
 
 # Condensing benchmark (Google Benchmark, Debian libbenchmark-dev; not a test). See docs/condensing.md.
