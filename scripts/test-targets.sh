@@ -35,7 +35,7 @@ if [[ " ${presets[*]} " == *" cortex-m7 "* ]] && [ -n "$rocketsim" ]; then
   # Acceptance (docs/targets.md): landed like the native twin; a clean link; the instruction count within
   # ROCKET_PIL_INSTRUCTION_BUDGET (per tick, median; default 6e6 -- the 5e6 design target is not met yet,
   # see docs/targets.md); the closed-loop trajectories agree within ROCKET_PIL_STATE_DIFF [m or rad].
-  /usr/bin/python3 - "$out" "${ROCKET_PIL_INSTRUCTION_BUDGET:-6e6}" "${ROCKET_PIL_STATE_DIFF:-2.0}" <<'PY'
+  /usr/bin/python3 - "$out" "${ROCKET_PIL_INSTRUCTION_BUDGET:-6e6}" "${ROCKET_PIL_STATE_DIFF:-1.0}" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))
 budget, diff_limit = float(sys.argv[2]), float(sys.argv[3])

@@ -48,15 +48,24 @@ class ShadowedTarget final : public Controller {
   ControllerOutput step(double t, const Vec6& measurement) override {
     ControllerOutput out = target_.step(t, measurement);
     const ControllerOutput ref = shadow_.step(t, measurement);
-    max_thrust_diff_ = std::max(max_thrust_diff_, std::fabs(out.thrust - ref.thrust));
-    max_nozzle_diff_ = std::max(max_nozzle_diff_, std::fabs(out.nozzle - ref.nozzle));
-    if (out.status != ref.status) ++status_mismatches_;
+    const double dt = std::fabs(out.thrust - ref.thrust), dn = std::fabs(out.nozzle - ref.nozzle);
+    max_thrust_diff_ = std::max(max_thrust_diff_, dt);
+    max_nozzle_diff_ = std::max(max_nozzle_diff_, dn);
+    // Beyond round-off: 1e-6 of the input ranges (600 N, 0.8 rad).
+    if (first_divergence_tick_ < 0 && (dt > 6e-4 || dn > 8e-7)) first_divergence_tick_ = tick_;
+    if (out.status != ref.status) {
+      ++status_mismatches_;
+      if (first_status_mismatch_tick_ < 0) first_status_mismatch_tick_ = tick_;
+    }
+    ++tick_;
     return out;
   }
   std::string name() const override { return target_.name(); }
   double max_thrust_diff() const { return max_thrust_diff_; }  // [N]
   double max_nozzle_diff() const { return max_nozzle_diff_; }  // [rad]
   int status_mismatches() const { return status_mismatches_; }
+  int first_divergence_tick() const { return first_divergence_tick_; }          // -1: none
+  int first_status_mismatch_tick() const { return first_status_mismatch_tick_; }  // -1: none
 
  private:
   Controller& target_;
@@ -64,6 +73,9 @@ class ShadowedTarget final : public Controller {
   double max_thrust_diff_ = 0.0;
   double max_nozzle_diff_ = 0.0;
   int status_mismatches_ = 0;
+  int first_divergence_tick_ = -1;
+  int first_status_mismatch_tick_ = -1;
+  int tick_ = 0;
 };
 
 double median_of(std::vector<double> v) {
@@ -134,7 +146,9 @@ int run_pil(const PilOptions& opt) {
   j["ticks_compared"] = n;
   j["same_input_command_diff"] = {{"thrust_N", shadowed.max_thrust_diff()},
                                   {"nozzle_rad", shadowed.max_nozzle_diff()},
-                                  {"status_mismatches", shadowed.status_mismatches()}};
+                                  {"status_mismatches", shadowed.status_mismatches()},
+                                  {"first_divergence_tick", shadowed.first_divergence_tick()},
+                                  {"first_status_mismatch_tick", shadowed.first_status_mismatch_tick()}};
   j["native"] = {{"outcome", to_string(native.report.outcome)}, {"ticks", native.report.ticks}};
   j["formulation"] = {{"horizon", targets::kTargetHorizon}, {"substeps", targets::kTargetSubsteps},
                       {"interval", targets::target_landing_config<double>().interval}};

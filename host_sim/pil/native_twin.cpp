@@ -2,6 +2,7 @@
 
 #include "firmware/app/flight_controller.hpp"
 #include "firmware/targets/common/config_from_message.hpp"
+#include "firmware/targets/common/target_formulation.hpp"
 #include "host_sim/pil/target_config.hpp"
 
 namespace rocket::sim::pil {
@@ -13,7 +14,7 @@ class NativeTwin final : public Controller {
 
   void reset(const Scenario& scenario) override {
     const comm::ConfigMsg m = config_from_scenario(scenario);
-    fc_->configure(targets::ocp_from_config<double>(m), mpc::SqpSettings<double>{},
+    fc_->configure(targets::ocp_from_config<double>(m), targets::target_sqp_settings<double>(),
                    targets::settings_from_config<double>(m), MonotonicClock{});
   }
 

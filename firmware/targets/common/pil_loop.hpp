@@ -15,6 +15,7 @@
 #include "firmware/comm/messages.hpp"
 #include "firmware/targets/common/board.hpp"
 #include "firmware/targets/common/config_from_message.hpp"
+#include "firmware/targets/common/target_formulation.hpp"
 
 namespace rocket::targets {
 
@@ -61,7 +62,7 @@ class PilLoop {
       (void)sequence_.accept(f.seq, err);
       config_ = m;
       tick_ms_ = static_cast<std::uint32_t>(m.tick * 1000.0 + 0.5);
-      flight_.configure(ocp_from_config<T>(m), mpc::SqpSettings<T>{}, settings_from_config<T>(m), board_clock());
+      flight_.configure(ocp_from_config<T>(m), target_sqp_settings<T>(), settings_from_config<T>(m), board_clock());
       configured_ = true;
       measuring_ = false;
       in_fallback_ = false;

@@ -5,6 +5,7 @@
 
 #include "firmware/mpc/ocp_config.hpp"
 #include "firmware/mpc/ocp_dims.hpp"
+#include "firmware/mpc/sqp_settings.hpp"
 
 #ifndef ROCKET_TARGET_HORIZON
 #define ROCKET_TARGET_HORIZON 30
@@ -38,6 +39,23 @@ mpc::OcpConfig<T> target_landing_config() {
   c.state_weight *= scale;
   c.input_weight *= scale;
   return c;
+}
+
+// SQP settings of the target formulation: the defaults with a stronger re-centring of the QP warm
+// start (slacks raised to >= 0.3, every complementarity product to >= 10 x the cost-gradient scale,
+// instead of 1e-2 and 100 x). With the defaults the real-time iteration of this formulation runs
+// into a period-2 pattern early in the descent (a tick that converges, then one stopped at the QP
+// iteration cap), and which tick hits the cap depends on the last bits of the arithmetic: the same
+// landing built with and without FMA contraction differed by 1.2 m in its trajectory, and the
+// Cortex-M7 image by 2.4 m from the host build. With these floors the two host builds agree to
+// 3e-6 m, at the same median of 8 QP iterations per tick (docs/targets.md, "Agreement").
+// The N = 100 host formulation keeps the defaults: there, these floors made an envelope start crash.
+template <typename T>
+mpc::SqpSettings<T> target_sqp_settings() {
+  mpc::SqpSettings<T> s;
+  s.qp.warm_start_floor = T(0.3);
+  s.qp.warm_start_mu = T(10);
+  return s;
 }
 
 }  // namespace rocket::targets

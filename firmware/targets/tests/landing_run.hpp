@@ -35,7 +35,7 @@ template <typename T, typename Dims>
 LandingResult<T> run_landing(app::FlightController<T, Dims>& fc, const mpc::OcpConfig<T>& ocp,
                              std::uint32_t* costs, std::uint16_t* qp_iters /* max_ticks each */, int max_ticks) {
   app::ControllerSettings<T> settings;
-  fc.configure(ocp, mpc::SqpSettings<T>{}, settings, board_clock());
+  fc.configure(ocp, target_sqp_settings<T>(), settings, board_clock());
   const model::ModelParams<T> p = model::model_parameters(ocp.vehicle);
   model::State<T> x;
   for (int i = 0; i < 6; ++i) x[i] = static_cast<T>(gen::kInitialState[i]);
