@@ -2,24 +2,13 @@
 #define EIGEN_RUNTIME_NO_MALLOC
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
-#include <new>
 
 #include "firmware/app/flight_controller.hpp"
 #include "firmware/mpc/ocp_dims.hpp"
-
-// Counts every global operator new in this test binary.
-static std::atomic<long> g_allocations{0};
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "tests/support/alloc_counter.hpp"
 
 namespace rocket::app {
 namespace {
@@ -114,16 +103,27 @@ TEST_F(Fixture, ForcedQpFailureFallsBackToPlanThenSafeLawThenRecovers) {
       << to_string(o.status);
 }
 
+TEST_F(Fixture, AllocationCounterSeesHeapUse) {
+  // The counter itself works (otherwise the zero count below would prove nothing).
+  const long n = rocket::test::allocations_during([] {
+    Eigen::internal::set_is_malloc_allowed(true);  // this block allocates on purpose
+    void* volatile m = std::malloc(64);           // volatile: keep the pair from being optimized away
+    std::free(m);
+    int* volatile p = new int(3);
+    delete p;
+  });
+  EXPECT_GE(n, 2);
+}
+
 TEST_F(Fixture, NoHeapAllocationPerTick) {
   advance(controller().step(x));  // first tick: cold start
-  const long before = g_allocations.load();
-  Eigen::internal::set_is_malloc_allowed(false);
-  for (int i = 0; i < 50; ++i) advance(controller().step(x));
-  model::State<T> nan_state = x;
-  nan_state[0] = std::numeric_limits<T>::quiet_NaN();
-  advance(controller().step(nan_state));
-  Eigen::internal::set_is_malloc_allowed(true);
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  const long n = rocket::test::allocations_during([&] {
+    for (int i = 0; i < 50; ++i) advance(controller().step(x));
+    model::State<T> nan_state = x;
+    nan_state[0] = std::numeric_limits<T>::quiet_NaN();
+    advance(controller().step(nan_state));
+  });
+  EXPECT_EQ(n, 0);
 }
 
 }  // namespace

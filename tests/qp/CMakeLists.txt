@@ -10,12 +10,10 @@ rocket_add_test(qp_ipm_landing_test SOURCES test_ipm_landing.cpp LIBS qp_test_re
 rocket_add_test(qp_ipm_misc_test SOURCES test_ipm_misc.cpp LIBS qp_test_reference)
 rocket_add_test(qp_condensing_test SOURCES test_condensing.cpp LIBS qp_test_reference)
 rocket_add_test(qp_full_condensing_test SOURCES test_full_condensing.cpp LIBS qp_test_reference)
-rocket_add_test(qp_condensing_alloc_test SOURCES test_condensing_alloc.cpp LIBS qp_test_reference)
-target_link_options(qp_condensing_alloc_test PRIVATE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
+rocket_add_test(qp_condensing_alloc_test SOURCES test_condensing_alloc.cpp LIBS qp_test_reference rocket_test_alloc_counter)
 
 # Zero-heap check: counts global operator new and, through the linker's --wrap, malloc/calloc/realloc.
-rocket_add_test(qp_alloc_test SOURCES test_alloc.cpp)
-target_link_options(qp_alloc_test PRIVATE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
+rocket_add_test(qp_alloc_test SOURCES test_alloc.cpp LIBS rocket_test_alloc_counter)
 
 # Timing (Release): project flags, plus an AVX2/FMA build for comparison with AVX2-tuned solvers.
 # Not built with sanitizers (timings there mean nothing).

@@ -1,79 +1,33 @@
 // Every QP-solver entry point runs without touching the heap: Eigen's runtime malloc check is armed
 // and global operator new / malloc / calloc / realloc are counted (malloc family via the linker's
-// --wrap, see CMakeLists.txt).
+// --wrap; tests/support/alloc_counter.hpp).
 #define EIGEN_RUNTIME_NO_MALLOC
 #include <Eigen/Core>
 
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cstdlib>
 #include <memory>
-#include <new>
 
 #include "firmware/qp/ipm.hpp"
 #include "firmware/qp/qp_dims.hpp"
 #include "firmware/qp/riccati.hpp"
+#include "tests/support/alloc_counter.hpp"
 #include "tests/qp/qp_test_problems.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-extern "C" {
-void* __real_malloc(std::size_t n);
-void* __real_calloc(std::size_t n, std::size_t m);
-void* __real_realloc(void* p, std::size_t n);
-void* __wrap_malloc(std::size_t n) {
-  ++g_allocations;
-  return __real_malloc(n);
-}
-void* __wrap_calloc(std::size_t n, std::size_t m) {
-  ++g_allocations;
-  return __real_calloc(n, m);
-}
-void* __wrap_realloc(void* p, std::size_t n) {
-  ++g_allocations;
-  return __real_realloc(p, n);
-}
-}
-
-namespace {
-[[gnu::noinline]] void* counted_new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = __real_malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-[[gnu::noinline]] void release(void* p) noexcept { std::free(p); }
-}  // namespace
-
-void* operator new(std::size_t n) { return counted_new(n); }
-void* operator new[](std::size_t n) { return counted_new(n); }
-void operator delete(void* p) noexcept { release(p); }
-void operator delete[](void* p) noexcept { release(p); }
-void operator delete(void* p, std::size_t) noexcept { release(p); }
-void operator delete[](void* p, std::size_t) noexcept { release(p); }
 
 namespace rocket::qp::test {
 namespace {
 
-// Runs f with the heap forbidden and returns the number of allocations it made.
-template <typename F>
-long allocations_during(F&& f) {
-  const long before = g_allocations.load();
-  Eigen::internal::set_is_malloc_allowed(false);
-  f();
-  Eigen::internal::set_is_malloc_allowed(true);
-  return g_allocations.load() - before;
-}
+using rocket::test::allocation_count;
+using rocket::test::allocations_during;
 
 TEST(QpAlloc, CountingHookSeesHeapUse) {
   // the hook itself works (otherwise the zero counts below would prove nothing)
-  const long before = g_allocations.load();
+  const long before = allocation_count();
   auto p = std::make_unique<int>(3);
   void* volatile m = std::malloc(64);  // volatile: keep the pair from being optimized away
   std::free(m);
-  EXPECT_GE(g_allocations.load() - before, 2);
+  EXPECT_GE(allocation_count() - before, 2);
   EXPECT_EQ(*p, 3);
 }
 

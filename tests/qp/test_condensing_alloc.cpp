@@ -1,77 +1,31 @@
 // The condensing solvers (partial_condensing.hpp, full_condensing.hpp + dense_ipm.hpp) run without
-// touching the heap (same counting hooks as test_alloc.cpp: Eigen's runtime malloc check armed,
+// touching the heap (tests/support/alloc_counter.hpp: Eigen's runtime malloc check armed,
 // operator new and the malloc family counted via the linker's --wrap); and both work in float.
 #define EIGEN_RUNTIME_NO_MALLOC
 #include <Eigen/Core>
 
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cstdlib>
 #include <memory>
-#include <new>
 
 #include "firmware/qp/full_condensing.hpp"
 #include "firmware/qp/partial_condensing.hpp"
+#include "tests/support/alloc_counter.hpp"
 #include "tests/qp/condensing_test_util.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-extern "C" {
-void* __real_malloc(std::size_t n);
-void* __real_calloc(std::size_t n, std::size_t m);
-void* __real_realloc(void* p, std::size_t n);
-void* __wrap_malloc(std::size_t n) {
-  ++g_allocations;
-  return __real_malloc(n);
-}
-void* __wrap_calloc(std::size_t n, std::size_t m) {
-  ++g_allocations;
-  return __real_calloc(n, m);
-}
-void* __wrap_realloc(void* p, std::size_t n) {
-  ++g_allocations;
-  return __real_realloc(p, n);
-}
-}
-
-namespace {
-[[gnu::noinline]] void* counted_new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = __real_malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-[[gnu::noinline]] void release(void* p) noexcept { std::free(p); }
-}  // namespace
-
-void* operator new(std::size_t n) { return counted_new(n); }
-void* operator new[](std::size_t n) { return counted_new(n); }
-void operator delete(void* p) noexcept { release(p); }
-void operator delete[](void* p) noexcept { release(p); }
-void operator delete(void* p, std::size_t) noexcept { release(p); }
-void operator delete[](void* p, std::size_t) noexcept { release(p); }
 
 namespace rocket::qp::test {
 namespace {
 
-// Runs f with the heap forbidden and returns the number of allocations it made.
-template <typename F>
-long allocations_during(F&& f) {
-  const long before = g_allocations.load();
-  Eigen::internal::set_is_malloc_allowed(false);
-  f();
-  Eigen::internal::set_is_malloc_allowed(true);
-  return g_allocations.load() - before;
-}
+using rocket::test::allocation_count;
+using rocket::test::allocations_during;
 
 TEST(QpCondensingAlloc, CountingHookSeesHeapUse) {
-  const long before = g_allocations.load();
+  const long before = allocation_count();
   auto p = std::make_unique<int>(3);
   void* volatile m = std::malloc(64);
   std::free(m);
-  EXPECT_GE(g_allocations.load() - before, 2);
+  EXPECT_GE(allocation_count() - before, 2);
   EXPECT_EQ(*p, 3);
 }
 
