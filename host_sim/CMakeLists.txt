@@ -65,6 +65,17 @@ target_sources(rocketsim PRIVATE cli/pil_command.cpp pil/tcp_link.cpp pil/qemu_p
                pil/native_twin.cpp)
 target_compile_definitions(rocketsim PRIVATE ROCKET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_source_files_properties(pil/native_twin.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+# rocketsim bench: the fixed-tick runner (host_sim/bench/, docs/performance.md)
+add_library(rocket_bench STATIC bench/bench_stats.cpp bench/bench_runner.cpp bench/bench_controller.cpp)
+target_link_libraries(rocket_bench PUBLIC rocket_sim PRIVATE rocket_warnings)
+target_sources(rocketsim PRIVATE cli/bench_command.cpp)
+target_link_libraries(rocketsim PRIVATE rocket_bench)
+add_executable(rocket_callgrind_tick bench/callgrind_tick.cpp)  # scripts/callgrind-tick.sh
+target_link_libraries(rocket_callgrind_tick PRIVATE rocket_bench rocket_warnings)
+find_package(benchmark QUIET)  # Google Benchmark (libbenchmark-dev): rocket_microbench, not part of ctest
+if(benchmark_FOUND AND NOT ROCKET_SANITIZE)  # timings of a sanitizer build mean nothing
+  add_subdirectory(microbench)
+endif()
 if(TARGET PkgConfig::IPOPT)
   target_link_libraries(rocketsim PRIVATE rocket_verify)
   target_compile_definitions(rocketsim PRIVATE ROCKET_HAVE_IPOPT=1)

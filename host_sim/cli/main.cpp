@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "host_sim/cli/bench_command.hpp"
 #include "host_sim/cli/commands.hpp"
 #include "host_sim/cli/pil_command.hpp"
 #include "host_sim/cli/verify_command.hpp"
@@ -116,14 +117,23 @@ int main(int argc, char** argv) {
   verify->add_flag("--require-agree", ver.require_agree, "exit 3 unless every sample agrees");
   verify->add_flag("--quiet", ver.quiet, "no per-sample progress on stderr");
 
-  // bench
-  long bench_ticks = 0;
-  double bench_rate = 0.0;
-  bool bench_json = false;
+  // bench (docs/cli.md, docs/performance.md); values are range-checked by the runner (bench_runner.cpp)
+  rocket::sim::cli::BenchCommandOptions bench_opts;
+  bool bench_no_mlock = false;
   CLI::App* bench = app.add_subcommand("bench", "fixed-tick deadline and jitter run of the controller");
-  bench->add_option("--ticks", bench_ticks, "number of ticks")->type_name("N")->check(CLI::PositiveNumber);
-  bench->add_option("--rate", bench_rate, "tick rate [Hz]")->type_name("HZ")->check(CLI::PositiveNumber);
-  bench->add_flag("--json", bench_json, "print the result as one JSON object on stdout");
+  bench->add_option("--ticks", bench_opts.run.ticks, "number of ticks (default 3000)")->type_name("N");
+  bench->add_option("--rate", bench_opts.run.rate_hz, "tick rate [Hz], at most 1000 (default 50)")->type_name("HZ");
+  bench->add_flag("--json", bench_opts.json, "print the result as one JSON object on stdout");
+  bench->add_option("--scenario", bench_opts.scenario_file, "scenario file (TOML); default: built-in reference")
+      ->type_name("FILE");
+  bench->add_option("--priority", bench_opts.run.priority, "request SCHED_FIFO at this priority (1..99)")
+      ->type_name("P");
+  bench->add_flag("--no-mlock", bench_no_mlock, "do not mlockall() nor prefault the stack");
+  bench->add_option("--cpu", bench_opts.run.cpu, "pin the loop to this CPU")->type_name("C");
+  bench->add_option("--load", bench_opts.run.load, "start K busy child processes for the run")->type_name("K");
+  bench->add_option("--out", bench_opts.out_dir, "write DIR/bench.csv, DIR/summary.json, DIR/bench_histogram.png")
+      ->type_name("DIR");
+  bench->add_flag("--quiet", bench_opts.quiet, "no progress messages on stderr");
 
   // montecarlo
   long mc_runs = 0;
@@ -186,7 +196,8 @@ int main(int argc, char** argv) {
       return rocket::sim::cli::run_verify_command(ver);
     }
     if (bench->parsed()) {
-      rocket::sim::cli::not_implemented("bench");
+      bench_opts.run.lock_memory = !bench_no_mlock;
+      return rocket::sim::cli::run_bench_command(bench_opts);
     }
     if (montecarlo->parsed()) {
       rocket::sim::cli::not_implemented("montecarlo");

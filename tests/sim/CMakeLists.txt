@@ -8,6 +8,10 @@ rocket_add_test(test_sim_plant SOURCES test_rk4_plant.cpp LIBS rocket_sim)
 
 rocket_add_test(test_sim_loop SOURCES test_simulator.cpp test_csv_log.cpp LIBS rocket_sim)
 
+rocket_add_test(test_sim_bench SOURCES test_bench.cpp LIBS rocket_bench)  # rocketsim bench (host_sim/bench/)
+target_compile_definitions(test_sim_bench PRIVATE ROCKETSIM_PATH="$<TARGET_FILE:rocketsim>")
+add_dependencies(test_sim_bench rocketsim)
+
 rocket_add_test(test_sim_cli SOURCES test_cli.cpp LIBS rocket_sim)
 target_compile_definitions(test_sim_cli PRIVATE ${_sim_defs} ROCKETSIM_PATH="$<TARGET_FILE:rocketsim>")
 add_dependencies(test_sim_cli rocketsim)

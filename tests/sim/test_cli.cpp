@@ -200,7 +200,7 @@ TEST(SimCli, MissingScenarioFileIsNamed) {
 }
 
 TEST(SimCli, UnimplementedSubcommandsFailClearly) {
-  for (const char* args : {"bench --ticks 10 --json", "montecarlo --runs 3 --json",
+  for (const char* args : {"montecarlo --runs 3 --json",
                            "simulate --controller pd --plant chipmunk --json"}) {
     const CliRun r = rocketsim(args);
     EXPECT_EQ(r.exit_code, 4) << args;
