@@ -1,33 +1,19 @@
 // `rocketsim verify --json` on a tiny sample set and `simulate --controller ipopt` for a few ticks.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "tests/support/cli_run.hpp"
+
 namespace {
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-};
+using rocket::test::CliRun;
 
 CliRun rocketsim(const std::string& args) {
-  const std::string cmd = std::string(ROCKETSIM_PATH) + " " + args + " 2>/dev/null";
-  CliRun run;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (pipe == nullptr) {
-    ADD_FAILURE() << "popen failed: " << cmd;
-    return run;
-  }
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) run.out.append(buf, n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
+  return rocket::test::run_cli(ROCKETSIM_PATH, args, std::filesystem::path(testing::TempDir()) / "rocketsim_ipopt_test");
 }
 
 TEST(IpoptCli, VerifyJsonSmoke) {

@@ -1,10 +1,8 @@
 // rocketsim bench: order statistics and histograms of the runner (bench_stats), the JSON fields of a short
 // run, and bad options (exit 2 naming the option, docs/cli.md). No timing is asserted.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -17,17 +15,14 @@
 
 #include "host_sim/bench/bench_runner.hpp"
 #include "host_sim/bench/bench_stats.hpp"
+#include "tests/support/cli_run.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace rocket::sim::bench;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using rocket::test::CliRun;
 
 fs::path temp_dir() {
   const fs::path dir = fs::path(testing::TempDir()) / "rocketsim_bench_test";
@@ -35,28 +30,7 @@ fs::path temp_dir() {
   return dir;
 }
 
-CliRun rocketsim(const std::string& args) {
-  static int calls = 0;
-  const std::string test = testing::UnitTest::GetInstance()->current_test_info()->name();
-  const fs::path err_file = temp_dir() / (test + "_" + std::to_string(calls++) + ".stderr");
-  const std::string cmd = std::string(ROCKETSIM_PATH) + " " + args + " 2>" + err_file.string();
-  CliRun run;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (pipe == nullptr) {
-    ADD_FAILURE() << "popen failed: " << cmd;
-    return run;
-  }
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) run.out.append(buf, n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err_file);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  run.err = ss.str();
-  return run;
-}
+CliRun rocketsim(const std::string& args) { return rocket::test::run_cli(ROCKETSIM_PATH, args, temp_dir()); }
 
 TEST(BenchStats, QuantileInterpolatesBetweenRanks) {
   std::vector<double> v;

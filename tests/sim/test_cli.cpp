@@ -1,9 +1,7 @@
 // The rocketsim program: --json output has the docs/cli.md fields; bad input exits non-zero with a one-line
 // error naming the option, file or key.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -11,15 +9,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/support/cli_run.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using rocket::test::CliRun;
 
 fs::path temp_dir() {
   const fs::path dir = fs::path(testing::TempDir()) / "rocketsim_cli_test";
@@ -34,28 +30,7 @@ std::string read_file(const fs::path& p) {
   return ss.str();
 }
 
-CliRun rocketsim(const std::string& args) {
-  // One capture file per test and call: CTest runs the test cases in parallel processes.
-  static int calls = 0;
-  const std::string test = testing::UnitTest::GetInstance()->current_test_info()->name();
-  const fs::path err_file = temp_dir() / (test + "_" + std::to_string(calls++) + ".stderr");
-  const std::string cmd = std::string(ROCKETSIM_PATH) + " " + args + " 2>" + err_file.string();
-  CliRun run;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (pipe == nullptr) {
-    ADD_FAILURE() << "popen failed: " << cmd;
-    return run;
-  }
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) {
-    run.out.append(buf, n);
-  }
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.err = read_file(err_file);
-  return run;
-}
+CliRun rocketsim(const std::string& args) { return rocket::test::run_cli(ROCKETSIM_PATH, args, temp_dir()); }
 
 fs::path write_scenario(const std::string& name, const std::string& text) {
   const fs::path p = temp_dir() / name;
