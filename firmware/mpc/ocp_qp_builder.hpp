@@ -102,26 +102,30 @@ void set_stage_dynamics(int k, const model::State<T>& xbar, const model::Input<T
   d.b[sk] = s_next - d.A[sk] * xbar - d.B[sk] * ubar;
 }
 
-// Exact-Hessian stage k: M = P(H_cost + H_dyn) projected onto {eig >= floor}, and the linear terms
-// re-centred so that the QP model keeps the NLP gradient at zbar = [xbar; ubar]:
+// Exact-Hessian stage k: M = H_cost + H_dyn + shift I (project = true: then projected onto
+// {eig >= floor}), and the linear terms re-centred so that the QP model keeps the NLP gradient at
+// zbar = [xbar; ubar]:
 //   q = grad J(zbar) - M zbar.   H_dyn = Hessian of pi_k' F(x_k, u_k) (8 x 8, [x; u] order).
 template <typename T, typename Dims>
 void set_stage_exact_hessian(int k, const OcpConfig<T>& c, const model::State<T>& xbar, const model::Input<T>& ubar,
                              const model::StateInputHessian<T>& H_dyn, T min_eigenvalue,
-                             qp::OcpQpData<T, typename Dims::Qp>& d) {
+                             qp::OcpQpData<T, typename Dims::Qp>& d, bool project = true, T shift = T(0)) {
   constexpr int NX = Dims::nx, NU = Dims::nu;
   const auto sk = static_cast<std::size_t>(k);
   set_stage_cost<T, Dims>(k, c, d);
   model::StateInputHessian<T> M = H_dyn;
   M.template topLeftCorner<NX, NX>() += d.Q[sk];
   M.template bottomRightCorner<NU, NU>() += d.R[sk];
-  Eigen::Matrix<T, NX + NU, 1> lambda;
-  model::StateInputHessian<T> V;
-  (void)symmetric_eigen<T, NX + NU>(M, lambda, V);
-  const T floor = min_eigenvalue * std::fmax(T(1), lambda.cwiseAbs().maxCoeff());
-  if (lambda.minCoeff() < floor) {
-    lambda = lambda.cwiseMax(floor);
-    M = V * lambda.asDiagonal() * V.transpose();
+  M.diagonal().array() += shift;
+  if (project) {
+    Eigen::Matrix<T, NX + NU, 1> lambda;
+    model::StateInputHessian<T> V;
+    (void)symmetric_eigen<T, NX + NU>(M, lambda, V);
+    const T floor = min_eigenvalue * std::fmax(T(1), lambda.cwiseAbs().maxCoeff());
+    if (lambda.minCoeff() < floor) {
+      lambda = lambda.cwiseMax(floor);
+      M = V * lambda.asDiagonal() * V.transpose();
+    }
   }
   Eigen::Matrix<T, NX + NU, 1> z;
   z << xbar, ubar;

@@ -7,7 +7,7 @@ namespace rocket::mpc {
 
 enum class HessianMode : unsigned char {
   GaussNewton,  // cost Hessian only (constant; the RTI default)
-  Exact,        // cost Hessian + sum_k Hessian of pi_k' F_k, projected stage-wise onto the PD cone
+  Exact,        // cost Hessian + sum_k Hessian of pi_k' F_k (full mode: near a solution, see exact_below_kkt)
 };
 
 // QP settings for the SQP: the IPM defaults, with a warm-start complementarity floor of 100 x the cost
@@ -32,9 +32,12 @@ struct SqpSettings {
   int max_backtracks = 20;                              // line-search trials per iteration
   T merit_penalty_margin = T(1.1);                      // L1 merit: weight of each defect >= margin * |its pi|
   HessianMode rti_hessian = HessianMode::GaussNewton;   // Hessian of feedback()
-  HessianMode full_hessian = HessianMode::Exact;        // Hessian of solve() once close (see exact_below_kkt)
+  HessianMode full_hessian = HessianMode::Exact;        // Hessian of solve()
   T exact_below_kkt = T(1e-3);                          // full mode: Gauss-Newton until the KKT residual is below
-  int exact_after_iterations = 1000;                    // ... or until this many SQP iterations
+  int exact_after_iterations = 40;                      // ... or until this many SQP iterations; then exact, with
+  T inertia_shift = T(1e-4);                            // ... where its QP is not convex, a diagonal shift of
+  T inertia_shift_growth = T(10);                       // ... this size, growing by this factor per attempt,
+  int inertia_shift_attempts = 6;                       // ... over this many attempts, then the stage-wise projection
   T full_qp_tolerance = is_double ? T(1e-10) : T(1e-5); // full mode: all four QP tolerances
   T merit_noise = is_double ? T(1e-11) : T(1e-5);       // relative merit change treated as round-off
   T hessian_min_eigenvalue = is_double ? T(1e-8) : T(1e-5);  // projection floor, relative to max(1, |H|)

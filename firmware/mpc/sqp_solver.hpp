@@ -4,7 +4,10 @@
 // Real-time iteration:  shift(dt) -> prepare() [linearize, before the measurement] -> feedback(x0)
 //                       [one warm-started QP, full step].
 // Full mode:            solve(x0) iterates prepare + QP + merit line search until the NLP KKT
-//                       residual is below settings.kkt_tolerance.
+//                       residual is below settings.kkt_tolerance. Hessian (HessianMode::Exact):
+//                       exact, projected stage-wise onto the PD cone far from a solution; unmodified
+//                       near it (Newton), with a diagonal shift (inertia correction) where its QP is
+//                       not convex on the null space of the dynamics.
 // Heap-free: every array is a fixed-size member; one object holds the whole solver state.
 
 #include <array>
@@ -30,6 +33,7 @@ struct SqpStats {
   T objective = T(0);        // NLP objective of the returned iterate
   T max_defect = T(0);       // [state units] largest |F(x_k, u_k) - x_{k+1}| before the last step
   T step = T(0);             // last line-search step length (1 for RTI)
+  int hessian_corrections = 0;  // full mode: QPs redone with a shifted or projected exact Hessian
   qp::QpStatus qp_status = qp::QpStatus::InvalidInput;  // status of the last QP
 };
 
@@ -136,23 +140,26 @@ class SqpSolver {
     const int cap_sqp = max_iterations >= 0 ? max_iterations : settings_.max_iterations;
     stats_ = SqpStats<T>{};
     x_[0] = x0;
+    last_shift_ = T(0);
     for (int it = 0;; ++it) {
+      bool newton = false;  // this iteration's QP has the unmodified exact Hessian
       if (!linearize(false)) return SqpStatus::NonFinite;
       stats_.objective = nlp_objective(x_, u_);
       if (has_duals_) {
         if (it == 0) multipliers_ = qp_sol_;  // warm start: the previous solution's multipliers
         stats_.kkt = ocp_kkt_residual<T, Dims>(data_, x_, u_, defects_, multipliers_).max();
         if (stats_.kkt <= settings_.kkt_tolerance) return SqpStatus::Solved;
-        // Far from a solution the Gauss-Newton model steps further; close to it (or once Gauss-Newton
-        // stalls) the exact Hessian converges quadratically.
+        // Far from a solution the Gauss-Newton model steps further (and to better local minima from a
+        // cold start); close to it, or once Gauss-Newton stalls, the exact Hessian converges quadratically.
         if (settings_.full_hessian == HessianMode::Exact &&
             (stats_.kkt <= settings_.exact_below_kkt || it >= settings_.exact_after_iterations)) {
-          add_exact_hessian();
+          newton = true;
+          add_exact_hessian(false);
         }
       } else if (it == 0) {
         multipliers_.set_zero();
       }
-      const T model_at_iterate = ocp_objective<T, Dims>(data_, x_, u_);
+      T model_at_iterate = ocp_objective<T, Dims>(data_, x_, u_);
       if (it >= cap_sqp) return SqpStatus::MaxIterations;
       if (it > 0 && deadline.expired()) return SqpStatus::BudgetExhausted;
       stats_.sqp_iterations = it + 1;
@@ -162,7 +169,28 @@ class SqpSolver {
       const T qp_tol = has_duals_ ? std::fmin(settings_.qp.tol_stationarity,
                                               std::fmax(settings_.full_qp_tolerance, T(0.01) * stats_.kkt))
                                   : settings_.qp.tol_stationarity;
-      const qp::QpStatus qs = solve_qp(x0, cap, qp_tol);
+      qp::QpStatus qs = solve_qp(x0, cap, qp_tol, !newton);
+      if (newton && !convex_solution(qs)) {
+        // The unmodified Hessian is not positive definite on the null space of the dynamics here:
+        // shift its diagonal by delta, 10 delta, ... (inertia correction), then project stage-wise.
+        // The first shift is a third of the last one that worked (Ipopt's rule), at least inertia_shift.
+        T shift = std::fmax(settings_.inertia_shift, last_shift_ / T(3));
+        last_shift_ = T(0);
+        for (int attempt = 0; attempt <= settings_.inertia_shift_attempts; ++attempt) {
+          const bool project = attempt == settings_.inertia_shift_attempts;
+          ++stats_.hessian_corrections;
+          add_exact_hessian(project, project ? T(0) : shift);
+          qp_sol_ = multipliers_;  // warm start from the multiplier iterate, not the failed QP
+          has_duals_ = true;
+          qs = solve_qp(x0, cap, qp_tol, project);
+          if (convex_solution(qs)) {
+            if (!project) last_shift_ = shift;
+            break;
+          }
+          shift *= settings_.inertia_shift_growth;
+        }
+        model_at_iterate = ocp_objective<T, Dims>(data_, x_, u_);
+      }
       if (!qp_usable(qs)) return SqpStatus::QpFailed;
 
       // Weighted L1 merit phi = J + sum_k w_k' |defect_k|, one weight per defect component kept above
@@ -181,6 +209,9 @@ class SqpSolver {
           accepted = true;
           break;
         }
+#ifdef SQP_TRACE_BT
+        SQP_TRACE_BT(bt, alpha, phi, phi0, predicted, qs, newton);
+#endif
         alpha *= settings_.backtrack;
       }
       if (!accepted) return SqpStatus::LineSearchFailed;
@@ -212,6 +243,10 @@ class SqpSolver {
 
  private:
   static bool qp_usable(qp::QpStatus s) { return s == qp::QpStatus::Solved || s == qp::QpStatus::MaxIterations; }
+
+  // The QP returned a point and its last factorization needed no pivot replacement (the QP model is
+  // strictly convex there, so the step is a descent direction of the merit).
+  bool convex_solution(qp::QpStatus s) const { return qp_usable(s) && qp_.last_pivot_fallbacks() == 0; }
 
   // NLP objective (the cost of the formulation, whatever Hessian the QP data holds).
   template <typename XArray, typename UArray>
@@ -255,19 +290,21 @@ class SqpSolver {
     }
   }
 
-  // Replaces the stage costs of data_ by the projected exact Lagrangian Hessian at the iterate.
-  void add_exact_hessian() {
+  // Replaces the stage costs of data_ by the exact Lagrangian Hessian at the iterate: with project =
+  // true projected stage-wise onto the positive definite cone (eigenvalues >= the settings' floor).
+  void add_exact_hessian(bool project = true, T shift = T(0)) {
     for (std::size_t k = 0; k < Ns; ++k) {
       model::StateInputHessian<T> H;
       model::rk4_step_lagrangian_hessian<Dims::substeps>(x_[k], u_[k], params_, config_.interval, multipliers_.pi[k], H);
       set_stage_exact_hessian<T, Dims>(static_cast<int>(k), config_, x_[k], u_[k], H, settings_.hessian_min_eigenvalue,
-                                       data_);
+                                       data_, project, shift);
     }
     exact_in_data_ = true;
   }
 
-  // tolerance <= 0 keeps the QP settings' own tolerances.
-  qp::QpStatus solve_qp(const State& x0, int max_iterations, T tolerance = T(0)) {
+  // tolerance <= 0 keeps the QP settings' own tolerances. cold_retry: a failed warm-started QP is
+  // solved once more from a cold start.
+  qp::QpStatus solve_qp(const State& x0, int max_iterations, T tolerance = T(0), bool cold_retry = true) {
     data_.x0 = x0;
     for (std::size_t k = 0; k <= Ns; ++k) qp_sol_.x[k] = x_[k];
     qp_sol_.x[0] = x0;
@@ -280,7 +317,7 @@ class SqpSolver {
     }
     qp::QpStatus status = qp_.solve(data_, qs, qp_sol_);
     stats_.qp_iterations += qp_sol_.iterations;
-    if (!qp_usable(status) && qs.warm_start && status != qp::QpStatus::InvalidInput) {
+    if (cold_retry && !qp_usable(status) && qs.warm_start && status != qp::QpStatus::InvalidInput) {
       // A stale dual warm start can stall the IPM: retry once from a cold start.
       for (std::size_t k = 0; k <= Ns; ++k) qp_sol_.x[k] = x_[k];
       qp_sol_.x[0] = x0;
@@ -350,6 +387,7 @@ class SqpSolver {
   QpSolution multipliers_{};  // full mode: multiplier iterate (damped like the primal step)
   qp::OcpQpIpm<T, QpDims> qp_{};
   SqpStats<T> stats_{};
+  T last_shift_ = T(0);       // full mode: the last diagonal shift that made the exact-Hessian QP convex
   bool has_duals_ = false;    // qp_sol_ holds multipliers usable as a warm start
   bool prepared_ = false;     // prepare() ran since the last iterate change
 };

@@ -112,6 +112,9 @@ class OcpQpIpm {
   // Diagnostics.
   bool has_factorization() const { return have_factorization_; }
   int pivot_fallbacks() const { return total_fallbacks_; }
+  // Pivots replaced in the last factorization (0: the reduced Hessian with the barrier terms of the
+  // last iterate was positive definite, so a solved QP is a strict local minimum of its model).
+  int last_pivot_fallbacks() const { return last_fallbacks_; }
   const RiccatiWorkspace<T, Dims>& riccati_workspace() const { return rws_; }
 
   OcpQpIpm() {
@@ -133,6 +136,7 @@ class OcpQpIpm {
   Residuals last_res_;
   T data_scale_ = T(1);
   int total_fallbacks_ = 0;
+  int last_fallbacks_ = 0;
   bool have_factorization_ = false;
 
   static bool present_lower(T v) { return v > -kBoundInfinity<T>; }
@@ -556,6 +560,7 @@ class OcpQpIpm {
     }
     const int fb = riccati_factorize(rws_, s.regularization);
     total_fallbacks_ += fb;
+    last_fallbacks_ = fb;
     have_factorization_ = true;
   }
 
