@@ -101,6 +101,23 @@ TEST_F(FullSqp, ColdAndWarmStartsReachTheSameSolution) {
   }
 }
 
+// Early in the descent (full thrust, large multipliers on the attitude and cone constraints) the
+// converged solution needs Newton steps: from the RTI plan, Gauss-Newton alone stalled at KKT 1e-3..1e-7
+// after 200 iterations, and so did the exact Hessian projected stage-wise onto the PD cone.
+TEST(FullSqpEarlyDescent, ConvergesFromTheRtiPlanWithTheExactHessian) {
+  const std::vector<Sample> samples = reference_descent({1, 3, 6});
+  ASSERT_EQ(samples.size(), 3u);
+  const OcpConfig<T> cfg = landing_config<T>();
+  auto full = std::make_unique<Solver>();
+  for (const Sample& s : samples) {
+    full->configure(cfg, SqpSettings<T>{});
+    full->set_iterate(s.xs, s.us);
+    EXPECT_EQ(full->solve(s.x, 200), SqpStatus::Solved) << "t = " << s.t << ": kkt " << full->stats().kkt;
+    EXPECT_LE(full->stats().kkt, SqpSettings<T>{}.kkt_tolerance) << "t = " << s.t;
+    EXPECT_LT(full->stats().max_defect, 1e-6) << "t = " << s.t;
+  }
+}
+
 // One QP per tick tracks the converged solution: the RTI command differs from the converged one by
 // well under 1 % of the input range once the descent has settled (measured: <= 1.6e-3 at 10 s, ~1e-6 later).
 TEST_F(FullSqp, RealTimeIterationTracksTheConvergedSolution) {
