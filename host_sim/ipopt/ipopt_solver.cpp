@@ -1,13 +1,12 @@
 #include "host_sim/ipopt/ipopt_solver.hpp"
 
 #include <chrono>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 
+#include "host_sim/ipopt/derivative_check.hpp"
 #include "host_sim/ipopt/landing_tnlp.hpp"
 
 namespace rocket::ipopt {
@@ -115,39 +114,9 @@ IpoptResult IpoptLandingSolver::solve(const State& x0, const StateTrajectory& x_
 DerivativeTestResult IpoptLandingSolver::derivative_test(const State& x0, const StateTrajectory& x_guess,
                                                          const InputTrajectory& u_guess, const std::string& log_file,
                                                          double relative_tol, double perturbation) {
-  DerivativeTestResult result;
-  // A separate application: the checker's options must not leak into the reference solves.
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
-  Ipopt::OptionsList& opt = *app->Options();
-  opt.SetStringValue("linear_solver", impl_->options.linear_solver);
-  opt.SetStringValue("derivative_test", "second-order");
-  opt.SetStringValue("derivative_test_print_all", "no");
-  opt.SetNumericValue("derivative_test_tol", relative_tol);
-  opt.SetNumericValue("derivative_test_perturbation", perturbation);
-  opt.SetNumericValue("point_perturbation_radius", 0.0);
-  opt.SetIntegerValue("max_iter", 0);
-  opt.SetIntegerValue("print_level", 0);
-  opt.SetNumericValue("bound_push", impl_->options.warm_bound_push);
-  opt.SetNumericValue("bound_frac", impl_->options.warm_bound_push);
-  opt.SetStringValue("output_file", log_file);
-  opt.SetIntegerValue("file_print_level", 5);
-  if (app->Initialize(std::string()) != Ipopt::Solve_Succeeded) return result;
   impl_->tnlp->set_problem(x0, x_guess, u_guess);
-  app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(impl_->tnlp)));
-  app = nullptr;  // closes the log file
-  result.ran = true;
-  std::ifstream in(log_file);
-  std::stringstream text;
-  text << in.rdbuf();
-  result.log = text.str();
-  if (result.log.find("No errors detected by derivative checker.") != std::string::npos) {
-    result.errors = 0;
-  } else {
-    const std::string key = "Derivative checker detected ";
-    const std::size_t at = result.log.find(key);
-    if (at != std::string::npos) result.errors = std::stoi(result.log.substr(at + key.size()));
-  }
-  return result;
+  return run_derivative_checker(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(impl_->tnlp)), log_file, impl_->options,
+                                relative_tol, perturbation);
 }
 
 }  // namespace rocket::ipopt

@@ -4,7 +4,7 @@ if(NOT TARGET rocket_verify)
   return()
 endif()
 
-rocket_add_test(test_ipopt_reference SOURCES test_ipopt_reference.cpp LIBS rocket_verify)
+rocket_add_test(test_ipopt_reference SOURCES test_ipopt_reference.cpp LIBS rocket_verify PkgConfig::IPOPT)
 
 rocket_add_test(test_ipopt_cli SOURCES test_ipopt_cli.cpp LIBS rocket_sim)
 target_compile_definitions(test_ipopt_cli PRIVATE ROCKETSIM_PATH="$<TARGET_FILE:rocketsim>")

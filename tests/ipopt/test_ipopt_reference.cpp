@@ -11,7 +11,9 @@
 #include "firmware/mpc/ocp_qp_builder.hpp"
 #include "firmware/mpc/sqp_solver.hpp"
 #include "host_sim/controllers/ocp_from_scenario.hpp"
+#include "host_sim/ipopt/derivative_check.hpp"
 #include "host_sim/ipopt/ipopt_solver.hpp"
+#include "host_sim/ipopt/landing_tnlp.hpp"
 #include "host_sim/verify/verify.hpp"
 
 namespace {
@@ -38,42 +40,114 @@ std::string log_path(const std::string& name) {
   return (std::filesystem::path(testing::TempDir()) / ("ipopt_" + name + ".log")).string();
 }
 
-// Ipopt's checker at a point of moderate objective (forward differences of J are accurate to ~1e-16 |J| /
-// perturbation): the states of x0 moved by smooth offsets (nonzero defects), inputs around hover, and every
-// tenth node 1e-3 past the sink-rate limit (slacks > 0).
+// Ipopt's checker on a short horizon of the same OCP template (same RK4, substeps, constraint rows and
+// generated derivatives; the checker's cost grows like n^2 m, which rules out N = 100 in the suite), at a
+// point of moderate objective (forward differences of J are accurate to ~1e-16 |J| / perturbation): the
+// states of x0 moved by smooth offsets (nonzero defects), inputs around hover and off the zero nozzle, and
+// every third node 1e-3 past the sink-rate limit (slacks > 0).
+constexpr int kShortHorizon = 8;
+using ShortDims = rocket::mpc::OcpDims<kShortHorizon, rocket::ipopt::Dims::substeps, rocket::ipopt::Dims::nbx,
+                                       rocket::ipopt::Dims::ng>;
+using ShortTnlp = rocket::ipopt::OcpTnlp<ShortDims>;
+
 void expect_derivatives_pass(const State& x0, const std::string& name) {
   const auto c = reference_config();
-  rocket::ipopt::IpoptLandingSolver solver(c);
-  StateTrajectory x;
-  InputTrajectory u;
+  Ipopt::SmartPtr<ShortTnlp> tnlp = new ShortTnlp(c);
+  ShortTnlp::StateTrajectory x;
+  ShortTnlp::InputTrajectory u;
   for (std::size_t k = 0; k < x.size(); ++k) {
     const double t = static_cast<double>(k);
     x[k] = x0;
     for (int i = 0; i < 6; ++i) x[k][i] += 0.05 * std::sin(0.3 * t + i);
-    if (k % 10 == 5) x[k][4] = -(c.sink_rate_gain * x[k][1] + c.sink_rate_min) - 1e-3;
+    if (k % 3 == 2) x[k][4] = -(c.sink_rate_gain * x[k][1] + c.sink_rate_min) - 1e-3;
   }
   for (std::size_t k = 0; k < u.size(); ++k) {
     const double t = static_cast<double>(k);
-    u[k] << c.hover_thrust() + 20.0 * std::sin(0.1 * t), 0.1 * std::cos(0.2 * t);
+    u[k] << c.hover_thrust() + 20.0 * std::sin(0.7 * t), 0.1 * std::cos(0.9 * t);
   }
-  const rocket::ipopt::DerivativeTestResult r = solver.derivative_test(x0, x, u, log_path(name));
+  ASSERT_GT(tnlp->sides().size(), 0u);
+  tnlp->set_problem(x0, x, u);
+  const rocket::ipopt::DerivativeTestResult r = rocket::ipopt::run_derivative_checker(
+      Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)), log_path(name), rocket::ipopt::IpoptOptions{});
   ASSERT_TRUE(r.ran);
   EXPECT_NE(r.log.find("Starting derivative checker for second derivatives"), std::string::npos) << r.log;
   EXPECT_EQ(r.errors, 0) << r.log.substr(0, 20000);
 }
 
-// Disabled: Ipopt's second-order derivative checker on the full N = 100 problem (1400 variables) did not
-// finish within 7 minutes; it needs a shorter-horizon instance before it can run with the suite.
-TEST(IpoptReference, DISABLED_DerivativeTestSecondOrderFinalApproach) {
+TEST(IpoptReference, DerivativeTestSecondOrderFinalApproach) {
   State x0;
   x0 << 403.0, 12.0, 0.03, 0.4, -3.0, 0.01;
   expect_derivatives_pass(x0, "deriv_final");
 }
 
-TEST(IpoptReference, DISABLED_DerivativeTestSecondOrderMidDescent) {
+TEST(IpoptReference, DerivativeTestSecondOrderMidDescent) {
   State x0;
   x0 << 430.0, 60.0, -0.2, -3.0, -12.0, 0.05;
   expect_derivatives_pass(x0, "deriv_mid");
+}
+
+// The checker can fail: the same point passes, and a Hessian with one wrong entry (1 added to the cost's
+// thrust-thrust curvature of u_0) is reported, as exactly that one entry.
+class WrongHessianTnlp final : public Ipopt::TNLP {
+ public:
+  explicit WrongHessianTnlp(const Ipopt::SmartPtr<ShortTnlp>& inner) : inner_(inner) {}
+  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nj, Ipopt::Index& nh, IndexStyleEnum& s) override {
+    return inner_->get_nlp_info(n, m, nj, nh, s);
+  }
+  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* xl, Ipopt::Number* xu, Ipopt::Index m, Ipopt::Number* gl,
+                       Ipopt::Number* gu) override {
+    return inner_->get_bounds_info(n, xl, xu, m, gl, gu);
+  }
+  bool get_starting_point(Ipopt::Index n, bool ix, Ipopt::Number* x, bool iz, Ipopt::Number* zl, Ipopt::Number* zu,
+                          Ipopt::Index m, bool il, Ipopt::Number* l) override {
+    return inner_->get_starting_point(n, ix, x, iz, zl, zu, m, il, l);
+  }
+  bool eval_f(Ipopt::Index n, const Ipopt::Number* x, bool nx, Ipopt::Number& f) override { return inner_->eval_f(n, x, nx, f); }
+  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool nx, Ipopt::Number* g) override {
+    return inner_->eval_grad_f(n, x, nx, g);
+  }
+  bool eval_g(Ipopt::Index n, const Ipopt::Number* x, bool nx, Ipopt::Index m, Ipopt::Number* g) override {
+    return inner_->eval_g(n, x, nx, m, g);
+  }
+  bool eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool nx, Ipopt::Index m, Ipopt::Index ne, Ipopt::Index* r,
+                  Ipopt::Index* c, Ipopt::Number* v) override {
+    return inner_->eval_jac_g(n, x, nx, m, ne, r, c, v);
+  }
+  bool eval_h(Ipopt::Index n, const Ipopt::Number* x, bool nx, Ipopt::Number of, Ipopt::Index m, const Ipopt::Number* l,
+              bool nl, Ipopt::Index ne, Ipopt::Index* r, Ipopt::Index* c, Ipopt::Number* v) override {
+    const bool ok = inner_->eval_h(n, x, nx, of, m, l, nl, ne, r, c, v);
+    if (ok && v != nullptr) v[0] += of * 1.0;  // u_0 thrust-thrust entry: 2 R_F + 1 instead of 2 R_F
+    return ok;
+  }
+  void finalize_solution(Ipopt::SolverReturn st, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number* zl,
+                         const Ipopt::Number* zu, Ipopt::Index m, const Ipopt::Number* g, const Ipopt::Number* l,
+                         Ipopt::Number f, const Ipopt::IpoptData* d, Ipopt::IpoptCalculatedQuantities* q) override {
+    inner_->finalize_solution(st, n, x, zl, zu, m, g, l, f, d, q);
+  }
+
+ private:
+  Ipopt::SmartPtr<ShortTnlp> inner_;
+};
+
+TEST(IpoptReference, DerivativeCheckerReportsAWrongHessianEntry) {
+  const auto c = reference_config();
+  Ipopt::SmartPtr<ShortTnlp> inner = new ShortTnlp(c);
+  State x0;
+  x0 << 430.0, 60.0, -0.2, -3.0, -12.0, 0.05;
+  ShortTnlp::StateTrajectory x;
+  ShortTnlp::InputTrajectory u;
+  x.fill(x0);
+  u.fill(rocket::ipopt::Input(c.hover_thrust(), 0.05));
+  inner->set_problem(x0, x, u);
+  const rocket::ipopt::DerivativeTestResult clean = rocket::ipopt::run_derivative_checker(
+      Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(inner)), log_path("deriv_clean"), rocket::ipopt::IpoptOptions{});
+  ASSERT_TRUE(clean.ran);
+  EXPECT_EQ(clean.errors, 0) << clean.log.substr(0, 20000);
+  const rocket::ipopt::DerivativeTestResult wrong = rocket::ipopt::run_derivative_checker(
+      new WrongHessianTnlp(inner), log_path("deriv_wrong"), rocket::ipopt::IpoptOptions{});
+  ASSERT_TRUE(wrong.ran);
+  EXPECT_EQ(wrong.errors, 1) << wrong.log.substr(0, 20000);
+  EXPECT_NE(wrong.log.find("obj_hess[    0,    0]"), std::string::npos) << wrong.log.substr(0, 20000);
 }
 
 TEST(IpoptReference, ProblemSize) {
