@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "firmware/common/clock.hpp"
 #include "firmware/model/rk4_integrator.hpp"
@@ -233,6 +234,29 @@ class SqpSolver {
   const OcpConfig<T>& config() const { return config_; }
   const SqpSettings<T>& settings() const { return settings_; }
   bool has_duals() const { return has_duals_; }
+
+  // Replaces the multipliers (e.g. with those of a reference solution; the primal part of m is not
+  // used); the next QP is warm-started from them.
+  void set_multipliers(const QpSolution& m) {
+    const StateTrajectory x = qp_sol_.x;
+    const InputTrajectory u = qp_sol_.u;
+    qp_sol_ = m;
+    qp_sol_.x = x;
+    qp_sol_.u = u;
+    has_duals_ = true;
+    prepared_ = false;
+  }
+
+  // NLP KKT residual at the current primal iterate with multipliers m (relinearizes; the measure of
+  // the full mode's termination test, mpc/ocp_kkt.hpp).
+  KktResidual<T> kkt_residual_at(const QpSolution& m) {
+    prepared_ = false;
+    if (!linearize(false)) {
+      const T inf = std::numeric_limits<T>::infinity();
+      return KktResidual<T>{inf, inf, inf, inf};
+    }
+    return ocp_kkt_residual<T, Dims>(data_, x_, u_, defects_, m);
+  }
 
   // Replaces the primal iterate (e.g. with a plan from elsewhere); duals are kept.
   void set_iterate(const StateTrajectory& x, const InputTrajectory& u) {

@@ -48,6 +48,7 @@ struct IpoptLandingSolver::Impl {
     Ipopt::OptionsList& opt = *app->Options();
     opt.SetStringValue("linear_solver", o.linear_solver);
     opt.SetStringValue("hessian_approximation", "exact");
+    opt.SetStringValue("nlp_scaling_method", o.nlp_scaling_method);
     opt.SetNumericValue("tol", o.tol);
     opt.SetNumericValue("constr_viol_tol", o.constr_viol_tol);
     opt.SetNumericValue("compl_inf_tol", o.compl_inf_tol);
@@ -102,6 +103,9 @@ IpoptResult IpoptLandingSolver::solve(const State& x0, const StateTrajectory& x_
     r.x = im.tnlp->solution_states();
     r.u = im.tnlp->solution_inputs();
     r.objective = im.tnlp->solution_objective();
+    auto m = std::make_shared<qp::OcpQpSolution<double, Dims::Qp>>();
+    im.tnlp->solution_multipliers(*m);
+    r.multipliers = std::move(m);
   } else {
     r.x = x_guess;
     r.x[0] = x0;

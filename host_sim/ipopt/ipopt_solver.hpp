@@ -20,6 +20,7 @@
 #include "firmware/model/model_types.hpp"
 #include "firmware/mpc/ocp_config.hpp"
 #include "firmware/mpc/ocp_dims.hpp"
+#include "firmware/qp/qp_solution.hpp"
 
 namespace rocket::ipopt {
 
@@ -44,6 +45,7 @@ struct IpoptOptions {
   double warm_mu_init = 1e-2;         // mu_init on a warm start (Ipopt default 0.1)
   double bound_relax_factor = 0.0;    // 0: bounds exactly as the SQP's QP has them
   std::string linear_solver = "mumps";
+  std::string nlp_scaling_method = "gradient-based";  // Ipopt's default; "none" solves the NLP unscaled
   std::string output_file;            // non-empty: Ipopt's log (file_print_level 5) goes there
 };
 
@@ -60,6 +62,8 @@ struct IpoptResult {
   double kkt_error = 0.0;           // unscaled overall NLP error
   StateTrajectory x{};              // solution states, x[0] = x0
   InputTrajectory u{};              // solution inputs
+  // The solution with its multipliers in the firmware QP's convention (null without a solution).
+  std::shared_ptr<const qp::OcpQpSolution<double, Dims::Qp>> multipliers;
 };
 
 struct DerivativeTestResult {

@@ -37,6 +37,8 @@ struct ConstraintSide {
   double l1 = 0.0;     // z: linear slack weight
   double l2 = 0.0;     // Z: quadratic slack weight
   int slack = -1;      // variable index of the slack (-1: hard side)
+  bool state_bound = true;  // a state bound (QP idxbx entry `index`) or a general row (QP row `index`)
+  int index = 0;
   std::vector<std::pair<int, double>> terms;  // (variable index, coefficient)
 };
 
@@ -68,6 +70,9 @@ class OcpTnlp final : public Ipopt::TNLP {
   const StateTrajectory& solution_states() const { return x_sol_; }
   const InputTrajectory& solution_inputs() const { return u_sol_; }
   double solution_objective() const { return obj_sol_; }
+  // The solution's multipliers in the firmware QP's convention (qp_solution.hpp: pi of the dynamics,
+  // inequality multipliers >= 0); the primal part is the solution. Needs has_solution().
+  void solution_multipliers(qp::OcpQpSolution<double, typename D::Qp>& m) const;
   Ipopt::SolverReturn solver_return() const { return solver_return_; }
 
   // NLP objective at a primal point (the same function Ipopt minimizes, slacks at their optimum).
@@ -98,7 +103,7 @@ class OcpTnlp final : public Ipopt::TNLP {
   Input input_at(const Ipopt::Number* v, int k) const;  // u_k
   const State& weight_at(int k) const;                  // diag of the stage (k < N) or terminal state weight
   void add_side(int stage, bool lower, bool soft, double bound, double l1, double l2,
-                std::vector<std::pair<int, double>> terms);
+                std::vector<std::pair<int, double>> terms, bool state_bound, int index);
 
   mpc::OcpConfig<double> config_;
   model::ModelParams<double> params_;
@@ -116,6 +121,9 @@ class OcpTnlp final : public Ipopt::TNLP {
   StateTrajectory x_sol_{};
   InputTrajectory u_sol_{};
   double obj_sol_ = 0.0;
+  std::vector<double> lambda_sol_;  // m, Ipopt's constraint multipliers (L = f + lambda' g)
+  std::vector<double> z_l_sol_;     // n, lower variable-bound multipliers
+  std::vector<double> z_u_sol_;     // n, upper variable-bound multipliers
   Ipopt::SolverReturn solver_return_ = Ipopt::UNASSIGNED;
 };
 
@@ -141,8 +149,8 @@ OcpTnlp<D>::OcpTnlp(const mpc::OcpConfig<double>& config)
     for (int i = 0; i < D::nbx; ++i) {
       const std::size_t si = tnlp_detail::idx(i);
       const std::vector<std::pair<int, double>> terms{{x_index(k) + d.idxbx[si], 1.0}};
-      if (tnlp_detail::present(d.lbx[sk][i])) add_side(k, true, d.soft_bx[si], d.lbx[sk][i], d.zl_bx[sk][i], d.Zl_bx[sk][i], terms);
-      if (tnlp_detail::present(d.ubx[sk][i])) add_side(k, false, d.soft_bx[si], d.ubx[sk][i], d.zu_bx[sk][i], d.Zu_bx[sk][i], terms);
+      if (tnlp_detail::present(d.lbx[sk][i])) add_side(k, true, d.soft_bx[si], d.lbx[sk][i], d.zl_bx[sk][i], d.Zl_bx[sk][i], terms, true, i);
+      if (tnlp_detail::present(d.ubx[sk][i])) add_side(k, false, d.soft_bx[si], d.ubx[sk][i], d.zu_bx[sk][i], d.Zu_bx[sk][i], terms, true, i);
     }
     for (int i = 0; i < D::ng; ++i) {
       const std::size_t si = tnlp_detail::idx(i);
@@ -155,8 +163,8 @@ OcpTnlp<D>::OcpTnlp(const mpc::OcpConfig<double>& config)
           if (d.D[sk](i, j) != 0.0) terms.emplace_back(u_index(k) + j, d.D[sk](i, j));
         }
       }
-      if (tnlp_detail::present(d.lg[sk][i])) add_side(k, true, d.soft_g[si], d.lg[sk][i], d.zl_g[sk][i], d.Zl_g[sk][i], terms);
-      if (tnlp_detail::present(d.ug[sk][i])) add_side(k, false, d.soft_g[si], d.ug[sk][i], d.zu_g[sk][i], d.Zu_g[sk][i], terms);
+      if (tnlp_detail::present(d.lg[sk][i])) add_side(k, true, d.soft_g[si], d.lg[sk][i], d.zl_g[sk][i], d.Zl_g[sk][i], terms, false, i);
+      if (tnlp_detail::present(d.ug[sk][i])) add_side(k, false, d.soft_g[si], d.ug[sk][i], d.zu_g[sk][i], d.Zu_g[sk][i], terms, false, i);
     }
   }
   // Number the slacks after the shooting variables.
@@ -172,7 +180,7 @@ OcpTnlp<D>::OcpTnlp(const mpc::OcpConfig<double>& config)
 
 template <typename D>
 void OcpTnlp<D>::add_side(int stage, bool lower, bool soft, double bound, double l1, double l2,
-                           std::vector<std::pair<int, double>> terms) {
+                          std::vector<std::pair<int, double>> terms, bool state_bound, int index) {
   ConstraintSide s;
   s.stage = stage;
   s.lower = lower;
@@ -181,6 +189,8 @@ void OcpTnlp<D>::add_side(int stage, bool lower, bool soft, double bound, double
   s.l1 = l1;
   s.l2 = l2;
   s.terms = std::move(terms);
+  s.state_bound = state_bound;
+  s.index = index;
   sides_.push_back(std::move(s));
 }
 
@@ -450,8 +460,8 @@ bool OcpTnlp<D>::eval_h(Ipopt::Index n, const Ipopt::Number* x, bool /*new_x*/, 
 
 template <typename D>
 void OcpTnlp<D>::finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x,
-                                    const Ipopt::Number* /*z_L*/, const Ipopt::Number* /*z_U*/, Ipopt::Index /*m*/,
-                                    const Ipopt::Number* /*g*/, const Ipopt::Number* /*lambda*/,
+                                    const Ipopt::Number* z_L, const Ipopt::Number* z_U, Ipopt::Index m,
+                                    const Ipopt::Number* /*g*/, const Ipopt::Number* lambda,
                                     Ipopt::Number obj_value, const Ipopt::IpoptData* /*ip_data*/,
                                     Ipopt::IpoptCalculatedQuantities* /*ip_cq*/) {
   solver_return_ = status;
@@ -462,7 +472,40 @@ void OcpTnlp<D>::finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, c
     x_sol_[tnlp_detail::idx(k + 1)] = state_at(x, k + 1);
   }
   obj_sol_ = obj_value;
+  lambda_sol_.assign(lambda, lambda + m);
+  z_l_sol_.assign(z_L, z_L + n);
+  z_u_sol_.assign(z_U, z_U + n);
   has_solution_ = true;
+}
+
+template <typename D>
+void OcpTnlp<D>::solution_multipliers(qp::OcpQpSolution<double, typename D::Qp>& m) const {
+  m.set_zero();
+  m.x = x_sol_;
+  m.u = u_sol_;
+  if (!has_solution_ || static_cast<int>(lambda_sol_.size()) != this->m()) return;
+  for (int k = 0; k < N; ++k) {
+    const std::size_t sk = tnlp_detail::idx(k);
+    // Both Lagrangians carry + multiplier' (F(x_k, u_k) - x_{k+1}).
+    m.pi[sk] = Eigen::Map<const State>(lambda_sol_.data() + NX * k);
+    for (int j = 0; j < NU; ++j) {
+      m.lam_lbu[sk][j] = z_l_sol_[tnlp_detail::idx(u_index(k) + j)];
+      m.lam_ubu[sk][j] = z_u_sol_[tnlp_detail::idx(u_index(k) + j)];
+    }
+  }
+  // Ipopt: L = f + lambda' g, so an active lower side has lambda <= 0 and an active upper side
+  // lambda >= 0; the QP's multipliers are >= 0 on both (qp_solution.hpp).
+  for (std::size_t j = 0; j < sides_.size(); ++j) {
+    const ConstraintSide& s = sides_[j];
+    const double lam = lambda_sol_[tnlp_detail::idx(N * NX) + j];
+    const double v = s.lower ? -lam : lam;
+    const std::size_t sk = tnlp_detail::idx(s.stage);
+    if (s.state_bound) {
+      (s.lower ? m.lam_lbx : m.lam_ubx)[sk][s.index] = v;
+    } else {
+      (s.lower ? m.lam_lg : m.lam_ug)[sk][s.index] = v;
+    }
+  }
 }
 
 

@@ -95,6 +95,7 @@ SampleResult compare(const mpc::OcpConfig<double>& config, ipopt::IpoptLandingSo
   ipopt::StateTrajectory x_guess = plan.states();
   const ipopt::InputTrajectory u_guess = plan.inputs();
   x_guess[0] = x0;
+  auto cross = std::make_unique<Sqp>(plan);  // for the cross-check (configuration and settings of the plan)
 
   const auto t0 = std::chrono::steady_clock::now();
   const mpc::SqpStatus st = plan.solve(x0, options.sqp_max_iterations);
@@ -134,10 +135,46 @@ SampleResult compare(const mpc::OcpConfig<double>& config, ipopt::IpoptLandingSo
     r.sqp_defect = std::fmax(r.sqp_defect, (step(xs[k], us[k]) - xs[k + 1]).cwiseAbs().maxCoeff());
     r.ipopt_defect = std::fmax(r.ipopt_defect, (step(ip.x[k], ip.u[k]) - ip.x[k + 1]).cwiseAbs().maxCoeff());
   }
-  r.cost_rel = std::fabs(r.sqp_cost - r.ipopt_cost) / std::fmax(1.0, std::fabs(r.ipopt_cost));
+  const double cost_scale = std::fmax(1.0, std::fabs(r.ipopt_cost));
+  r.cost_rel = std::fabs(r.sqp_cost - r.ipopt_cost) / cost_scale;
   if (!std::isfinite(r.du_rel)) r.du_rel = std::numeric_limits<double>::infinity();
   if (!std::isfinite(r.cost_rel)) r.cost_rel = std::numeric_limits<double>::infinity();
   r.agree = r.du_rel <= options.du_tolerance && r.cost_rel <= options.cost_tolerance;
+
+  if (r.ipopt_converged) {
+    cross->set_iterate(ip.x, ip.u);
+    if (ip.multipliers) {
+      cross->set_multipliers(*ip.multipliers);
+      r.cross_start_kkt = cross->kkt_residual_at(*ip.multipliers).max();
+    }
+    r.cross_status = mpc::to_string(cross->solve(x0, options.sqp_max_iterations));
+    r.cross_iterations = cross->stats().sqp_iterations;
+    for (std::size_t k = 0; k < ipopt::kNodes; ++k) {
+      r.cross_du_rel =
+          std::fmax(r.cross_du_rel, (cross->inputs()[k] - ip.u[k]).cwiseAbs().cwiseQuotient(range).maxCoeff());
+    }
+    const double j_cross = mpc::nlp_objective<double, ipopt::Dims>(config, cross->qp_data(), cross->states(),
+                                                                     cross->inputs());
+    r.cross_cost_rel = std::fabs(j_cross - r.ipopt_cost) / cost_scale;
+    if (!std::isfinite(r.cross_du_rel)) r.cross_du_rel = std::numeric_limits<double>::infinity();
+    if (!std::isfinite(r.cross_cost_rel)) r.cross_cost_rel = std::numeric_limits<double>::infinity();
+    r.cross_agree = r.cross_status == "solved" && r.cross_du_rel <= options.du_tolerance &&
+                    r.cross_cost_rel <= options.cost_tolerance;
+  } else {
+    r.cross_status = "not_run";
+  }
+  r.lower_cost = r.cost_rel <= options.cost_tolerance ? "equal" : (r.sqp_cost < r.ipopt_cost ? "sqp" : "ipopt");
+  if (r.agree) {
+    r.verdict = "agree";
+  } else if (!r.ipopt_converged) {
+    r.verdict = "ipopt_not_converged";
+  } else if (!r.sqp_converged) {
+    r.verdict = "sqp_not_converged";
+  } else if (r.cross_agree) {
+    r.verdict = "local_minima";
+  } else {
+    r.verdict = "disagree";
+  }
   return r;
 }
 
@@ -286,6 +323,9 @@ VerifyReport run_verify(const sim::Scenario& scenario, const VerifyOptions& opti
   std::vector<double> ipopt_us;
   for (const SampleResult& s : rep.samples) {
     rep.agree += s.agree ? 1 : 0;
+    rep.local_minima += s.verdict == "local_minima" ? 1 : 0;
+    rep.ipopt_lower += (s.verdict == "local_minima" && s.lower_cost == "ipopt") ? 1 : 0;
+    rep.disagree += s.verdict == "disagree" ? 1 : 0;
     rep.sqp_converged += s.sqp_converged ? 1 : 0;
     rep.ipopt_converged += s.ipopt_converged ? 1 : 0;
     rep.max_du_rel = std::fmax(rep.max_du_rel, s.du_rel);
@@ -360,6 +400,10 @@ nlohmann::ordered_json to_json(const SampleResult& s) {
   j["cost_rel"] = num(s.cost_rel);
   j["dx_max"] = num(s.dx_max);
   j["rti_status"] = s.rti_status;
+  j["verdict"] = s.verdict;
+  j["lower_cost"] = s.lower_cost;
+  j["cross"] = {{"start_kkt", num(s.cross_start_kkt)}, {"status", s.cross_status}, {"iterations", s.cross_iterations}, {"du_rel", num(s.cross_du_rel)},
+                {"cost_rel", num(s.cross_cost_rel)}, {"agree", s.cross_agree}};
   j["sqp"] = {{"status", s.sqp_status}, {"converged", s.sqp_converged}, {"iterations", s.sqp_iterations},
               {"qp_iterations", s.sqp_qp_iterations}, {"kkt", num(s.sqp_kkt)}, {"cost", num(s.sqp_cost)},
               {"max_defect", num(s.sqp_defect)}, {"us", s.sqp_us}};
@@ -375,6 +419,9 @@ nlohmann::ordered_json to_json(const VerifyReport& r) {
   j["scenario"] = r.scenario;
   j["samples"] = r.samples.size();
   j["agree"] = r.agree;
+  j["local_minima"] = r.local_minima;
+  j["local_minima_ipopt_lower"] = r.ipopt_lower;
+  j["disagree"] = r.disagree;
   j["max_du_rel"] = num(r.max_du_rel);
   j["max_cost_rel"] = num(r.max_cost_rel);
   j["sqp_us_median"] = r.sqp_us_median;
@@ -383,7 +430,7 @@ nlohmann::ordered_json to_json(const VerifyReport& r) {
   j["ipopt_converged"] = r.ipopt_converged;
   j["tolerances"] = {{"du_rel", r.options.du_tolerance}, {"cost_rel", r.options.cost_tolerance}};
   const ipopt::IpoptOptions& o = r.options.ipopt;
-  j["ipopt_options"] = {{"linear_solver", o.linear_solver}, {"tol", o.tol}, {"constr_viol_tol", o.constr_viol_tol},
+  j["ipopt_options"] = {{"linear_solver", o.linear_solver}, {"nlp_scaling_method", o.nlp_scaling_method}, {"tol", o.tol}, {"constr_viol_tol", o.constr_viol_tol},
                         {"compl_inf_tol", o.compl_inf_tol}, {"dual_inf_tol", o.dual_inf_tol},
                         {"acceptable_iter", 0}, {"max_iter", o.max_iter}, {"warm_start", o.warm_start},
                         {"bound_push", o.warm_start ? o.warm_bound_push : 0.01},
@@ -419,19 +466,20 @@ std::string to_table(const VerifyReport& r) {
   char line[512];
   std::snprintf(line, sizeof line, "%-10s %-10s %8s %10s %10s %-18s %4s %9s %10s %-14s %4s %9s %10s %s\n", "kind",
                 "label", "t [s]", "du_rel", "cost_rel", "sqp status", "it", "sqp kkt", "sqp us", "ipopt status", "it",
-                "ipopt kkt", "ipopt us", "agree");
+                "ipopt kkt", "ipopt us", "verdict");
   os << line;
   for (const SampleResult& s : r.samples) {
     std::snprintf(line, sizeof line, "%-10s %-10s %8.2f %10.2e %10.2e %-18s %4d %9.1e %10.0f %-14s %4d %9.1e %10.0f %s\n",
                   s.kind.c_str(), s.label.c_str(), s.t, s.du_rel, s.cost_rel, s.sqp_status.c_str(), s.sqp_iterations,
                   s.sqp_kkt, s.sqp_us, s.ipopt_status.c_str(), s.ipopt_iterations, s.ipopt_kkt, s.ipopt_us,
-                  s.agree ? "yes" : "NO");
+                  (s.verdict + (s.verdict == "local_minima" ? " (" + s.lower_cost + " lower)" : "")).c_str());
     os << line;
   }
   std::snprintf(line, sizeof line,
-                "\nsamples %zu  agree %d  sqp converged %d  ipopt converged %d  max_du_rel %.3e  max_cost_rel %.3e  "
-                "sqp_us_median %.0f  ipopt_us_median %.0f\n",
-                r.samples.size(), r.agree, r.sqp_converged, r.ipopt_converged, r.max_du_rel, r.max_cost_rel,
+                "\nsamples %zu  agree %d  local minima %d (ipopt lower %d)  disagree %d  sqp converged %d  "
+                "ipopt converged %d  max_du_rel %.3e  max_cost_rel %.3e  sqp_us_median %.0f  ipopt_us_median %.0f\n",
+                r.samples.size(), r.agree, r.local_minima, r.ipopt_lower, r.disagree, r.sqp_converged,
+                r.ipopt_converged, r.max_du_rel, r.max_cost_rel,
                 r.sqp_us_median, r.ipopt_us_median);
   os << line;
   if (r.closed_loop) {

@@ -75,6 +75,19 @@ struct SampleResult {
   double dx_max = 0.0;      // [state units] max |dx| over the horizon (information)
   double cost_rel = 0.0;    // |J_sqp - J_ipopt| / max(1, |J_ipopt|)
   bool agree = false;
+  // Cross-check: the SQP (full mode) started at Ipopt's solution and multipliers. If it stays
+  // there (cross_agree), Ipopt's point is also a solution of the SQP's problem: a sample that does not
+  // agree then shows two local minima of the same NLP, not a formulation mismatch.
+  double cross_start_kkt = 0.0;  // the SQP's KKT residual at Ipopt's solution and multipliers
+  std::string cross_status;
+  int cross_iterations = 0;
+  double cross_du_rel = 0.0;    // max |du| / input range, SQP-from-Ipopt against Ipopt
+  double cross_cost_rel = 0.0;  // |J_cross - J_ipopt| / max(1, |J_ipopt|)
+  bool cross_agree = false;
+  // "agree", "local_minima" (not agree, cross_agree: two minima of the same problem; see lower_cost),
+  // "sqp_not_converged", "ipopt_not_converged" or "disagree".
+  std::string verdict;
+  std::string lower_cost;  // "sqp", "ipopt" or "equal" (within the cost tolerance)
 };
 
 // RTI landing vs Ipopt-every-tick landing of one scenario.
@@ -95,6 +108,9 @@ struct VerifyReport {
   VerifyOptions options;
   std::vector<SampleResult> samples;
   int agree = 0;
+  int local_minima = 0;        // samples with verdict "local_minima"
+  int ipopt_lower = 0;         // ... of which Ipopt's minimum has the lower cost
+  int disagree = 0;            // verdict "disagree"
   int sqp_converged = 0;
   int ipopt_converged = 0;
   double max_du_rel = 0.0;

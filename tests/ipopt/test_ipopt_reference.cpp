@@ -195,23 +195,42 @@ TEST(IpoptReference, AgreesWithSqpAlongReferenceLanding) {
   expect_agree(x0, 12.0, "reference t=12");
 }
 
-// Disabled: both converge (cost_rel 1.1e-9) but the inputs differ by du_rel 3.7e-6 > 1e-6: the SQP's KKT test
-// (1e-8 relative to the largest term of the stationarity sum) stops earlier than the 1e-6 input agreement needs.
+// Disabled (a target not met yet, docs/verification.md): both converge, Ipopt's solution satisfies the
+// SQP's KKT conditions to 5e-13 and the costs agree (1.1e-9), but the inputs differ by du_rel 3.7e-6 > 1e-6:
+// with R = 1e-4 on thrust the optimum is nearly flat in thrust, and the SQP's 1e-8 KKT test stops there.
 TEST(IpoptReference, DISABLED_AgreesWithSqpLateInTheReferenceLanding) {
   State x0;
   x0 << 100.0, 600.0, 1.04, 0.0, 0.0, 0.0;
   expect_agree(x0, 16.0, "reference t=16");
 }
 
-// Disabled: from envelope starts (and the first seconds of the reference descent) the full-mode SQP does not
-// yet reach the 1e-8 KKT tolerance in 200 iterations, so the comparison fails (docs/verification.md).
-TEST(IpoptReference, DISABLED_AgreesWithSqpInsideEnvelope) {
+// Inside the envelope both solvers converge, often to different local minima of the non-convex NLP from
+// the same guess. That they solve the same problem is shown by the cross-check: Ipopt's solution with its
+// multipliers satisfies the SQP's own KKT conditions, and the SQP started there stays there.
+void expect_same_problem(const State& start, double lead, const std::string& label) {
+  rocket::verify::VerifyOptions o;
+  const rocket::verify::SampleResult r =
+      rocket::verify::verify_from(rocket::sim::reference_scenario(), start, lead, o, "state", label);
+  EXPECT_EQ(r.sqp_status, "solved") << label;
+  EXPECT_EQ(r.ipopt_status, "solved") << label;
+  EXPECT_LE(r.cross_start_kkt, 1e-8) << label;
+  EXPECT_TRUE(r.cross_agree) << label << " cross du_rel " << r.cross_du_rel << " cost_rel " << r.cross_cost_rel;
+  EXPECT_TRUE(r.verdict == "agree" || r.verdict == "local_minima") << label << ": " << r.verdict;
+}
+
+TEST(IpoptReference, SolvesTheSqpProblemInsideEnvelope) {
   State a;
   a << 700.0, 900.0, -0.5, 10.0, -20.0, 0.1;
-  expect_agree(a, 1.0, "envelope a");
+  expect_same_problem(a, 1.0, "envelope a");
   State b;
   b << 50.0, 750.0, 0.8, -15.0, 5.0, -0.15;
-  expect_agree(b, 1.0, "envelope b");
+  expect_same_problem(b, 1.0, "envelope b");
+}
+
+TEST(IpoptReference, SolvesTheSqpProblemEarlyInTheReferenceLanding) {
+  State x0;
+  x0 << 100.0, 600.0, 1.04, 0.0, 0.0, 0.0;
+  expect_same_problem(x0, 1.0, "reference t=1");
 }
 
 }  // namespace
