@@ -5,9 +5,9 @@
 //                       [one warm-started QP, full step].
 // Full mode:            solve(x0) iterates prepare + QP + merit line search until the NLP KKT
 //                       residual is below settings.kkt_tolerance. Hessian (HessianMode::Exact):
-//                       exact, projected stage-wise onto the PD cone far from a solution; unmodified
-//                       near it (Newton), with a diagonal shift (inertia correction) where its QP is
-//                       not convex on the null space of the dynamics.
+//                       Gauss-Newton far from a solution; near it the unmodified exact Hessian
+//                       (Newton), with a diagonal shift (inertia correction) where its QP is not
+//                       convex on the null space of the dynamics, stage-wise projection last.
 // Heap-free: every array is a fixed-size member; one object holds the whole solver state.
 
 #include <array>
@@ -210,9 +210,6 @@ class SqpSolver {
           accepted = true;
           break;
         }
-#ifdef SQP_TRACE_BT
-        SQP_TRACE_BT(bt, alpha, phi, phi0, predicted, qs, newton);
-#endif
         alpha *= settings_.backtrack;
       }
       if (!accepted) return SqpStatus::LineSearchFailed;
@@ -235,14 +232,10 @@ class SqpSolver {
   const SqpSettings<T>& settings() const { return settings_; }
   bool has_duals() const { return has_duals_; }
 
-  // Replaces the multipliers (e.g. with those of a reference solution; the primal part of m is not
-  // used); the next QP is warm-started from them.
+  // Replaces the multipliers (e.g. with those of a reference solution); the next QP is warm-started
+  // from them. The primal part of m is not used: every QP starts from the iterate (x, u).
   void set_multipliers(const QpSolution& m) {
-    const StateTrajectory x = qp_sol_.x;
-    const InputTrajectory u = qp_sol_.u;
     qp_sol_ = m;
-    qp_sol_.x = x;
-    qp_sol_.u = u;
     has_duals_ = true;
     prepared_ = false;
   }
