@@ -62,7 +62,7 @@ class OcpQpIpm {
     QpStatus status = QpStatus::MaxIterations;
     int it = 0;
     for (;; ++it) {
-      const Residuals res = compute_residuals();
+      const Residuals res = evaluate_iterate(s);
       last_res_ = res;
       if (!res.finite) {
         status = QpStatus::NonFinite;  // only possible at the start point (steps are checked)
@@ -272,19 +272,19 @@ class OcpQpIpm {
 
   // ---------------------------------------------------------------- stage row operators
   // rows = [u; x[idxbx]; G z]
-  void rows(std::size_t k, const Vec<NZ>& z, Arr& out) const {
+  ROCKET_QP_INLINE void rows(std::size_t k, const Vec<NZ>& z, Arr& out) const {
     out.template head<NU>() = z.template head<NU>().array();
     for (int i = 0; i < NBX; ++i) out(OB + i) = z(NU + idxbx_[static_cast<std::size_t>(i)]);
     if constexpr (NG > 0) out.template tail<NG>() = ws_.G[k].lazyProduct(z).array();
   }
   // out += rows' y
-  void add_rows_transpose(std::size_t k, const Arr& y, Vec<NZ>& out) const {
+  ROCKET_QP_INLINE void add_rows_transpose(std::size_t k, const Arr& y, Vec<NZ>& out) const {
     out.template head<NU>() += y.template head<NU>().matrix();
     for (int i = 0; i < NBX; ++i) out(NU + idxbx_[static_cast<std::size_t>(i)]) += y(OB + i);
     if constexpr (NG > 0) out.noalias() += ws_.G[k].transpose().lazyProduct(y.template tail<NG>().matrix());
   }
   // H += rows' diag(sig) rows
-  void add_rows_weighted(std::size_t k, const Arr& sig, Eigen::Matrix<T, NZ, NZ>& H) const {
+  ROCKET_QP_INLINE void add_rows_weighted(std::size_t k, const Arr& sig, Eigen::Matrix<T, NZ, NZ>& H) const {
     for (int i = 0; i < NU; ++i) H(i, i) += sig(i);
     for (int i = 0; i < NBX; ++i) {
       const int j = NU + idxbx_[static_cast<std::size_t>(i)];
@@ -299,9 +299,11 @@ class OcpQpIpm {
   static T safe_max_abs(const Arr& a) { return a.abs().maxCoeff(); }
 
   // ---------------------------------------------------------------- residuals
-  // All residuals of the current iterate (stored in the workspace) and their scaled inf-norms.
-  // Norms are accumulated element-wise and reduced once at the end.
-  ROCKET_QP_NOINLINE Residuals compute_residuals() {
+  // One sweep over the stages at the current iterate: all residuals (stored in the workspace) and
+  // their scaled inf-norms, the barrier terms with the barrier-augmented Hessians rws_.H, and the
+  // predictor's Riccati gradient (stage_barrier, stage_rhs). Norms are accumulated element-wise and
+  // reduced once at the end.
+  ROCKET_QP_NOINLINE Residuals evaluate_iterate(const Settings& s) {
     auto& w = ws_;
     Residuals res;
     Vec<NZ> rz_acc = Vec<NZ>::Zero(), sz_acc = Vec<NZ>::Zero();  // |residual|, |terms|
@@ -373,6 +375,9 @@ class OcpQpIpm {
         sb_acc = sb_acc.cwiseMax(Az.cwiseAbs()).cwiseMax(w.bdata[k].cwiseAbs())
                      .cwiseMax(w.z[k + 1].template tail<NX>().cwiseAbs());
       }
+
+      stage_barrier(k, s);
+      stage_rhs<false>(k, T(0), w.grad[k]);
     }
     // Each block relative to its own terms: the soft-slack rows to the slack penalties (possibly much
     // larger than the cost gradient), everything else to the cost and multiplier terms.
@@ -463,7 +468,7 @@ class OcpQpIpm {
       w.v[k].lam_l.setZero();
       w.v[k].lam_u.setZero();
     }
-    (void)compute_residuals();
+    (void)evaluate_iterate(s);
     T acc = T(0);
     for (std::size_t k = 0; k <= Ns; ++k) {
       Arr force;
@@ -531,106 +536,128 @@ class OcpQpIpm {
   }
 
   // ---------------------------------------------------------------- Newton step
-  // Barrier terms and the Riccati factorization for the current iterate.
-  ROCKET_QP_NOINLINE void factorize(const Settings& s) {
+  // Barrier terms of stage k at the current iterate: reciprocals, lam/t, the soft-row condensation
+  // 1/gam, and the barrier-augmented Hessian rws_.H[k] = H_k + reg + rows' diag(sig_eff) rows.
+  ROCKET_QP_INLINE void stage_barrier(std::size_t k, const Settings& s) {
     auto& w = ws_;
-    for (std::size_t k = 0; k <= Ns; ++k) {
-      const Vars& v = w.v[k];
-      const Arr& msl = w.msl[k];
-      const Arr& msu = w.msu[k];
-      w.inv_t_l[k] = v.t_l.inverse();
-      w.inv_t_u[k] = v.t_u.inverse();
-      w.inv_s_l[k] = msl * soft_safe(msl, v.s_l).inverse();
-      w.inv_s_u[k] = msu * soft_safe(msu, v.s_u).inverse();
-      w.inv_lam_l[k] = w.ml[k] * soft_safe(w.ml[k], v.lam_l).inverse();
-      w.inv_lam_u[k] = w.mu[k] * soft_safe(w.mu[k], v.lam_u).inverse();
-      w.inv_nu_l[k] = msl * soft_safe(msl, v.nu_l).inverse();
-      w.inv_nu_u[k] = msu * soft_safe(msu, v.nu_u).inverse();
-      w.sig_l[k] = v.lam_l * w.inv_t_l[k];
-      w.sig_u[k] = v.lam_u * w.inv_t_u[k];
-      w.inv_gam_l[k] = (msl > T(0)).select(w.Zl[k] + w.sig_l[k] + v.nu_l * w.inv_s_l[k], Arr::Ones()).inverse();
-      w.inv_gam_u[k] = (msu > T(0)).select(w.Zu[k] + w.sig_u[k] + v.nu_u * w.inv_s_u[k], Arr::Ones()).inverse();
-      const Arr sig_eff = w.sig_l[k] * (T(1) - msl * w.sig_l[k] * w.inv_gam_l[k]) +
-                          w.sig_u[k] * (T(1) - msu * w.sig_u[k] * w.inv_gam_u[k]);
-      auto& H = rws_.H[k];
-      H = w.Hdata[k];
-      if (k < Ns)
-        for (int i = 0; i < NU; ++i) H(i, i) += s.regularization;
-      add_rows_weighted(k, sig_eff, H);
+    const Vars& v = w.v[k];
+    const Arr& msl = w.msl[k];
+    const Arr& msu = w.msu[k];
+    w.inv_t_l[k] = v.t_l.inverse();
+    w.inv_t_u[k] = v.t_u.inverse();
+    w.inv_s_l[k] = msl * soft_safe(msl, v.s_l).inverse();
+    w.inv_s_u[k] = msu * soft_safe(msu, v.s_u).inverse();
+    w.inv_lam_l[k] = w.ml[k] * soft_safe(w.ml[k], v.lam_l).inverse();
+    w.inv_lam_u[k] = w.mu[k] * soft_safe(w.mu[k], v.lam_u).inverse();
+    w.inv_nu_l[k] = msl * soft_safe(msl, v.nu_l).inverse();
+    w.inv_nu_u[k] = msu * soft_safe(msu, v.nu_u).inverse();
+    w.sig_l[k] = v.lam_l * w.inv_t_l[k];
+    w.sig_u[k] = v.lam_u * w.inv_t_u[k];
+    w.inv_gam_l[k] = (msl > T(0)).select(w.Zl[k] + w.sig_l[k] + v.nu_l * w.inv_s_l[k], Arr::Ones()).inverse();
+    w.inv_gam_u[k] = (msu > T(0)).select(w.Zu[k] + w.sig_u[k] + v.nu_u * w.inv_s_u[k], Arr::Ones()).inverse();
+    const Arr sig_eff = w.sig_l[k] * (T(1) - msl * w.sig_l[k] * w.inv_gam_l[k]) +
+                        w.sig_u[k] * (T(1) - msu * w.sig_u[k] * w.inv_gam_u[k]);
+    auto& H = rws_.H[k];
+    H = w.Hdata[k];
+    if (k < Ns)
+      for (int i = 0; i < NU; ++i) H(i, i) += s.regularization;
+    add_rows_weighted(k, sig_eff, H);
+  }
+
+  // Complementarity right-hand sides of stage k: the predictor's lam*t (target 0), or the
+  // corrector's lam*t + dlam_aff*dt_aff - smu on present sides.
+  template <bool Corrector>
+  ROCKET_QP_INLINE void comp_targets(std::size_t k, T smu, Arr& rcl, Arr& rcu, Arr& rnl, Arr& rnu) const {
+    const auto& w = ws_;
+    const Vars& v = w.v[k];
+    if constexpr (!Corrector) {
+      (void)smu;
+      rcl = v.lam_l * v.t_l;
+      rcu = v.lam_u * v.t_u;
+      rnl = v.nu_l * v.s_l;
+      rnu = v.nu_u * v.s_u;
+    } else {
+      const Vars& d = w.dv_aff[k];
+      rcl = w.ml[k] * (v.lam_l * v.t_l + d.lam_l * d.t_l - smu);
+      rcu = w.mu[k] * (v.lam_u * v.t_u + d.lam_u * d.t_u - smu);
+      rnl = w.msl[k] * (v.nu_l * v.s_l + d.nu_l * d.s_l - smu);
+      rnu = w.msu[k] * (v.nu_u * v.s_u + d.nu_u * d.s_u - smu);
     }
-    const int fb = riccati_factorize(rws_, s.regularization);
+  }
+
+  // Riccati gradient of stage k with the inequality variables eliminated (writes the soft-row
+  // terms w_l, w_u that stage_recover() needs).
+  template <bool Corrector>
+  ROCKET_QP_INLINE void stage_rhs(std::size_t k, T smu, Vec<NZ>& grad) {
+    auto& w = ws_;
+    Arr rcl, rcu, rnl, rnu;
+    comp_targets<Corrector>(k, smu, rcl, rcu, rnl, rnu);
+    const Arr& msl = w.msl[k];
+    const Arr& msu = w.msu[k];
+    const Arr ct_l = rcl * w.inv_t_l[k] + w.sig_l[k] * w.rpl[k];
+    const Arr ct_u = rcu * w.inv_t_u[k] + w.sig_u[k] * w.rpu[k];
+    w.w_l[k] = msl * (w.rsl[k] + rnl * w.inv_s_l[k] + ct_l);
+    w.w_u[k] = msu * (w.rsu[k] + rnu * w.inv_s_u[k] + ct_u);
+    const Arr h = (ct_l - w.sig_l[k] * w.w_l[k] * w.inv_gam_l[k]) - (ct_u - w.sig_u[k] * w.w_u[k] * w.inv_gam_u[k]);
+    grad = w.rz[k];
+    add_rows_transpose(k, h, grad);
+  }
+
+  // Largest step in [0,1] keeping t, lam, s, nu >= 0, accumulated stage by stage.
+  struct StepBound {
+    Arr acc = Arr::Zero();  // max of -dx/x
+    T check = T(0);         // sum of the primal-dual step, non-finite if any entry is
+    // NaN if the step is not finite.
+    T alpha() const {
+      const T m = acc.maxCoeff();
+      if (!std::isfinite(check) || !std::isfinite(m)) return std::numeric_limits<T>::quiet_NaN();
+      return m > T(1) ? T(1) / m : T(1);
+    }
+  };
+
+  // Inequality steps of stage k from its Newton step dz_k (and dpi_k), added to the step bound.
+  template <bool Corrector>
+  ROCKET_QP_INLINE void stage_recover(std::size_t k, T smu, Vars& d, StepBound& bound) {
+    auto& w = ws_;
+    const Vars& v = w.v[k];
+    Arr rcl, rcu, rnl, rnu;
+    comp_targets<Corrector>(k, smu, rcl, rcu, rnl, rnu);
+    Arr& dr = w.drow[k];
+    rows(k, w.dz[k], dr);
+    d.s_l = -w.msl[k] * (w.w_l[k] + w.sig_l[k] * dr) * w.inv_gam_l[k];
+    d.s_u = -w.msu[k] * (w.w_u[k] - w.sig_u[k] * dr) * w.inv_gam_u[k];
+    d.t_l = w.ml[k] * (dr + d.s_l + w.rpl[k]);
+    d.t_u = w.mu[k] * (d.s_u + w.rpu[k] - dr);
+    d.lam_l = -(rcl + v.lam_l * d.t_l) * w.inv_t_l[k];
+    d.lam_u = -(rcu + v.lam_u * d.t_u) * w.inv_t_u[k];
+    d.nu_l = -(rnl + v.nu_l * d.s_l) * w.inv_s_l[k];
+    d.nu_u = -(rnu + v.nu_u * d.s_u) * w.inv_s_u[k];
+    bound.acc = bound.acc.max(-d.t_l * w.inv_t_l[k]).max(-d.t_u * w.inv_t_u[k]).max(-d.lam_l * w.inv_lam_l[k])
+                    .max(-d.lam_u * w.inv_lam_u[k]).max(-d.s_l * w.inv_s_l[k]).max(-d.s_u * w.inv_s_u[k])
+                    .max(-d.nu_l * w.inv_nu_l[k]).max(-d.nu_u * w.inv_nu_u[k]);
+    bound.check += (d.t_l + d.t_u + d.lam_l + d.lam_u + d.s_l + d.s_u + d.nu_l + d.nu_u).sum() + w.dz[k].sum();
+    if (k < Ns) bound.check += w.dpi[k].sum();
+  }
+
+  // One Mehrotra predictor-corrector iteration; evaluate_iterate() has formed the residuals, the
+  // barrier-augmented Hessians and the predictor gradient. Three sweeps per Newton solve are fused:
+  // factorization with the predictor's backward pass, forward pass with the recovery of the
+  // inequality steps and their step bound; the corrector's gradient is formed inside its backward
+  // pass. Returns Solved when a step was taken. The centring target never drops below mu_floor (a
+  // tenth of the complementarity tolerance): driving the products further to zero only makes
+  // lam/t, and the Newton matrix, needlessly ill-conditioned.
+  ROCKET_QP_NOINLINE QpStatus iterate(const Settings& s, T mu, T mu_floor) {
+    auto& w = ws_;
+    const Vec<NX> zero_x0 = Vec<NX>::Zero();
+    const int fb = riccati_factorize_backward(rws_, w.grad, w.rb, s.regularization);
     total_fallbacks_ += fb;
     last_fallbacks_ = fb;
     have_factorization_ = true;
-  }
-
-  // Right-hand side from the complementarity targets (rcl.. in the workspace), Riccati solve and
-  // recovery of the inequality steps into dvars.
-  ROCKET_QP_NOINLINE void solve_newton(std::array<Vars, Ns + 1>& dvars) {
-    auto& w = ws_;
-    for (std::size_t k = 0; k <= Ns; ++k) {
-      const Arr& msl = w.msl[k];
-      const Arr& msu = w.msu[k];
-      const Arr ct_l = w.rcl[k] * w.inv_t_l[k] + w.sig_l[k] * w.rpl[k];
-      const Arr ct_u = w.rcu[k] * w.inv_t_u[k] + w.sig_u[k] * w.rpu[k];
-      w.w_l[k] = msl * (w.rsl[k] + w.rnl[k] * w.inv_s_l[k] + ct_l);
-      w.w_u[k] = msu * (w.rsu[k] + w.rnu[k] * w.inv_s_u[k] + ct_u);
-      const Arr h = (ct_l - w.sig_l[k] * w.w_l[k] * w.inv_gam_l[k]) - (ct_u - w.sig_u[k] * w.w_u[k] * w.inv_gam_u[k]);
-      w.grad[k] = w.rz[k];
-      add_rows_transpose(k, h, w.grad[k]);
-    }
-    riccati_solve(rws_, w.grad, w.rb, Vec<NX>::Zero().eval(), w.dz, w.dpi);
-    for (std::size_t k = 0; k <= Ns; ++k) {
-      const Vars& v = w.v[k];
-      Vars& d = dvars[k];
-      Arr& dr = w.drow[k];
-      rows(k, w.dz[k], dr);
-      d.s_l = -w.msl[k] * (w.w_l[k] + w.sig_l[k] * dr) * w.inv_gam_l[k];
-      d.s_u = -w.msu[k] * (w.w_u[k] - w.sig_u[k] * dr) * w.inv_gam_u[k];
-      d.t_l = w.ml[k] * (dr + d.s_l + w.rpl[k]);
-      d.t_u = w.mu[k] * (d.s_u + w.rpu[k] - dr);
-      d.lam_l = -(w.rcl[k] + v.lam_l * d.t_l) * w.inv_t_l[k];
-      d.lam_u = -(w.rcu[k] + v.lam_u * d.t_u) * w.inv_t_u[k];
-      d.nu_l = -(w.rnl[k] + v.nu_l * d.s_l) * w.inv_s_l[k];
-      d.nu_u = -(w.rnu[k] + v.nu_u * d.s_u) * w.inv_s_u[k];
-    }
-  }
-
-  // Largest alpha in [0,1] keeping all t, lam, s, nu >= 0 (uses the reciprocals of the current
-  // iterate from factorize()); NaN if the step is not finite.
-  ROCKET_QP_NOINLINE T max_step(const std::array<Vars, Ns + 1>& dvars) const {
-    const auto& w = ws_;
-    Arr acc = Arr::Zero();  // max of -dx/x
-    T check = T(0);         // sum of the primal-dual step, non-finite if any entry is
-    for (std::size_t k = 0; k <= Ns; ++k) {
-      const Vars& d = dvars[k];
-      acc = acc.max(-d.t_l * w.inv_t_l[k]).max(-d.t_u * w.inv_t_u[k]).max(-d.lam_l * w.inv_lam_l[k])
-                .max(-d.lam_u * w.inv_lam_u[k]).max(-d.s_l * w.inv_s_l[k]).max(-d.s_u * w.inv_s_u[k])
-                .max(-d.nu_l * w.inv_nu_l[k]).max(-d.nu_u * w.inv_nu_u[k]);
-      check += (d.t_l + d.t_u + d.lam_l + d.lam_u + d.s_l + d.s_u + d.nu_l + d.nu_u).sum() + w.dz[k].sum();
-      if (k < Ns) check += w.dpi[k].sum();
-    }
-    const T m = acc.maxCoeff();
-    if (!std::isfinite(check) || !std::isfinite(m)) return std::numeric_limits<T>::quiet_NaN();
-    return m > T(1) ? T(1) / m : T(1);
-  }
-
-  // One Mehrotra predictor-corrector iteration. Returns Solved when a step was taken. The centring
-  // target never drops below mu_floor (a tenth of the complementarity tolerance): driving the
-  // products further to zero only makes lam/t, and the Newton matrix, needlessly ill-conditioned.
-  ROCKET_QP_NOINLINE QpStatus iterate(const Settings& s, T mu, T mu_floor) {
-    auto& w = ws_;
-    factorize(s);
     // predictor (affine scaling): complementarity target 0
-    for (std::size_t k = 0; k <= Ns; ++k) {
-      const Vars& v = w.v[k];
-      w.rcl[k] = v.lam_l * v.t_l;
-      w.rcu[k] = v.lam_u * v.t_u;
-      w.rnl[k] = v.nu_l * v.s_l;
-      w.rnu[k] = v.nu_u * v.s_u;
-    }
-    solve_newton(w.dv_aff);
-    const T alpha_aff = max_step(w.dv_aff);
+    StepBound pred;
+    riccati_forward(rws_, w.rb, zero_x0, w.dz, w.dpi,
+                    [&](std::size_t k) { stage_recover<false>(k, T(0), w.dv_aff[k], pred); });
+    const T alpha_aff = pred.alpha();
     if (std::isnan(alpha_aff)) return QpStatus::NonFinite;
     T sigma = T(0);
     if (w.num_pairs > 0 && mu > T(0)) {
@@ -649,16 +676,11 @@ class OcpQpIpm {
     }
     // corrector: target sigma*mu, second-order term of the affine step
     const T smu = std::max(sigma * mu, mu_floor);
-    for (std::size_t k = 0; k <= Ns; ++k) {
-      const Vars& v = w.v[k];
-      const Vars& d = w.dv_aff[k];
-      w.rcl[k] = w.ml[k] * (v.lam_l * v.t_l + d.lam_l * d.t_l - smu);
-      w.rcu[k] = w.mu[k] * (v.lam_u * v.t_u + d.lam_u * d.t_u - smu);
-      w.rnl[k] = w.msl[k] * (v.nu_l * v.s_l + d.nu_l * d.s_l - smu);
-      w.rnu[k] = w.msu[k] * (v.nu_u * v.s_u + d.nu_u * d.s_u - smu);
-    }
-    solve_newton(w.dv);
-    const T alpha_max = max_step(w.dv);
+    riccati_backward(rws_, w.rb, [&](std::size_t k, Vec<NZ>& gk) { stage_rhs<true>(k, smu, gk); });
+    StepBound corr;
+    riccati_forward(rws_, w.rb, zero_x0, w.dz, w.dpi,
+                    [&](std::size_t k) { stage_recover<true>(k, smu, w.dv[k], corr); });
+    const T alpha_max = corr.alpha();
     if (std::isnan(alpha_max)) return QpStatus::NonFinite;
     const T alpha = std::min(T(1), s.fraction_to_boundary * alpha_max);
     if (alpha < s.min_step) return QpStatus::MinStep;

@@ -34,6 +34,12 @@
 #define ROCKET_QP_NOINLINE
 #endif
 #endif
+// Small per-stage kernels called inside those loops: optimized builds define ROCKET_QP_INLINE as
+// always-inline (firmware/CMakeLists.txt; the loop is the unit the compiler should optimize, a call
+// per stage and kernel costs more than the kernel); instrumented builds leave it to the compiler.
+#ifndef ROCKET_QP_INLINE
+#define ROCKET_QP_INLINE inline
+#endif
 
 namespace rocket::qp {
 
@@ -43,7 +49,7 @@ namespace detail {
 // are not > pivot_min are replaced by max(|M_jj|, 1) (a large, safe pivot: the step in that
 // direction shrinks). Returns the number of replaced pivots; a NaN pivot is left to propagate.
 template <typename T, int NU, typename Derived>
-int small_cholesky(const Eigen::MatrixBase<Derived>& M, Eigen::Matrix<T, NU, NU>& L, T pivot_min) {
+ROCKET_QP_INLINE int small_cholesky(const Eigen::MatrixBase<Derived>& M, Eigen::Matrix<T, NU, NU>& L, T pivot_min) {
   int fallbacks = 0;
   L.setZero();
   for (int j = 0; j < NU; ++j) {
@@ -67,7 +73,7 @@ int small_cholesky(const Eigen::MatrixBase<Derived>& M, Eigen::Matrix<T, NU, NU>
 
 // X = X L^{-T} in place (column-wise forward substitution; X is nr x nu).
 template <typename T, int NU, int NR>
-void solve_right_lt(const Eigen::Matrix<T, NU, NU>& L, Eigen::Matrix<T, NR, NU>& X) {
+ROCKET_QP_INLINE void solve_right_lt(const Eigen::Matrix<T, NU, NU>& L, Eigen::Matrix<T, NR, NU>& X) {
   for (int j = 0; j < NU; ++j) {
     for (int l = 0; l < j; ++l) X.col(j) -= L(j, l) * X.col(l);
     X.col(j) *= T(1) / L(j, j);
@@ -76,7 +82,7 @@ void solve_right_lt(const Eigen::Matrix<T, NU, NU>& L, Eigen::Matrix<T, NR, NU>&
 
 // X = X L^{-1} in place (column-wise backward substitution; X is nr x nu).
 template <typename T, int NU, int NR>
-void solve_right_l(const Eigen::Matrix<T, NU, NU>& L, Eigen::Matrix<T, NR, NU>& X) {
+ROCKET_QP_INLINE void solve_right_l(const Eigen::Matrix<T, NU, NU>& L, Eigen::Matrix<T, NR, NU>& X) {
   for (int j = NU - 1; j >= 0; --j) {
     for (int l = j + 1; l < NU; ++l) X.col(j) -= L(l, j) * X.col(l);
     X.col(j) *= T(1) / L(j, j);
@@ -85,7 +91,7 @@ void solve_right_l(const Eigen::Matrix<T, NU, NU>& L, Eigen::Matrix<T, NR, NU>& 
 
 // y = L^{-1} y and y = L^{-T} y for one vector.
 template <typename T, int NU>
-void solve_l(const Eigen::Matrix<T, NU, NU>& L, Eigen::Matrix<T, NU, 1>& y) {
+ROCKET_QP_INLINE void solve_l(const Eigen::Matrix<T, NU, NU>& L, Eigen::Matrix<T, NU, 1>& y) {
   for (int i = 0; i < NU; ++i) {
     T s = y(i);
     for (int l = 0; l < i; ++l) s -= L(i, l) * y(l);
@@ -93,7 +99,7 @@ void solve_l(const Eigen::Matrix<T, NU, NU>& L, Eigen::Matrix<T, NU, 1>& y) {
   }
 }
 template <typename T, int NU>
-void solve_lt(const Eigen::Matrix<T, NU, NU>& L, Eigen::Matrix<T, NU, 1>& y) {
+ROCKET_QP_INLINE void solve_lt(const Eigen::Matrix<T, NU, NU>& L, Eigen::Matrix<T, NU, 1>& y) {
   for (int i = NU - 1; i >= 0; --i) {
     T s = y(i);
     for (int l = i + 1; l < NU; ++l) s -= L(l, i) * y(l);
@@ -109,38 +115,133 @@ void riccati_set_dynamics(RiccatiWorkspace<T, Dims>& ws) {
   for (std::size_t k = 0; k < ws.BA.size(); ++k) ws.BAt[k] = ws.BA[k].transpose();
 }
 
+namespace detail {
+
+// Factorization step of stage kk (needs P_{kk+1}); returns the number of replaced pivots.
+template <typename T, typename Dims>
+ROCKET_QP_INLINE int riccati_factor_step(RiccatiWorkspace<T, Dims>& ws, std::size_t kk, T pivot_min) {
+  constexpr int NX = Dims::nx, NU = Dims::nu, NZ = Dims::nz;
+  Eigen::Matrix<T, NX, NZ> PBA;
+  Eigen::Matrix<T, NZ, NZ> M;
+  PBA.noalias() = ws.P[kk + 1].lazyProduct(ws.BA[kk]);
+  M = ws.H[kk];
+  M.noalias() += ws.BAt[kk].lazyProduct(PBA);
+  const int fallbacks = small_cholesky<T, NU>(M.template topLeftCorner<NU, NU>(), ws.L[kk], pivot_min);
+  Eigen::Matrix<T, NX, NU>& L21 = ws.L21[kk];
+  L21 = M.template bottomLeftCorner<NX, NU>();
+  solve_right_lt<T, NU, NX>(ws.L[kk], L21);
+  // K' = -L21 L^{-1}
+  Eigen::Matrix<T, NX, NU> Kt = -L21;
+  solve_right_l<T, NU, NX>(ws.L[kk], Kt);
+  ws.K[kk] = Kt.transpose();
+  if (kk > 0) {
+    Eigen::Matrix<T, NX, NX>& P = ws.P[kk];
+    P = M.template bottomRightCorner<NX, NX>();
+    P.noalias() -= L21.lazyProduct(L21.transpose());
+    // Keep P exactly symmetric (round-off would otherwise accumulate over the horizon).
+    P = (T(0.5) * (P + P.transpose())).eval();
+  }
+  return fallbacks;
+}
+
+// Backward vector step of stage kk for gradient gk and offset ck (needs p_{kk+1} and the
+// factorization of stage kk): writes kff_kk and p_kk.
+template <typename T, typename Dims>
+ROCKET_QP_INLINE void riccati_vector_step(RiccatiWorkspace<T, Dims>& ws, std::size_t kk, const Eigen::Matrix<T, Dims::nz, 1>& g,
+                         const Eigen::Matrix<T, Dims::nx, 1>& c) {
+  constexpr int NX = Dims::nx, NU = Dims::nu, NZ = Dims::nz;
+  Eigen::Matrix<T, NX, 1> pbar = ws.p[kk + 1];
+  pbar.noalias() += ws.P[kk + 1].lazyProduct(c);
+  Eigen::Matrix<T, NZ, 1> gk = g;
+  gk.noalias() += ws.BAt[kk].lazyProduct(pbar);
+  Eigen::Matrix<T, NU, 1> y = gk.template head<NU>();
+  solve_l<T, NU>(ws.L[kk], y);
+  if (kk > 0) {
+    ws.p[kk] = gk.template tail<NX>();
+    ws.p[kk].noalias() -= ws.L21[kk].lazyProduct(y);
+  }
+  solve_lt<T, NU>(ws.L[kk], y);
+  ws.kff[kk] = -y;
+}
+
+}  // namespace detail
+
 // Factorize with ws.H, ws.BA / ws.BAt. Returns the number of Cholesky pivots that had to be
 // replaced (0 for a strictly convex reduced problem).
 template <typename T, typename Dims>
 ROCKET_QP_NOINLINE int riccati_factorize(RiccatiWorkspace<T, Dims>& ws, T pivot_min) {
-  constexpr int NX = Dims::nx, NU = Dims::nu, NZ = Dims::nz;
+  constexpr int NX = Dims::nx;
   constexpr std::size_t Ns = static_cast<std::size_t>(Dims::horizon);
   int fallbacks = 0;
   ws.P[Ns] = ws.H[Ns].template bottomRightCorner<NX, NX>();
-  Eigen::Matrix<T, NX, NZ> PBA;
-  Eigen::Matrix<T, NZ, NZ> M;
+  for (std::size_t kk = Ns; kk-- > 0;) fallbacks += detail::riccati_factor_step(ws, kk, pivot_min);
+  ws.num_pivot_fallbacks = fallbacks;
+  return fallbacks;
+}
+
+// Factorization and the backward vector pass for gradients g and offsets c in one sweep (the
+// same result as riccati_factorize() followed by the first half of riccati_solve(); finish with
+// riccati_forward()). Returns the number of replaced pivots.
+template <typename T, typename Dims>
+ROCKET_QP_NOINLINE int riccati_factorize_backward(
+    RiccatiWorkspace<T, Dims>& ws,
+    const std::array<Eigen::Matrix<T, Dims::nz, 1>, static_cast<std::size_t>(Dims::horizon) + 1>& g,
+    const std::array<Eigen::Matrix<T, Dims::nx, 1>, static_cast<std::size_t>(Dims::horizon)>& c, T pivot_min) {
+  constexpr int NX = Dims::nx;
+  constexpr std::size_t Ns = static_cast<std::size_t>(Dims::horizon);
+  int fallbacks = 0;
+  ws.P[Ns] = ws.H[Ns].template bottomRightCorner<NX, NX>();
+  ws.p[Ns] = g[Ns].template tail<NX>();
   for (std::size_t kk = Ns; kk-- > 0;) {
-    PBA.noalias() = ws.P[kk + 1].lazyProduct(ws.BA[kk]);
-    M = ws.H[kk];
-    M.noalias() += ws.BAt[kk].lazyProduct(PBA);
-    fallbacks += detail::small_cholesky<T, NU>(M.template topLeftCorner<NU, NU>(), ws.L[kk], pivot_min);
-    Eigen::Matrix<T, NX, NU>& L21 = ws.L21[kk];
-    L21 = M.template bottomLeftCorner<NX, NU>();
-    detail::solve_right_lt<T, NU, NX>(ws.L[kk], L21);
-    // K' = -L21 L^{-1}
-    Eigen::Matrix<T, NX, NU> Kt = -L21;
-    detail::solve_right_l<T, NU, NX>(ws.L[kk], Kt);
-    ws.K[kk] = Kt.transpose();
-    if (kk > 0) {
-      Eigen::Matrix<T, NX, NX>& P = ws.P[kk];
-      P = M.template bottomRightCorner<NX, NX>();
-      P.noalias() -= L21.lazyProduct(L21.transpose());
-      // Keep P exactly symmetric (round-off would otherwise accumulate over the horizon).
-      P = (T(0.5) * (P + P.transpose())).eval();
-    }
+    fallbacks += detail::riccati_factor_step(ws, kk, pivot_min);
+    detail::riccati_vector_step(ws, kk, g[kk], c[kk]);
   }
   ws.num_pivot_fallbacks = fallbacks;
   return fallbacks;
+}
+
+// Backward vector pass with the last factorization. The gradient of stage k is produced on
+// demand by grad(k, g_k) (nz; called for k = N, N-1, ..., 0; g_0's x part and g_N's u part are
+// ignored), so a caller can form it inside the sweep.
+template <typename T, typename Dims, typename GradFn>
+ROCKET_QP_INLINE void riccati_backward(RiccatiWorkspace<T, Dims>& ws,
+                      const std::array<Eigen::Matrix<T, Dims::nx, 1>, static_cast<std::size_t>(Dims::horizon)>& c,
+                      GradFn&& grad) {
+  constexpr int NX = Dims::nx, NZ = Dims::nz;
+  constexpr std::size_t Ns = static_cast<std::size_t>(Dims::horizon);
+  Eigen::Matrix<T, NZ, 1> gk;
+  grad(Ns, gk);
+  ws.p[Ns] = gk.template tail<NX>();
+  for (std::size_t kk = Ns; kk-- > 0;) {
+    grad(kk, gk);
+    detail::riccati_vector_step(ws, kk, gk, c[kk]);
+  }
+}
+
+// Forward substitution after a backward pass: writes z (z_0's x part = x0, z_N's u part = 0) and
+// the dynamics multipliers pi. on_stage(k) is called as soon as z_k (and pi_k, k < N) is final,
+// for k = 0..N, so a caller can use each stage inside the sweep.
+template <typename T, typename Dims, typename StageFn>
+ROCKET_QP_INLINE void riccati_forward(const RiccatiWorkspace<T, Dims>& ws,
+                     const std::array<Eigen::Matrix<T, Dims::nx, 1>, static_cast<std::size_t>(Dims::horizon)>& c,
+                     const Eigen::Matrix<T, Dims::nx, 1>& x0,
+                     std::array<Eigen::Matrix<T, Dims::nz, 1>, static_cast<std::size_t>(Dims::horizon) + 1>& z,
+                     std::array<Eigen::Matrix<T, Dims::nx, 1>, static_cast<std::size_t>(Dims::horizon)>& pi,
+                     StageFn&& on_stage) {
+  constexpr int NX = Dims::nx, NU = Dims::nu;
+  constexpr std::size_t Ns = static_cast<std::size_t>(Dims::horizon);
+  z[0].template tail<NX>() = x0;
+  for (std::size_t k = 0; k < Ns; ++k) {
+    z[k].template head<NU>() = ws.kff[k];
+    z[k].template head<NU>().noalias() += ws.K[k].lazyProduct(z[k].template tail<NX>());
+    z[k + 1].template tail<NX>() = c[k];
+    z[k + 1].template tail<NX>().noalias() += ws.BA[k].lazyProduct(z[k]);
+    pi[k] = ws.p[k + 1];
+    pi[k].noalias() += ws.P[k + 1].lazyProduct(z[k + 1].template tail<NX>());
+    on_stage(k);
+  }
+  z[Ns].template head<NU>().setZero();
+  on_stage(Ns);
 }
 
 // Solve the LQ problem for gradients g (nz each; g_0's x part and g_N's u part are ignored),
@@ -153,36 +254,8 @@ ROCKET_QP_NOINLINE void riccati_solve(RiccatiWorkspace<T, Dims>& ws,
                    const Eigen::Matrix<T, Dims::nx, 1>& x0,
                    std::array<Eigen::Matrix<T, Dims::nz, 1>, static_cast<std::size_t>(Dims::horizon) + 1>& z,
                    std::array<Eigen::Matrix<T, Dims::nx, 1>, static_cast<std::size_t>(Dims::horizon)>& pi) {
-  constexpr int NX = Dims::nx, NU = Dims::nu, NZ = Dims::nz;
-  constexpr std::size_t Ns = static_cast<std::size_t>(Dims::horizon);
-  ws.p[Ns] = g[Ns].template tail<NX>();
-  Eigen::Matrix<T, NX, 1> pbar;
-  Eigen::Matrix<T, NZ, 1> gk;
-  Eigen::Matrix<T, NU, 1> y;
-  for (std::size_t kk = Ns; kk-- > 0;) {
-    pbar = ws.p[kk + 1];
-    pbar.noalias() += ws.P[kk + 1].lazyProduct(c[kk]);
-    gk = g[kk];
-    gk.noalias() += ws.BAt[kk].lazyProduct(pbar);
-    y = gk.template head<NU>();
-    detail::solve_l<T, NU>(ws.L[kk], y);
-    if (kk > 0) {
-      ws.p[kk] = gk.template tail<NX>();
-      ws.p[kk].noalias() -= ws.L21[kk].lazyProduct(y);
-    }
-    detail::solve_lt<T, NU>(ws.L[kk], y);
-    ws.kff[kk] = -y;
-  }
-  z[0].template tail<NX>() = x0;
-  for (std::size_t k = 0; k < Ns; ++k) {
-    z[k].template head<NU>() = ws.kff[k];
-    z[k].template head<NU>().noalias() += ws.K[k].lazyProduct(z[k].template tail<NX>());
-    z[k + 1].template tail<NX>() = c[k];
-    z[k + 1].template tail<NX>().noalias() += ws.BA[k].lazyProduct(z[k]);
-    pi[k] = ws.p[k + 1];
-    pi[k].noalias() += ws.P[k + 1].lazyProduct(z[k + 1].template tail<NX>());
-  }
-  z[Ns].template head<NU>().setZero();
+  riccati_backward(ws, c, [&g](std::size_t k, Eigen::Matrix<T, Dims::nz, 1>& gk) { gk = g[k]; });
+  riccati_forward(ws, c, x0, z, pi, [](std::size_t) {});
 }
 
 // Closed-loop forward substitution with the gains only: du_k = K_k dx_k, dx_{k+1} = A dx_k + B du_k,

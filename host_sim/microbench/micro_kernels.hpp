@@ -136,7 +136,7 @@ void bm_rk4_sens(benchmark::State& st) {
   st.counters["substeps"] = Dims::substeps;
 }
 
-// The barrier-augmented factorization inputs of the last IPM iteration on the sample's QP.
+// The barrier-augmented factorization inputs at the last IPM iterate on the sample's QP.
 template <typename T, typename Dims>
 struct RiccatiCase {
   using QpDims = typename Dims::Qp;
