@@ -93,7 +93,7 @@ TEST_P(EnvelopeLanding, RtiLandsInsideTolerancesBy35s) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Envelope, EnvelopeLanding, ::testing::ValuesIn(envelope_starts()),
-                         [](const ::testing::TestParamInfo<Start>& info) { return info.param.name; });
+                         [](const ::testing::TestParamInfo<Start>& start) { return start.param.name; });
 
 }  // namespace
 }  // namespace rocket::sim
