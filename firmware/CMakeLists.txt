@@ -6,7 +6,7 @@ target_link_libraries(rocket_firmware INTERFACE Eigen3::Eigen)
 target_compile_features(rocket_firmware INTERFACE cxx_std_17)
 # Optimized builds force the QP's per-stage kernels and Eigen's small fixed-size kernels inline: the
 # IPM's fused stage loops are large functions in which GCC otherwise leaves many of them as calls
-# (measured: 1.5-2x slower per IPM iteration). Instrumented test builds (RelWithDebInfo + sanitizers)
+# (measured: 1.6x slower, docs/qp-solver.md). Instrumented test builds (RelWithDebInfo + sanitizers)
 # keep the defaults: forced inlining there costs minutes and gigabytes per translation unit.
 set(rocket_force_inline "inline __attribute__((always_inline))")
 target_compile_definitions(rocket_firmware INTERFACE

@@ -62,7 +62,7 @@ class OcpQpIpm {
     QpStatus status = QpStatus::MaxIterations;
     int it = 0;
     for (;; ++it) {
-      const Residuals res = evaluate_iterate(s);
+      const Residuals res = evaluate_iterate(s, it < s.max_iterations);
       last_res_ = res;
       if (!res.finite) {
         status = QpStatus::NonFinite;  // only possible at the start point (steps are checked)
@@ -301,9 +301,9 @@ class OcpQpIpm {
   // ---------------------------------------------------------------- residuals
   // One sweep over the stages at the current iterate: all residuals (stored in the workspace) and
   // their scaled inf-norms, the barrier terms with the barrier-augmented Hessians rws_.H, and the
-  // predictor's Riccati gradient (stage_barrier, stage_rhs). Norms are accumulated element-wise and
-  // reduced once at the end.
-  ROCKET_QP_NOINLINE Residuals evaluate_iterate(const Settings& s) {
+  // predictor's Riccati gradient (stage_barrier, stage_rhs; only with newton_terms, i.e. when an
+  // iteration may follow). Norms are accumulated element-wise and reduced once at the end.
+  ROCKET_QP_NOINLINE Residuals evaluate_iterate(const Settings& s, bool newton_terms) {
     auto& w = ws_;
     Residuals res;
     Vec<NZ> rz_acc = Vec<NZ>::Zero(), sz_acc = Vec<NZ>::Zero();  // |residual|, |terms|
@@ -376,8 +376,10 @@ class OcpQpIpm {
                      .cwiseMax(w.z[k + 1].template tail<NX>().cwiseAbs());
       }
 
-      stage_barrier(k, s);
-      stage_rhs<false>(k, T(0), w.grad[k]);
+      if (newton_terms) {
+        stage_barrier(k, s);
+        stage_rhs<false>(k, T(0), w.grad[k]);
+      }
     }
     // Each block relative to its own terms: the soft-slack rows to the slack penalties (possibly much
     // larger than the cost gradient), everything else to the cost and multiplier terms.
@@ -468,7 +470,7 @@ class OcpQpIpm {
       w.v[k].lam_l.setZero();
       w.v[k].lam_u.setZero();
     }
-    (void)evaluate_iterate(s);
+    (void)evaluate_iterate(s, false);
     T acc = T(0);
     for (std::size_t k = 0; k <= Ns; ++k) {
       Arr force;

@@ -107,16 +107,6 @@ ROCKET_QP_INLINE void solve_lt(const Eigen::Matrix<T, NU, NU>& L, Eigen::Matrix<
   }
 }
 
-}  // namespace detail
-
-// Refresh ws.BAt from ws.BA (call after changing the dynamics).
-template <typename T, typename Dims>
-void riccati_set_dynamics(RiccatiWorkspace<T, Dims>& ws) {
-  for (std::size_t k = 0; k < ws.BA.size(); ++k) ws.BAt[k] = ws.BA[k].transpose();
-}
-
-namespace detail {
-
 // Factorization step of stage kk (needs P_{kk+1}); returns the number of replaced pivots.
 template <typename T, typename Dims>
 ROCKET_QP_INLINE int riccati_factor_step(RiccatiWorkspace<T, Dims>& ws, std::size_t kk, T pivot_min) {
@@ -165,6 +155,12 @@ ROCKET_QP_INLINE void riccati_vector_step(RiccatiWorkspace<T, Dims>& ws, std::si
 }
 
 }  // namespace detail
+
+// Refresh ws.BAt from ws.BA (call after changing the dynamics).
+template <typename T, typename Dims>
+void riccati_set_dynamics(RiccatiWorkspace<T, Dims>& ws) {
+  for (std::size_t k = 0; k < ws.BA.size(); ++k) ws.BAt[k] = ws.BA[k].transpose();
+}
 
 // Factorize with ws.H, ws.BA / ws.BAt. Returns the number of Cholesky pivots that had to be
 // replaced (0 for a strictly convex reduced problem).
