@@ -438,6 +438,7 @@ def emit_constants(mission, source_label, input_hash):
         "  double glide_offset;  // [m]",
         "  double soft_l1;  // L1 penalty on constraint slacks",
         "  double soft_l2;  // L2 penalty on constraint slacks",
+        "  double thrust_floor;  // [N] lower thrust bound of the plan (the vehicle's thrust_min if larger)",
         "};",
         "",
         'inline constexpr char kMissionName[] = "%s";' % mission["name"],
@@ -494,6 +495,7 @@ def emit_constants(mission, source_label, input_hash):
             "    %s,  // glide_offset" % _lit(f["glide_offset"]),
             "    %s,  // soft_l1" % _lit(f["soft_l1"]),
             "    %s,  // soft_l2" % _lit(f["soft_l2"]),
+            "    %s,  // thrust_floor" % _lit(f["thrust_floor"]),
             "};",
             "",
         ]

@@ -175,6 +175,7 @@ FORMULATION_CONSTRAINT_KEYS = (
     "glide_offset",
     "soft_l1",
     "soft_l2",
+    "thrust_floor",
 )
 
 FORMULATION = Table(
@@ -195,6 +196,7 @@ FORMULATION = Table(
         "glide_offset": NONNEG,  # [m]
         "soft_l1": NONNEG,
         "soft_l2": NONNEG,
+        "thrust_floor": NONNEG,  # [N]
     },
     optional=FORMULATION_CONSTRAINT_KEYS,
 )
@@ -252,6 +254,7 @@ def _formulation_defaults(form):
     out["glide_offset"] = form.get("glide_offset", 0.0)
     out["soft_l1"] = form.get("soft_l1", DEFAULT_SOFT_WEIGHT)
     out["soft_l2"] = form.get("soft_l2", DEFAULT_SOFT_WEIGHT)
+    out["thrust_floor"] = form.get("thrust_floor", 0.0)
     return out
 
 
@@ -277,6 +280,13 @@ def parse_mission(label, data):
                 "key 'vehicle.thrust_max' must be > vehicle.thrust_min (%r), got %r"
                 % (vehicle["thrust_min"], vehicle["thrust_max"])
             )
+        for name, form in mission["formulation"].items():
+            floor = form.get("thrust_floor", 0.0)
+            if floor >= vehicle["thrust_max"]:
+                errors.append(
+                    "key 'formulation.%s.thrust_floor' must be < vehicle.thrust_max (%r), got %r"
+                    % (name, vehicle["thrust_max"], floor)
+                )
     if errors:
         raise MissionError(["%s: %s" % (label, e) for e in errors])
 

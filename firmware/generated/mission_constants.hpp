@@ -2,7 +2,7 @@
 // Generated from codegen/missions/reference.toml by codegen/generate.py. DO NOT EDIT.
 // To change it, edit the mission file or codegen/*.py and run
 // `cmake --build <build> --target regenerate` (docs/adding-a-vehicle.md).
-// inputs-sha256: d0f5da79caf06305c24e499e7c4a4edd19613724b2c2e5e10ec90d2234efd247
+// inputs-sha256: ba591d97ff2a43f5f69c618e89d4dcfbaa341ed74f7e87a982423899d422431c
 // (SHA-256 over the mission file bytes and the generator sources codegen/*.py)
 #pragma once
 
@@ -56,6 +56,7 @@ struct FormulationDefaults {
   double glide_offset;       // [m]
   double soft_l1;            // L1 penalty on constraint slacks
   double soft_l2;            // L2 penalty on constraint slacks
+  double thrust_floor;       // [N] lower thrust bound of the plan (the vehicle's thrust_min if larger)
 };
 
 inline constexpr char kMissionName[] = "reference";
@@ -109,6 +110,7 @@ inline constexpr FormulationDefaults kPaperFormulation{
     0.0,                                                   // glide_offset
     1000.0,                                                // soft_l1
     1000.0,                                                // soft_l2
+    0.0,                                                   // thrust_floor
 };
 
 inline constexpr FormulationDefaults kLandingFormulation{
@@ -130,6 +132,7 @@ inline constexpr FormulationDefaults kLandingFormulation{
     0.3,                                   // glide_offset
     1000000.0,                             // soft_l1
     10000.0,                               // soft_l2
+    10.0,                                  // thrust_floor
 };
 
 }  // namespace rocket::gen

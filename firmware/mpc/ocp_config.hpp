@@ -39,6 +39,7 @@ struct OcpConfig {
   T glide_offset;                      // [m]
   T soft_l1;                           // L1 weight on every constraint slack
   T soft_l2;                           // L2 weight on every constraint slack
+  T thrust_floor;                      // [N] lower thrust bound of the plan (vehicle.thrust_min if larger)
 
   T pad_x() const { return state_reference[gen::kX]; }
   T hover_thrust() const { return vehicle.mass * vehicle.gravity; }  // [N]
@@ -78,6 +79,7 @@ OcpConfig<T> from_defaults(const gen::FormulationDefaults& f) {
   c.glide_offset = static_cast<T>(f.glide_offset);
   c.soft_l1 = static_cast<T>(f.soft_l1);
   c.soft_l2 = static_cast<T>(f.soft_l2);
+  c.thrust_floor = static_cast<T>(f.thrust_floor);
   return c;
 }
 

@@ -5,6 +5,7 @@
 // Cost and constraints are quadratic / linear in (x, u), so with a Gauss-Newton Hessian only the
 // dynamics change between iterations; set_constant_terms() runs once per configuration.
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -38,11 +39,13 @@ void set_constant_terms(const OcpConfig<T>& c, qp::OcpQpData<T, typename Dims::Q
   constexpr int N = Dims::horizon;
   const T inf = std::numeric_limits<T>::infinity();
   const auto& v = c.vehicle;
+  // The plan's thrust floor (kept below thrust_max so that the bounds stay consistent).
+  const T thrust_lo = std::min(std::max(v.thrust_min, c.thrust_floor), v.thrust_max);  // [N]
   for (int k = 0; k <= N; ++k) {
     const auto sk = static_cast<std::size_t>(k);
     set_stage_cost<T, Dims>(k, c, d);
     if (k < N) {
-      d.lbu[sk] << v.thrust_min, -v.nozzle_max;
+      d.lbu[sk] << thrust_lo, -v.nozzle_max;
       d.ubu[sk] << v.thrust_max, v.nozzle_max;
     }
   }

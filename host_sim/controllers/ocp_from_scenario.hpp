@@ -37,6 +37,7 @@ mpc::OcpConfig<T> ocp_config_from_scenario(const Scenario& s, bool landing) {
   c.glide_offset = static_cast<T>(f.glide_offset);
   c.soft_l1 = static_cast<T>(f.soft_l1);
   c.soft_l2 = static_cast<T>(f.soft_l2);
+  c.thrust_floor = static_cast<T>(f.thrust_floor);
   return c;
 }
 

@@ -92,6 +92,14 @@ void check_alpha_bound(const std::string& section, const FormulationConfig& f) {
   }
 }
 
+void check_thrust_floor(const std::string& section, const FormulationConfig& f, const VehicleConfig& v) {
+  if (!(f.thrust_floor < v.thrust_max)) {
+    fail(ScenarioErrorKind::OutOfRange, section + ".thrust_floor",
+         section + ".thrust_floor must be < vehicle.thrust_max (got " + format_double(f.thrust_floor) +
+             " >= " + format_double(v.thrust_max) + ")");
+  }
+}
+
 void check_compiled(const std::string& key, int value, int compiled, const char* what) {
   if (value != compiled) {
     fail(ScenarioErrorKind::CompileTimeMismatch, key,
@@ -140,6 +148,8 @@ void validate(const Scenario& s) {
   check_vehicle_limits("plant", s.plant);
   check_alpha_bound("formulation.paper", s.formulation.paper);
   check_alpha_bound("formulation.landing", s.formulation.landing);
+  check_thrust_floor("formulation.paper", s.formulation.paper, s.vehicle);
+  check_thrust_floor("formulation.landing", s.formulation.landing, s.vehicle);
   check_compiled("formulation.paper.horizon", s.formulation.paper.horizon, kCompiledPaperHorizon, "horizon");
   check_compiled("formulation.paper.substeps", s.formulation.paper.substeps, kCompiledPaperSubsteps, "substeps");
   check_compiled("formulation.landing.horizon", s.formulation.landing.horizon, kCompiledLandingHorizon, "horizon");

@@ -56,6 +56,7 @@ struct FormulationConfig {
   double glide_offset = 0.0;          // [m]
   double soft_l1 = 0.0;               // L1 penalty on constraint slacks
   double soft_l2 = 0.0;               // L2 penalty on constraint slacks
+  double thrust_floor = 0.0;          // [N] lower thrust bound of the plan (vehicle thrust_min if larger)
 };
 
 // The glide-slope cone is active iff glide_slope > 0.

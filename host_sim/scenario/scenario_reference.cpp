@@ -32,6 +32,7 @@ FormulationConfig formulation_from(const gen::FormulationDefaults& f, int horizo
   c.glide_offset = f.glide_offset;
   c.soft_l1 = f.soft_l1;
   c.soft_l2 = f.soft_l2;
+  c.thrust_floor = f.thrust_floor;
   return c;
 }
 

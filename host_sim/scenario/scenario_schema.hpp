@@ -105,6 +105,7 @@ void visit_fields(Self& c, V&& v) {
   v("glide_offset", c.glide_offset, at_least(0.0));
   v("soft_l1", c.soft_l1, at_least(0.0));
   v("soft_l2", c.soft_l2, at_least(0.0));
+  v("thrust_floor", c.thrust_floor, at_least(0.0));  // and < vehicle.thrust_max (checked in validate)
 }
 
 // A formulation's constraint value keys and the enable flag that giving them switches on.

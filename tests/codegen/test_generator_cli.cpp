@@ -236,6 +236,8 @@ TEST_F(CodegenCli, MalformedValueIsAnErrorNamingTheKey) {
   expect_rejected(with_value("formulation.landing", "interval", "nan"),
                   "key 'formulation.landing.interval' must be finite");
   expect_rejected(with_value("vehicle", "thrust_max", "-5.0"), "key 'vehicle.thrust_max' must be > 0.0");
+  expect_rejected(with_value("formulation.landing", "thrust_floor", "600.0"),
+                  "key 'formulation.landing.thrust_floor' must be < vehicle.thrust_max (600.0), got 600.0");
   expect_rejected(with_value("", "name", "\"has space\""), "key 'name' must be 1..64 characters");
 }
 
@@ -254,7 +256,7 @@ TEST_F(CodegenCli, AbsentOptionalConstraintKeysMeanDisabled) {
   while (std::getline(in, line)) {
     bool optional = false;
     for (const char* key : {"y_ref", "ground_floor", "alpha_max", "sink_rate_gain", "sink_rate_min",
-                            "glide_slope", "glide_offset", "soft_l1", "soft_l2"}) {
+                            "glide_slope", "glide_offset", "soft_l1", "soft_l2", "thrust_floor"}) {
       optional = optional || line.rfind(std::string(key) + " ", 0) == 0;
     }
     if (!optional) text += line + "\n";
@@ -269,6 +271,7 @@ TEST_F(CodegenCli, AbsentOptionalConstraintKeysMeanDisabled) {
   EXPECT_TRUE(has_field(block, "false", "glide_slope_enabled")) << block;
   EXPECT_TRUE(has_field(block, "1000.0", "soft_l1")) << block;
   EXPECT_TRUE(has_field(block, "1000.0", "soft_l2")) << block;
+  EXPECT_TRUE(has_field(block, "0.0", "thrust_floor")) << block;
 }
 
 TEST_F(CodegenCli, PositiveGlideSlopeEnablesTheCone) {

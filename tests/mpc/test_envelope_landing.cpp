@@ -67,6 +67,24 @@ std::vector<Start> envelope_starts() {
   return v;
 }
 
+// The start random_2 (it first drifts away from the pad, tilted, then descends from ~750 m) perturbed by
+// round-off: every component scaled by (1 + e), |e| <= 1e-12. Without the formulation's thrust floor
+// the plan coasted at zero thrust there, spinning freely into a fall at ~78 m/s that it could only
+// just brake, and which of these starts landed depended on the last bits of the arithmetic: of the
+// first 32 perturbations of this sequence, numbers 20 and 26 crashed (vy = -34 and -12 m/s at
+// touchdown, Release build) and the other 30 landed. The test flies numbers 20 to 27.
+std::vector<Start> roundoff_starts() {
+  const Start base = envelope_starts()[9];  // random_2
+  std::vector<Start> v;
+  Lcg rng(7);
+  for (int i = 0; i < 28; ++i) {
+    Vec6 s = base.state;
+    for (int j = 0; j < 6; ++j) s[j] *= 1.0 + (rng.uniform() - 0.5) * 2e-12;
+    if (i >= 20) v.push_back({base.name + "_roundoff_" + std::to_string(i), s});
+  }
+  return v;
+}
+
 class EnvelopeLanding : public ::testing::TestWithParam<Start> {};
 
 TEST_P(EnvelopeLanding, RtiLandsInsideTolerancesBy35s) {
@@ -93,6 +111,8 @@ TEST_P(EnvelopeLanding, RtiLandsInsideTolerancesBy35s) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Envelope, EnvelopeLanding, ::testing::ValuesIn(envelope_starts()),
+                         [](const ::testing::TestParamInfo<Start>& start) { return start.param.name; });
+INSTANTIATE_TEST_SUITE_P(RoundOff, EnvelopeLanding, ::testing::ValuesIn(roundoff_starts()),
                          [](const ::testing::TestParamInfo<Start>& start) { return start.param.name; });
 
 }  // namespace

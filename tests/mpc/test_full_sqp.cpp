@@ -87,11 +87,16 @@ TEST_F(FullSqp, ColdAndWarmStartsReachTheSameSolution) {
   const OcpConfig<T> cfg = landing_config<T>();
   auto cold = std::make_unique<Solver>();
   auto warm = std::make_unique<Solver>();
+  // Solved 10x tighter than the default KKT tolerance: near touchdown the thrust is weakly determined
+  // (R = 1e-4 per N^2), and two points at KKT 1e-8 of the same solution differed there by 1.1e-6 of
+  // the thrust range (0.65 mN); at 1e-9 the largest difference is 5e-8.
+  SqpSettings<T> tight;
+  tight.kkt_tolerance = 1e-9;
   for (const Sample& s : *samples_) {
-    cold->configure(cfg, SqpSettings<T>{});
+    cold->configure(cfg, tight);
     cold->cold_start(s.x);
     ASSERT_EQ(cold->solve(s.x, 50), SqpStatus::Solved) << "t = " << s.t;
-    warm->configure(cfg, SqpSettings<T>{});
+    warm->configure(cfg, tight);
     warm->set_iterate(s.xs, s.us);
     if (warm->solve(s.x, 200) != SqpStatus::Solved) continue;  // reported by the next test's figures
     for (std::size_t k = 0; k < static_cast<std::size_t>(Dims::horizon); ++k) {

@@ -179,6 +179,11 @@ TEST(SimScenario, OutOfRangeNamesKeyAndValue) {
   EXPECT_EQ(thrust.key(), "vehicle.thrust_max");
   EXPECT_EQ(std::string(thrust.what()),
             "scen.toml:3:14: vehicle.thrust_max must be > vehicle.thrust_min (got 50 <= 100)");
+  const ScenarioError floor = parse_error("[formulation.landing]\nthrust_floor = 600.0\n");
+  EXPECT_EQ(floor.key(), "formulation.landing.thrust_floor");
+  EXPECT_NE(std::string(floor.what()).find("formulation.landing.thrust_floor must be < vehicle.thrust_max (got 600 >= 600)"),
+            std::string::npos)
+      << floor.what();
   // Plant limits derived from the vehicle are checked too (no position: the key is not in the file).
   const ScenarioError plant = parse_error("[plant]\nthrust_min = 700.0\n");
   EXPECT_EQ(plant.key(), "plant.thrust_max");

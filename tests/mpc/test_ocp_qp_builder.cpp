@@ -1,0 +1,46 @@
+// Constant QP terms of the landing formulation (firmware/mpc/ocp_qp_builder.hpp): the input bounds.
+#include <gtest/gtest.h>
+
+#include "firmware/mpc/ocp_config.hpp"
+#include "firmware/mpc/ocp_dims.hpp"
+#include "firmware/mpc/ocp_qp_builder.hpp"
+
+namespace rocket::mpc {
+namespace {
+
+using Dims = LandingOcpDims;
+using QpData = qp::OcpQpData<double, Dims::Qp>;
+
+// Thrust bounds of every stage's input (stages 0..N-1).
+void expect_thrust_bounds(const QpData& d, double lo, double hi) {
+  for (int k = 0; k < Dims::horizon; ++k) {
+    const auto sk = static_cast<std::size_t>(k);
+    EXPECT_EQ(d.lbu[sk][gen::kThrust], lo) << "stage " << k;
+    EXPECT_EQ(d.ubu[sk][gen::kThrust], hi) << "stage " << k;
+  }
+}
+
+TEST(OcpQpBuilder, ThrustFloorBoundsThePlanAboveTheVehicleMinimum) {
+  OcpConfig<double> c = landing_config<double>();
+  ASSERT_GT(c.thrust_floor, c.vehicle.thrust_min) << "the mission's landing formulation sets a floor";
+  static QpData d;  // large: not on the stack
+  set_constant_terms<double, Dims>(c, d);
+  expect_thrust_bounds(d, c.thrust_floor, c.vehicle.thrust_max);
+
+  c.thrust_floor = 0.0;  // no floor: the vehicle's minimum
+  c.vehicle.thrust_min = 12.0;
+  set_constant_terms<double, Dims>(c, d);
+  expect_thrust_bounds(d, 12.0, c.vehicle.thrust_max);
+
+  c.thrust_floor = 2.0 * c.vehicle.thrust_max;  // inconsistent configuration: clamped, bounds stay ordered
+  set_constant_terms<double, Dims>(c, d);
+  expect_thrust_bounds(d, c.vehicle.thrust_max, c.vehicle.thrust_max);
+}
+
+TEST(OcpQpBuilder, PaperFormulationHasNoThrustFloor) {
+  const OcpConfig<double> c = paper_config<double>();
+  EXPECT_EQ(c.thrust_floor, 0.0);
+}
+
+}  // namespace
+}  // namespace rocket::mpc
