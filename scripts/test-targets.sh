@@ -28,9 +28,10 @@ if [[ " ${presets[*]} " == *" cortex-m7 "* ]] && [ -n "$rocketsim" ]; then
   out=build/cortex-m7/pil.json
   "$rocketsim" pil --json > "$out"
   # Acceptance (docs/targets.md): landed like the native twin; a clean link; the instruction count within
-  # ROCKET_PIL_INSTRUCTION_BUDGET (per tick, median; default 5e6, the design target) and every tick after
-  # the first within ROCKET_PIL_TICK_MAX (default 6.4e6: the 20 ms period at 480 MHz and CPI 1.5); the
-  # closed-loop trajectories agree within ROCKET_PIL_STATE_DIFF [m or rad].
+  # ROCKET_PIL_INSTRUCTION_BUDGET (per tick, median; default 5e6, the design target) and every tick within
+  # ROCKET_PIL_TICK_MAX (default 6.4e6: the 20 ms period at 480 MHz and CPI 1.5; the cold start is the
+  # pre-flight solve, before the first tick); the closed-loop trajectories agree within
+  # ROCKET_PIL_STATE_DIFF [m or rad].
   /usr/bin/python3 - "$out" "${ROCKET_PIL_INSTRUCTION_BUDGET:-5e6}" "${ROCKET_PIL_STATE_DIFF:-1.0}" \
     "${ROCKET_PIL_TICK_MAX:-6.4e6}" <<'PY'
 import json, sys
@@ -41,17 +42,18 @@ checks = {
     "native twin landed with the same tick count": r["native"]["outcome"] == "landed"
                                                     and r["native"]["ticks"] == r["ticks"],
     "instructions_per_tick.median <= %g" % budget: r["instructions_per_tick"]["median"] <= budget,
-    "instructions_per_tick.max_after_first_tick <= %g" % tick_max:
-        r["instructions_per_tick"]["max_after_first_tick"] <= tick_max,
+    "instructions_per_tick.max <= %g" % tick_max: r["instructions_per_tick"]["max"] <= tick_max,
+    "pre-flight solve usable": r["preflight"]["sqp_status"] in
+        ("solved", "max_iterations", "budget_exhausted", "qp_max_iterations", "line_search_failed"),
     "max_state_diff_vs_native <= %g" % diff_limit: r["max_state_diff_vs_native"] <= diff_limit,
     "no link errors": all(v == 0 for k, v in r["link_errors"]["target"].items() if k != "frames_ok")
                       and all(v == 0 for v in r["link_errors"]["host"].values()),
 }
 for name, ok in checks.items():
     print(("ok   " if ok else "FAIL ") + name)
-print("pil: instructions per tick median %d max %d (after the first tick %d); max state diff vs native %.3g" % (
-    r["instructions_per_tick"]["median"], r["instructions_per_tick"]["max"],
-    r["instructions_per_tick"]["max_after_first_tick"], r["max_state_diff_vs_native"]))
+print("pil: instructions per tick median %d max %d; pre-flight solve %d (%s); max state diff vs native %.3g" % (
+    r["instructions_per_tick"]["median"], r["instructions_per_tick"]["max"], r["preflight"]["instructions"],
+    r["preflight"]["sqp_status"], r["max_state_diff_vs_native"]))
 failed = sum(not ok for ok in checks.values())
 print("pil: %d passed, %d failed" % (len(checks) - failed, failed))
 sys.exit(1 if failed else 0)

@@ -34,6 +34,7 @@ enum class MessageType : std::uint8_t {
   Measurement = 2,  // host -> target: the measured state of one tick
   Command = 3,      // target -> host: actuator command + controller status
   Telemetry = 4,    // target -> host: solver statistics, cost counters, link error counters
+  Initialize = 5,   // host -> target: the expected initial state; the pre-flight solve, before the ticks
 };
 
 constexpr const char* to_string(MessageType t) {
@@ -42,6 +43,7 @@ constexpr const char* to_string(MessageType t) {
     case MessageType::Measurement: return "measurement";
     case MessageType::Command: return "command";
     case MessageType::Telemetry: return "telemetry";
+    case MessageType::Initialize: return "initialize";
   }
   return "unknown";
 }
@@ -53,6 +55,7 @@ constexpr std::size_t payload_size(std::uint8_t type) {
     case static_cast<std::uint8_t>(MessageType::Measurement): return 52;
     case static_cast<std::uint8_t>(MessageType::Command): return 22;
     case static_cast<std::uint8_t>(MessageType::Telemetry): return 56;
+    case static_cast<std::uint8_t>(MessageType::Initialize): return 52;
     default: return 0;
   }
 }

@@ -31,6 +31,17 @@ struct MeasurementMsg {
   std::array<double, 6> state{};  // [x, y, alpha, vx, vy, alpha_rate] world frame, SI
 };
 
+// host -> target, after Config and before the first measurement: solve the OCP from a cold guess at the
+// expected initial state with up to `sqp_iterations` full-SQP iterations (the pre-flight
+// initialization), so that the first tick is a warm real-time iteration. Answered by a Telemetry frame
+// with tick = kPreflightTick.
+struct InitializeMsg {
+  std::uint32_t sqp_iterations = 30;
+  std::array<double, 6> state{};  // [x, y, alpha, vx, vy, alpha_rate] world frame, SI
+};
+inline constexpr std::uint32_t kMaxPreflightIterations = 1000;
+inline constexpr std::uint32_t kPreflightTick = 0xFFFFFFFFU;  // Telemetry.tick of the pre-flight solve
+
 enum class LinkState : std::uint8_t {
   Ok,        // command computed from this tick's measurement
   Fallback,  // measurements stopped: command from the controller's fallback (previous plan / safe law)
@@ -100,6 +111,20 @@ inline bool decode(const std::uint8_t* buf, std::size_t n, MeasurementMsg& m) {
   m.tick = r.u32();
   for (double& v : m.state) v = r.f64();  // non-finite values are the controller's to reject
   return r.ok() && r.at_end();
+}
+
+inline std::size_t encode(const InitializeMsg& m, std::uint8_t* buf, std::size_t cap) {
+  WireWriter w(buf, cap);
+  w.u32(m.sqp_iterations);
+  for (double v : m.state) w.f64(v);
+  return w.ok() ? w.size() : 0;
+}
+inline bool decode(const std::uint8_t* buf, std::size_t n, InitializeMsg& m) {
+  if (n != payload_size(static_cast<std::uint8_t>(MessageType::Initialize))) return false;
+  WireReader r(buf, n);
+  m.sqp_iterations = r.u32();
+  for (double& v : m.state) v = r.f64();  // non-finite values are the controller's to reject
+  return r.ok() && r.at_end() && m.sqp_iterations >= 1U && m.sqp_iterations <= kMaxPreflightIterations;
 }
 
 inline std::size_t encode(const CommandMsg& m, std::uint8_t* buf, std::size_t cap) {

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <vector>
 
+#include "firmware/mpc/sqp_status.hpp"
 #include "firmware/targets/common/target_formulation.hpp"
 #include "host_sim/cli/commands.hpp"
 #include "host_sim/cli/human_summary.hpp"
@@ -142,6 +143,13 @@ int run_pil(const PilOptions& opt) {
   j["target"] = opt.target;
   j["instructions_per_tick"] = {{"median", instr_median}, {"max", instr_max},
                                 {"max_after_first_tick", instr_max_after_first}};
+  // The pre-flight solve (Initialize message, before the first tick; not a control tick).
+  const comm::TelemetryMsg& pre = target.preflight();
+  j["preflight"] = {{"instructions", pre.cost_total},
+                    {"sqp_status", mpc::to_string(static_cast<mpc::SqpStatus>(pre.sqp_status))},
+                    {"sqp_iterations", pre.sqp_iterations},
+                    {"qp_iterations", pre.qp_iterations},
+                    {"estimated_ms_480mhz", static_cast<double>(pre.cost_total) * kAssumedCpi / kCoreHz * 1e3}};
   j["max_state_diff_vs_native"] = max_diff;
   j["ticks_compared"] = n;
   j["same_input_command_diff"] = {{"thrust_N", shadowed.max_thrust_diff()},
@@ -169,8 +177,8 @@ int run_pil(const PilOptions& opt) {
   } else {
     print_human_summary(std::cout, pil_run.report);
     std::cout << "target " << opt.target << ": instructions per tick median " << instr_median << ", max " << instr_max
-              << " (after the first tick " << instr_max_after_first << "); max state difference vs native "
-              << max_diff << "\n";
+              << " (after the first tick " << instr_max_after_first << "); pre-flight solve " << pre.cost_total
+              << " instructions; max state difference vs native " << max_diff << "\n";
   }
   return kExitOk;
 }

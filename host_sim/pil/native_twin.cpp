@@ -16,6 +16,11 @@ class NativeTwin final : public Controller {
     const comm::ConfigMsg m = config_from_scenario(scenario);
     fc_->configure(targets::ocp_from_config<double>(m), targets::target_sqp_settings<double>(),
                    targets::settings_from_config<double>(m), MonotonicClock{});
+    // The pre-flight solve, as the target does on the Initialize message.
+    const comm::InitializeMsg init = initialize_from_scenario(scenario);
+    model::State<double> x0;
+    for (int i = 0; i < 6; ++i) x0[i] = init.state[static_cast<std::size_t>(i)];
+    (void)fc_->initialize(x0, static_cast<int>(init.sqp_iterations));
   }
 
   ControllerOutput step(double /*t*/, const Vec6& measurement) override {

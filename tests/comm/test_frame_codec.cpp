@@ -87,6 +87,33 @@ TEST(Messages, RoundTripAllTypes) {
   EXPECT_EQ(t2.kkt, 1e-9);
   EXPECT_EQ(t2.bad_sequence, 3U);
   EXPECT_EQ(t2.stack_used, 4096U);
+
+  InitializeMsg in;
+  in.sqp_iterations = 30;
+  in.state = {100.0, 600.0, 1.04, 0.0, -0.5, std::numeric_limits<double>::infinity()};
+  ASSERT_EQ(encode(in, buf, sizeof buf), payload_size(static_cast<std::uint8_t>(MessageType::Initialize)));
+  InitializeMsg in2;
+  ASSERT_TRUE(decode(buf, 52, in2));
+  EXPECT_EQ(in2.sqp_iterations, 30U);
+  EXPECT_EQ(in2.state[2], 1.04);
+  EXPECT_EQ(in2.state[4], -0.5);
+  EXPECT_TRUE(std::isinf(in2.state[5]));  // carried; rejecting it is the controller's job
+}
+
+TEST(Messages, InitializeIterationCapValidated) {
+  std::uint8_t buf[kMaxPayload];
+  InitializeMsg in;
+  InitializeMsg out;
+  for (std::uint32_t bad : {0U, kMaxPreflightIterations + 1U, 0xFFFFFFFFU}) {
+    in.sqp_iterations = bad;
+    ASSERT_EQ(encode(in, buf, sizeof buf), 52U);
+    EXPECT_FALSE(decode(buf, 52, out)) << bad;
+  }
+  in.sqp_iterations = kMaxPreflightIterations;
+  ASSERT_EQ(encode(in, buf, sizeof buf), 52U);
+  EXPECT_TRUE(decode(buf, 52, out));
+  EXPECT_FALSE(decode(buf, 51, out));  // wrong size
+  EXPECT_STREQ(to_string(MessageType::Initialize), "initialize");
 }
 
 TEST(Messages, InvalidContentRejected) {

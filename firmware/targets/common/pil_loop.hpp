@@ -4,7 +4,9 @@
 // timeout_ms)` (false on timeout) and `void write(const std::uint8_t*, std::size_t)`.
 //
 // Safety: only frames that pass the decoder (sync, type, length, CRC) and the sequence check are acted
-// on; a measurement before a valid Config is ignored. When measurements stop for link_timeout_ms, the
+// on; a measurement or an Initialize before a valid Config is ignored. Initialize (after Config, before
+// the first measurement) runs the pre-flight solve outside the tick loop and answers with a Telemetry
+// frame of tick comm::kPreflightTick; without it the first measurement starts cold. When measurements stop for link_timeout_ms, the
 // controller is stepped with an invalid (NaN) measurement every tick period, which flies the previous
 // plan and then the safe law (FlightController's fallbacks); those commands carry LinkState::Fallback.
 
@@ -68,8 +70,18 @@ class PilLoop {
       in_fallback_ = false;
       return;
     }
+    if (f.type == comm::MessageType::Initialize && configured_) {
+      if (!sequence_.accept(f.seq, err)) return;
+      comm::InitializeMsg m;
+      if (!comm::decode(f.payload.data(), f.length, m)) {
+        ++err.bad_length;
+        return;
+      }
+      preflight(m);
+      return;
+    }
     if (f.type != comm::MessageType::Measurement || !configured_) {
-      ++err.bad_type;  // a target-to-host type, or a measurement before any Config
+      ++err.bad_type;  // a target-to-host type, or a measurement / Initialize before any Config
       return;
     }
     if (!sequence_.accept(f.seq, err)) return;
@@ -84,6 +96,28 @@ class PilLoop {
     in_fallback_ = false;
     last_tick_ = m.tick;
     step_and_reply(x, m.tick, comm::LinkState::Ok);
+  }
+
+  // Pre-flight initialization: the cold-start solve at the expected initial state, off the tick loop.
+  void preflight(const comm::InitializeMsg& m) {
+    model::State<T> x;
+    for (int i = 0; i < 6; ++i) x[i] = static_cast<T>(m.state[static_cast<std::size_t>(i)]);
+    const std::uint64_t c0 = cost_counter();
+    const mpc::SqpStatus st = flight_.initialize(x, static_cast<int>(m.sqp_iterations));
+    const std::uint64_t c1 = cost_counter();
+    measuring_ = false;
+    in_fallback_ = false;
+    comm::TelemetryMsg t;
+    t.tick = comm::kPreflightTick;
+    t.cost_total = static_cast<std::uint32_t>(c1 - c0);
+    t.cost_feedback = t.cost_total;
+    t.sqp_status = static_cast<std::uint8_t>(st);
+    t.qp_status = static_cast<std::uint8_t>(flight_.solver().stats().qp_status);
+    t.qp_iterations = comm::saturate16(static_cast<std::uint32_t>(flight_.solver().stats().qp_iterations));
+    t.sqp_iterations = comm::saturate16(static_cast<std::uint32_t>(flight_.solver().stats().sqp_iterations));
+    t.kkt = static_cast<double>(flight_.solver().stats().kkt);
+    t.cost = static_cast<double>(flight_.solver().stats().objective);
+    send_telemetry(t);
   }
 
   void fallback_tick() {
@@ -105,10 +139,9 @@ class PilLoop {
     cmd.status = static_cast<std::uint8_t>(o.status);
     cmd.link = link;
     std::uint8_t buf[comm::kMaxFrame];
-    std::size_t n = comm::encode_message(comm::MessageType::Command, tx_seq_++, cmd, buf, sizeof buf);
+    const std::size_t n = comm::encode_message(comm::MessageType::Command, tx_seq_++, cmd, buf, sizeof buf);
     link_.write(buf, n);
 
-    const comm::LinkErrorCounters& e = decoder_.errors();
     comm::TelemetryMsg t;
     t.tick = tick;
     const double feedback_fraction =
@@ -123,6 +156,12 @@ class PilLoop {
     t.consecutive_failures = comm::saturate16(static_cast<std::uint32_t>(o.telemetry.consecutive_failures));
     t.kkt = static_cast<double>(o.telemetry.kkt);
     t.cost = static_cast<double>(o.telemetry.cost);
+    send_telemetry(t);
+  }
+
+  // Adds the link counters and the stack mark to t and sends it.
+  void send_telemetry(comm::TelemetryMsg& t) {
+    const comm::LinkErrorCounters& e = decoder_.errors();
     t.frames_ok = decoder_.frames_ok();
     t.bad_crc = comm::saturate16(e.bad_crc);
     t.bad_length = comm::saturate16(e.bad_length);
@@ -130,7 +169,8 @@ class PilLoop {
     t.bad_sequence = comm::saturate16(e.bad_sequence);
     t.truncated = comm::saturate16(e.truncated);
     t.stack_used = stack_used();
-    n = comm::encode_message(comm::MessageType::Telemetry, tx_seq_++, t, buf, sizeof buf);
+    std::uint8_t buf[comm::kMaxFrame];
+    const std::size_t n = comm::encode_message(comm::MessageType::Telemetry, tx_seq_++, t, buf, sizeof buf);
     link_.write(buf, n);
   }
 

@@ -1,7 +1,9 @@
 #pragma once
 // Closed-loop landing on the target itself: the flight controller against the firmware's RK4 model as
-// the plant (no host), reference start, 50 Hz, until ground contact. Reports the touchdown state and
-// the per-tick cost (instructions on mps2 under -icount, ns on Linux).
+// the plant (no host), reference start, 50 Hz, until ground contact. The controller is initialized
+// pre-flight (FlightController::initialize at the start state, as the PIL Initialize message does), so
+// every tick is a real-time iteration. Reports the touchdown state, the pre-flight cost and the per-tick
+// cost (instructions on mps2 under -icount, ns on Linux).
 
 #include <algorithm>
 #include <cstdint>
@@ -26,6 +28,9 @@ struct LandingResult {
   bool bounds_ok = true;            // every command inside the actuator box
   int qp_iterations_median = 0;     // QP iterations per tick
   int qp_iterations_max = 0;
+  bool preflight_ok = false;        // the pre-flight solve returned a usable plan
+  std::uint64_t preflight_cost = 0U;
+  int preflight_qp_iterations = 0;
 };
 
 inline constexpr int kLandingMaxTicks = 1750;  // 35 s at 50 Hz
@@ -40,6 +45,10 @@ LandingResult<T> run_landing(app::FlightController<T, Dims>& fc, const mpc::OcpC
   model::State<T> x;
   for (int i = 0; i < 6; ++i) x[i] = static_cast<T>(gen::kInitialState[i]);
   LandingResult<T> r;
+  const std::uint64_t p0 = cost_counter();
+  r.preflight_ok = mpc::usable(fc.initialize(x, settings.init_sqp_iterations));
+  r.preflight_cost = cost_counter() - p0;
+  r.preflight_qp_iterations = fc.solver().stats().qp_iterations;
   const T dt = settings.tick;
   int n = 0;
   for (; n < max_ticks; ++n) {

@@ -26,6 +26,7 @@ int main() {
   const mpc::OcpConfig<Scalar> ocp = targets::target_landing_config<Scalar>();
   const auto r = targets::test::run_landing(g_flight, ocp, g_costs, g_qp_iters, targets::test::kLandingMaxTicks);
   const auto& td = gen::kTouchdown;
+  TARGET_CHECK(h, r.preflight_ok);
   TARGET_CHECK(h, r.touched_down);
   TARGET_CHECK(h, r.bounds_ok);
   TARGET_CHECK(h, r.t_touchdown <= td.t_max);
@@ -42,6 +43,8 @@ int main() {
               static_cast<double>(r.touchdown[5]));
   std::printf("cost per tick (%s): median %llu max %llu\n", targets::kCostUnit,
               static_cast<unsigned long long>(r.cost_median), static_cast<unsigned long long>(r.cost_max));
+  std::printf("pre-flight solve (%s): %llu, %d QP iterations\n", targets::kCostUnit,
+              static_cast<unsigned long long>(r.preflight_cost), r.preflight_qp_iterations);
 #if defined(ROCKET_STACK_BUDGET)
   const std::uint32_t stack = targets::stack_used();
   std::printf("stack high-water mark: %u bytes (budget %u)\n", static_cast<unsigned>(stack),
