@@ -29,11 +29,12 @@ if [[ " ${presets[*]} " == *" cortex-m7 "* ]] && [ -n "$rocketsim" ]; then
   "$rocketsim" pil --json > "$out"
   # Acceptance (docs/targets.md): landed like the native twin; a clean link; the instruction count within
   # ROCKET_PIL_INSTRUCTION_BUDGET (per tick, median; default 5e6, the design target) and every tick within
-  # ROCKET_PIL_TICK_MAX (default 6.4e6: the 20 ms period at 480 MHz and CPI 1.5; the cold start is the
-  # pre-flight solve, before the first tick); the closed-loop trajectories agree within
+  # ROCKET_PIL_TICK_MAX (default 5e6: the design target holds for the worst tick too; 6.4e6 would be the
+  # 20 ms period at 480 MHz and CPI 1.5; the cold start is the pre-flight solve, before the first tick);
+  # the closed-loop trajectories agree within
   # ROCKET_PIL_STATE_DIFF [m or rad].
   /usr/bin/python3 - "$out" "${ROCKET_PIL_INSTRUCTION_BUDGET:-5e6}" "${ROCKET_PIL_STATE_DIFF:-1.0}" \
-    "${ROCKET_PIL_TICK_MAX:-6.4e6}" <<'PY'
+    "${ROCKET_PIL_TICK_MAX:-5e6}" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))
 budget, diff_limit, tick_max = float(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4])

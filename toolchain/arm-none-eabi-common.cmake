@@ -9,13 +9,18 @@ set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)  # no semihosting crt0 needed 
 
 # -ffp-contract=off: no FMA contraction, so results track the host reference build operation by operation.
 # -fno-math-errno: sqrt stays an inline VSQRT.
-set(_rocket_common "${ROCKET_ARM_CPU_FLAGS} -ffunction-sections -fdata-sections -ffp-contract=off -fno-math-errno")
+# -fno-tree-loop-distribute-patterns: copy and fill loops stay inline instead of becoming memcpy/memmove/
+# memset calls. picolibc's string functions in this toolchain are the size-optimized byte loops (about 2000
+# instructions to move one 8 x 8 double matrix); with them, 26 % of the instructions of an M7 control tick
+# were spent in memmove, memcpy and memset (docs/targets.md, "The tick budget").
+set(_rocket_common "${ROCKET_ARM_CPU_FLAGS} -ffunction-sections -fdata-sections -ffp-contract=off -fno-math-errno \
+-fno-tree-loop-distribute-patterns")
 set(CMAKE_C_FLAGS_INIT "${_rocket_common}")
 set(CMAKE_CXX_FLAGS_INIT "${_rocket_common} -fno-exceptions -fno-rtti -fno-threadsafe-statics -fno-use-cxa-atexit")
 # picolibc: its own crt0 (vector table, .data/.bss init, FPU enable) and linker script; semihosting for
 # stdout and the exit code. The memory layout is passed as symbols to picolibc's linker script.
-set(CMAKE_C_FLAGS_RELEASE_INIT "-O2 -DNDEBUG")    # -O2: the instruction counts and footprint reported
-set(CMAKE_CXX_FLAGS_RELEASE_INIT "-O2 -DNDEBUG")  # in docs/targets.md are for this level
+# Release builds use CMake's default -O3 -DNDEBUG: the level of the instruction counts and footprint
+# reported in docs/targets.md.
 set(CMAKE_EXE_LINKER_FLAGS_INIT
     "--specs=picolibcpp.specs --oslib=semihost --crt0=semihost -Wl,--gc-sections \
 -Wl,--defsym=__flash=${ROCKET_FLASH_ORIGIN} -Wl,--defsym=__flash_size=${ROCKET_FLASH_SIZE} \

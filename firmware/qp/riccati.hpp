@@ -13,6 +13,7 @@
 //   M_k = H_k + BA_k' P_{k+1} BA_k                    nz x nz
 //   L_k L_k' = M_k,uu                                 nu x nu Cholesky (pivot fallback)
 //   L21_k = M_k,xu L_k^{-T}   K_k = -(L21_k L_k^{-1})'   P_k = M_k,xx - L21_k L21_k'
+// Only the lower triangles of M_k and P_k are computed (P_k is then mirrored, so exactly symmetric).
 // Cost O(N (nx+nu)^3); no dense KKT matrix is ever formed.
 
 #include <array>
@@ -114,8 +115,13 @@ ROCKET_QP_INLINE int riccati_factor_step(RiccatiWorkspace<T, Dims>& ws, std::siz
   Eigen::Matrix<T, NX, NZ> PBA;
   Eigen::Matrix<T, NZ, NZ> M;
   PBA.noalias() = ws.P[kk + 1].lazyProduct(ws.BA[kk]);
-  M = ws.H[kk];
-  M.noalias() += ws.BAt[kk].lazyProduct(PBA);
+  // Lower triangle of M = H + BA' P BA (everything below reads only the lower triangle).
+  for (int j = 0; j < NZ; ++j)
+    for (int i = j; i < NZ; ++i) {
+      T acc = ws.H[kk](i, j);
+      for (int l = 0; l < NX; ++l) acc += ws.BAt[kk](i, l) * PBA(l, j);
+      M(i, j) = acc;
+    }
   const int fallbacks = small_cholesky<T, NU>(M.template topLeftCorner<NU, NU>(), ws.L[kk], pivot_min);
   Eigen::Matrix<T, NX, NU>& L21 = ws.L21[kk];
   L21 = M.template bottomLeftCorner<NX, NU>();
@@ -126,10 +132,14 @@ ROCKET_QP_INLINE int riccati_factor_step(RiccatiWorkspace<T, Dims>& ws, std::siz
   ws.K[kk] = Kt.transpose();
   if (kk > 0) {
     Eigen::Matrix<T, NX, NX>& P = ws.P[kk];
-    P = M.template bottomRightCorner<NX, NX>();
-    P.noalias() -= L21.lazyProduct(L21.transpose());
-    // Keep P exactly symmetric (round-off would otherwise accumulate over the horizon).
-    P = (T(0.5) * (P + P.transpose())).eval();
+    // P = M_xx - L21 L21' from the lower triangle, mirrored: exactly symmetric.
+    for (int j = 0; j < NX; ++j)
+      for (int i = j; i < NX; ++i) {
+        T acc = M(NU + i, NU + j);
+        for (int l = 0; l < NU; ++l) acc -= L21(i, l) * L21(j, l);
+        P(i, j) = acc;
+        P(j, i) = acc;
+      }
   }
   return fallbacks;
 }

@@ -51,11 +51,10 @@ mpc::OcpConfig<T> target_landing_config() {
 //   two host builds agree to 3e-6 m (docs/targets.md, "Agreement"). The N = 100 host formulation keeps
 //   the defaults: there, these floors made an envelope start crash.
 // - the tick bounded for the Cortex-M7: the RTI QP stops at 1e-5 (scaled residuals; the float default,
-//   1e-6 in double) or after 8 IPM iterations (20 by default). Each IPM iteration of the N = 30 QP costs
-//   ~0.58 M instructions on the M7, the rest of a tick ~0.5 M, so the worst steady tick is ~5.1 M
-//   instructions and the median (7 iterations) 4.7 M; with the defaults 5.26 M median, 13.5 M worst.
-//   The reference landing and 14 of 16 envelope starts land the same either way (docs/targets.md,
-//   "The tick budget").
+//   1e-6 in double) or after 10 IPM iterations (20 by default). Each IPM iteration of the N = 30 QP costs
+//   ~0.39 M instructions on the M7, the rest of a tick ~0.5 M, so the worst tick is ~4.4 M instructions
+//   and the median (7 iterations) 3.3 M; with the defaults 3.7 M median, 8.5 M worst. The reference
+//   landing and 14 of 16 envelope starts land the same either way (docs/targets.md, "The tick budget").
 template <typename T>
 mpc::SqpSettings<T> target_sqp_settings() {
   mpc::SqpSettings<T> s;
