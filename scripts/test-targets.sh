@@ -44,8 +44,7 @@ checks = {
                                                     and r["native"]["ticks"] == r["ticks"],
     "instructions_per_tick.median <= %g" % budget: r["instructions_per_tick"]["median"] <= budget,
     "instructions_per_tick.max <= %g" % tick_max: r["instructions_per_tick"]["max"] <= tick_max,
-    "pre-flight solve usable": r["preflight"]["sqp_status"] in
-        ("solved", "max_iterations", "budget_exhausted", "qp_max_iterations", "line_search_failed"),
+    "pre-flight solve usable": r["preflight"]["usable"],
     "max_state_diff_vs_native <= %g" % diff_limit: r["max_state_diff_vs_native"] <= diff_limit,
     "no link errors": all(v == 0 for k, v in r["link_errors"]["target"].items() if k != "frames_ok")
                       and all(v == 0 for v in r["link_errors"]["host"].values()),

@@ -145,8 +145,10 @@ int run_pil(const PilOptions& opt) {
                                 {"max_after_first_tick", instr_max_after_first}};
   // The pre-flight solve (Initialize message, before the first tick; not a control tick).
   const comm::TelemetryMsg& pre = target.preflight();
+  const auto pre_status = static_cast<mpc::SqpStatus>(pre.sqp_status);
   j["preflight"] = {{"instructions", pre.cost_total},
-                    {"sqp_status", mpc::to_string(static_cast<mpc::SqpStatus>(pre.sqp_status))},
+                    {"sqp_status", mpc::to_string(pre_status)},
+                    {"usable", mpc::usable(pre_status)},
                     {"sqp_iterations", pre.sqp_iterations},
                     {"qp_iterations", pre.qp_iterations},
                     {"estimated_ms_480mhz", static_cast<double>(pre.cost_total) * kAssumedCpi / kCoreHz * 1e3}};

@@ -10,6 +10,7 @@
 // controller is stepped with an invalid (NaN) measurement every tick period, which flies the previous
 // plan and then the safe law (FlightController's fallbacks); those commands carry LinkState::Fallback.
 
+#include <array>
 #include <cstdint>
 #include <limits>
 
@@ -90,18 +91,23 @@ class PilLoop {
       ++err.bad_length;
       return;
     }
-    model::State<T> x;
-    for (int i = 0; i < 6; ++i) x[i] = static_cast<T>(m.state[static_cast<std::size_t>(i)]);
+    const model::State<T> x = to_state(m.state);
     measuring_ = true;
     in_fallback_ = false;
     last_tick_ = m.tick;
     step_and_reply(x, m.tick, comm::LinkState::Ok);
   }
 
+  // The wire's state (binary64, SI units) in the controller's scalar type.
+  static model::State<T> to_state(const std::array<double, 6>& s) {
+    model::State<T> x;
+    for (int i = 0; i < 6; ++i) x[i] = static_cast<T>(s[static_cast<std::size_t>(i)]);
+    return x;
+  }
+
   // Pre-flight initialization: the cold-start solve at the expected initial state, off the tick loop.
   void preflight(const comm::InitializeMsg& m) {
-    model::State<T> x;
-    for (int i = 0; i < 6; ++i) x[i] = static_cast<T>(m.state[static_cast<std::size_t>(i)]);
+    const model::State<T> x = to_state(m.state);
     const std::uint64_t c0 = cost_counter();
     const mpc::SqpStatus st = flight_.initialize(x, static_cast<int>(m.sqp_iterations));
     const std::uint64_t c1 = cost_counter();
