@@ -31,7 +31,9 @@ template <typename T, typename Dims>
 class OcpQpIpm {
  public:
   static constexpr int NX = Dims::nx, NU = Dims::nu, N = Dims::horizon, NBX = Dims::nbx,
-                       NG = Dims::ng, NZ = Dims::nz, NI = Dims::ni;
+                       NG = Dims::ng, NZ = Dims::nz;
+  static constexpr int NI = ipm_row_storage<T, Dims>();  // rows [u; x[idxbx]; G z; padding]
+  static constexpr int NPAD = NI - Dims::ni;
   static constexpr std::size_t Ns = static_cast<std::size_t>(N);
   static constexpr int OB = NU;        // first state-bound row
   static constexpr int OG = NU + NBX;  // first general row
@@ -62,7 +64,7 @@ class OcpQpIpm {
     QpStatus status = QpStatus::MaxIterations;
     int it = 0;
     for (;; ++it) {
-      const Residuals res = evaluate_iterate(s, it < s.max_iterations);
+      const Residuals res = evaluate_iterate();
       last_res_ = res;
       if (!res.finite) {
         status = QpStatus::NonFinite;  // only possible at the start point (steps are checked)
@@ -196,6 +198,10 @@ class OcpQpIpm {
     idxbx_ = d.idxbx;
     T scale = T(1);
     int pairs = 0;
+    w.scale_g.setZero();
+    w.scale_b.setZero();
+    w.scale_bounds.setZero();
+    w.scale_soft.setZero();
     for (std::size_t k = 0; k <= Ns; ++k) {
       auto& H = w.Hdata[k];
       auto& g = w.gdata[k];
@@ -211,6 +217,9 @@ class OcpQpIpm {
         H.template bottomLeftCorner<NX, NU>() = d.S[k].transpose();
         g.template head<NU>() = d.r[k];
         w.G[k].template leftCols<NU>() = d.D[k];
+      }
+      w.Gt[k] = w.G[k].transpose();
+      if (k < Ns) {
         w.bdata[k] = d.b[k];
         rws_.BA[k].template leftCols<NU>() = d.B[k];
         rws_.BA[k].template rightCols<NX>() = d.A[k];
@@ -264,7 +273,15 @@ class OcpQpIpm {
       for (int i = 0; i < NG; ++i)
         set_row(OG + i, d.lg[k](i), d.ug[k](i), d.soft_g[static_cast<std::size_t>(i)], d.Zl_g[k](i), d.Zu_g[k](i),
                 d.zl_g[k](i), d.zu_g[k](i));
+      w.nml[k] = T(1) - ml;
+      w.nmu[k] = T(1) - mu;
+      w.nmsl[k] = T(1) - msl;
+      w.nmsu[k] = T(1) - msu;
       pairs += static_cast<int>(ml.sum() + mu.sum() + msl.sum() + msu.sum());
+      w.scale_g = w.scale_g.cwiseMax(g.cwiseAbs());
+      if (k < Ns) w.scale_b = w.scale_b.cwiseMax(w.bdata[k].cwiseAbs());
+      w.scale_bounds = w.scale_bounds.max(lb.abs()).max(ub.abs());  // 0 on absent sides
+      w.scale_soft = w.scale_soft.max(w.zl[k].abs()).max(w.zu[k].abs());
     }
     w.num_pairs = pairs;
     data_scale_ = scale;
@@ -275,13 +292,14 @@ class OcpQpIpm {
   ROCKET_QP_INLINE void rows(std::size_t k, const Vec<NZ>& z, Arr& out) const {
     out.template head<NU>() = z.template head<NU>().array();
     for (int i = 0; i < NBX; ++i) out(OB + i) = z(NU + idxbx_[static_cast<std::size_t>(i)]);
-    if constexpr (NG > 0) out.template tail<NG>() = ws_.G[k].lazyProduct(z).array();
+    if constexpr (NG > 0) out.template segment<NG>(OG) = ws_.Gt[k].transpose().lazyProduct(z).array();
+    if constexpr (NPAD > 0) out.template tail<NPAD>().setZero();
   }
   // out += rows' y
   ROCKET_QP_INLINE void add_rows_transpose(std::size_t k, const Arr& y, Vec<NZ>& out) const {
     out.template head<NU>() += y.template head<NU>().matrix();
     for (int i = 0; i < NBX; ++i) out(NU + idxbx_[static_cast<std::size_t>(i)]) += y(OB + i);
-    if constexpr (NG > 0) out.noalias() += ws_.G[k].transpose().lazyProduct(y.template tail<NG>().matrix());
+    if constexpr (NG > 0) out.noalias() += ws_.Gt[k].lazyProduct(y.template segment<NG>(OG).matrix());
   }
   // H += rows' diag(sig) rows
   ROCKET_QP_INLINE void add_rows_weighted(std::size_t k, const Arr& sig, Eigen::Matrix<T, NZ, NZ>& H) const {
@@ -291,8 +309,9 @@ class OcpQpIpm {
       H(j, j) += sig(OB + i);
     }
     if constexpr (NG > 0) {
-      const Eigen::Matrix<T, NG, NZ> SG = sig.template tail<NG>().matrix().asDiagonal() * ws_.G[k];
-      H.noalias() += ws_.G[k].transpose().lazyProduct(SG);
+      // column by column: H(:, j) += (G' diag(sig)) G(:, j), a packet-wise sum of NG scaled columns
+      const Eigen::Matrix<T, NZ, NG> GtS = ws_.Gt[k] * sig.template segment<NG>(OG).matrix().asDiagonal();
+      for (int j = 0; j < NZ; ++j) H.col(j).noalias() += GtS.lazyProduct(ws_.G[k].col(j));
     }
   }
 
@@ -300,17 +319,18 @@ class OcpQpIpm {
 
   // ---------------------------------------------------------------- residuals
   // One sweep over the stages at the current iterate: all residuals (stored in the workspace) and
-  // their scaled inf-norms, the barrier terms with the barrier-augmented Hessians rws_.H, and the
-  // predictor's Riccati gradient (stage_barrier, stage_rhs; only with newton_terms, i.e. when an
-  // iteration may follow). Norms are accumulated element-wise and reduced once at the end.
-  ROCKET_QP_NOINLINE Residuals evaluate_iterate(const Settings& s, bool newton_terms) {
+  // their scaled inf-norms, accumulated element-wise and reduced once at the end. The Newton terms
+  // (stage_barrier, stage_rhs) are formed later, inside the factorization sweep of iterate(), so a
+  // converged iterate costs nothing more.
+  ROCKET_QP_NOINLINE Residuals evaluate_iterate() {
     auto& w = ws_;
     Residuals res;
-    Vec<NZ> rz_acc = Vec<NZ>::Zero(), sz_acc = Vec<NZ>::Zero();  // |residual|, |terms|
-    Arr rs_acc = Arr::Zero(), ss_acc = Arr::Zero();                // soft stationarity
-    Arr rp_acc = Arr::Zero(), sp_acc = Arr::Zero();                // inequality rows
+    // |residual| and |terms| maxima; the data's own terms are maximized once per solve in load()
+    Vec<NZ> rz_acc = Vec<NZ>::Zero(), sz_acc = w.scale_g;          // stationarity
+    Arr rs_acc = Arr::Zero(), ss_acc = w.scale_soft;               // soft stationarity
+    Arr rp_acc = Arr::Zero(), sp_acc = w.scale_bounds;             // inequality rows
     Arr comp_acc = Arr::Zero(), dual_acc = Arr::Zero();
-    Vec<NX> rb_acc = Vec<NX>::Zero(), sb_acc = Vec<NX>::Zero();    // dynamics
+    Vec<NX> rb_acc = Vec<NX>::Zero(), sb_acc = w.scale_b;          // dynamics
     Vec<NX> pi_acc = Vec<NX>::Zero();
     T mu_sum = T(0);
     for (std::size_t k = 0; k <= Ns; ++k) {
@@ -320,7 +340,7 @@ class OcpQpIpm {
       Vec<NZ> term = w.Hdata[k].lazyProduct(z);  // H z
       rz = term + w.gdata[k];
       if (k == 0) term.template tail<NX>().setZero();
-      sz_acc = sz_acc.cwiseMax(term.cwiseAbs()).cwiseMax(w.gdata[k].cwiseAbs());
+      sz_acc = sz_acc.cwiseMax(term.cwiseAbs());
       if (k < Ns) {
         term.noalias() = rws_.BAt[k].lazyProduct(w.pi[k]);  // [B'; A'] pi_k
         if (k == 0) term.template tail<NX>().setZero();
@@ -347,7 +367,7 @@ class OcpQpIpm {
       w.rsl[k] = msl * (w.zl[k] + Zsl - v.lam_l - v.nu_l);
       w.rsu[k] = msu * (w.zu[k] + Zsu - v.lam_u - v.nu_u);
       rs_acc = rs_acc.max(w.rsl[k].abs()).max(w.rsu[k].abs());
-      ss_acc = ss_acc.max(w.zl[k].abs()).max(w.zu[k].abs()).max(Zsl.abs()).max(Zsu.abs()).max(msl * v.lam_l)
+      ss_acc = ss_acc.max(Zsl.abs()).max(Zsu.abs()).max(msl * v.lam_l)
                    .max(msu * v.lam_u).max(v.nu_l).max(v.nu_u);
       dual_acc = dual_acc.max(v.lam_l).max(v.lam_u).max(v.nu_l).max(v.nu_u);
 
@@ -359,8 +379,7 @@ class OcpQpIpm {
       w.rpl[k] = ml * (row - w.lb[k] + v.s_l - v.t_l);
       w.rpu[k] = mu * (w.ub[k] - row + v.s_u - v.t_u);
       rp_acc = rp_acc.max(w.rpl[k].abs()).max(w.rpu[k].abs());
-      sp_acc = sp_acc.max((ml.max(mu) * row).abs()).max((ml * w.lb[k]).abs()).max((mu * w.ub[k]).abs())
-                   .max(v.s_l).max(v.s_u);
+      sp_acc = sp_acc.max((ml.max(mu) * row).abs()).max(v.s_l).max(v.s_u);
 
       // complementarity
       const Arr cl = v.lam_l * v.t_l, cu = v.lam_u * v.t_u, nl = v.nu_l * v.s_l, nu = v.nu_u * v.s_u;
@@ -372,14 +391,9 @@ class OcpQpIpm {
         const Vec<NX> Az = rws_.BA[k].lazyProduct(z);
         w.rb[k] = Az + w.bdata[k] - w.z[k + 1].template tail<NX>();
         rb_acc = rb_acc.cwiseMax(w.rb[k].cwiseAbs());
-        sb_acc = sb_acc.cwiseMax(Az.cwiseAbs()).cwiseMax(w.bdata[k].cwiseAbs())
-                     .cwiseMax(w.z[k + 1].template tail<NX>().cwiseAbs());
+        sb_acc = sb_acc.cwiseMax(Az.cwiseAbs()).cwiseMax(w.z[k + 1].template tail<NX>().cwiseAbs());
       }
 
-      if (newton_terms) {
-        stage_barrier(k, s);
-        stage_rhs<false>(k, T(0), w.grad[k]);
-      }
     }
     // Each block relative to its own terms: the soft-slack rows to the slack penalties (possibly much
     // larger than the cost gradient), everything else to the cost and multiplier terms.
@@ -398,6 +412,8 @@ class OcpQpIpm {
 
   // ---------------------------------------------------------------- start points
   static Arr soft_safe(const Arr& m, const Arr& s) { return (m > T(0)).select(s, Arr::Ones()); }
+  // m / x where the mask m is 1, 0 where it is 0 (x is 0 there); nm = 1 - m. Exact: x + 0 = x.
+  static Arr masked_inverse(const Arr& m, const Arr& nm, const Arr& x) { return m / (x + nm); }
 
   // Slack/multiplier initialization of every stage from the current z and soft slacks s.
   ROCKET_QP_NOINLINE void init_ineq(T floor_t, T floor_l, bool keep_dual) {
@@ -470,7 +486,7 @@ class OcpQpIpm {
       w.v[k].lam_l.setZero();
       w.v[k].lam_u.setZero();
     }
-    (void)evaluate_iterate(s, false);
+    (void)evaluate_iterate();
     T acc = T(0);
     for (std::size_t k = 0; k <= Ns; ++k) {
       Arr force;
@@ -519,10 +535,10 @@ class OcpQpIpm {
         v.s_u.template segment<NBX>(OB) = sol.su_bx[k].array();
       }
       if constexpr (NG > 0) {
-        v.lam_l.template tail<NG>() = sol.lam_lg[k].array();
-        v.lam_u.template tail<NG>() = sol.lam_ug[k].array();
-        v.s_l.template tail<NG>() = sol.sl_g[k].array();
-        v.s_u.template tail<NG>() = sol.su_g[k].array();
+        v.lam_l.template segment<NG>(OG) = sol.lam_lg[k].array();
+        v.lam_u.template segment<NG>(OG) = sol.lam_ug[k].array();
+        v.s_l.template segment<NG>(OG) = sol.sl_g[k].array();
+        v.s_u.template segment<NG>(OG) = sol.su_g[k].array();
       }
       // non-finite warm starts are replaced by zeros (then raised to the floor)
       auto sanitize = [](auto& a) { a = a.isFinite().select(a, Arr::Zero()); };
@@ -547,16 +563,16 @@ class OcpQpIpm {
     const Arr& msu = w.msu[k];
     w.inv_t_l[k] = v.t_l.inverse();
     w.inv_t_u[k] = v.t_u.inverse();
-    w.inv_s_l[k] = msl * soft_safe(msl, v.s_l).inverse();
-    w.inv_s_u[k] = msu * soft_safe(msu, v.s_u).inverse();
-    w.inv_lam_l[k] = w.ml[k] * soft_safe(w.ml[k], v.lam_l).inverse();
-    w.inv_lam_u[k] = w.mu[k] * soft_safe(w.mu[k], v.lam_u).inverse();
-    w.inv_nu_l[k] = msl * soft_safe(msl, v.nu_l).inverse();
-    w.inv_nu_u[k] = msu * soft_safe(msu, v.nu_u).inverse();
+    w.inv_s_l[k] = masked_inverse(msl, w.nmsl[k], v.s_l);
+    w.inv_s_u[k] = masked_inverse(msu, w.nmsu[k], v.s_u);
+    w.inv_lam_l[k] = masked_inverse(w.ml[k], w.nml[k], v.lam_l);
+    w.inv_lam_u[k] = masked_inverse(w.mu[k], w.nmu[k], v.lam_u);
+    w.inv_nu_l[k] = masked_inverse(msl, w.nmsl[k], v.nu_l);
+    w.inv_nu_u[k] = masked_inverse(msu, w.nmsu[k], v.nu_u);
     w.sig_l[k] = v.lam_l * w.inv_t_l[k];
     w.sig_u[k] = v.lam_u * w.inv_t_u[k];
-    w.inv_gam_l[k] = (msl > T(0)).select(w.Zl[k] + w.sig_l[k] + v.nu_l * w.inv_s_l[k], Arr::Ones()).inverse();
-    w.inv_gam_u[k] = (msu > T(0)).select(w.Zu[k] + w.sig_u[k] + v.nu_u * w.inv_s_u[k], Arr::Ones()).inverse();
+    w.inv_gam_l[k] = (msl * (w.Zl[k] + w.sig_l[k] + v.nu_l * w.inv_s_l[k]) + w.nmsl[k]).inverse();
+    w.inv_gam_u[k] = (msu * (w.Zu[k] + w.sig_u[k] + v.nu_u * w.inv_s_u[k]) + w.nmsu[k]).inverse();
     const Arr sig_eff = w.sig_l[k] * (T(1) - msl * w.sig_l[k] * w.inv_gam_l[k]) +
                         w.sig_u[k] * (T(1) - msu * w.sig_u[k] * w.inv_gam_u[k]);
     auto& H = rws_.H[k];
@@ -592,7 +608,10 @@ class OcpQpIpm {
   template <bool Corrector>
   ROCKET_QP_INLINE void stage_rhs(std::size_t k, T smu, Vec<NZ>& grad) {
     auto& w = ws_;
-    Arr rcl, rcu, rnl, rnu;
+    Arr& rcl = w.rcl[k];
+    Arr& rcu = w.rcu[k];
+    Arr& rnl = w.rnl[k];
+    Arr& rnu = w.rnu[k];
     comp_targets<Corrector>(k, smu, rcl, rcu, rnl, rnu);
     const Arr& msl = w.msl[k];
     const Arr& msu = w.msu[k];
@@ -617,13 +636,15 @@ class OcpQpIpm {
     }
   };
 
-  // Inequality steps of stage k from its Newton step dz_k (and dpi_k), added to the step bound.
-  template <bool Corrector>
-  ROCKET_QP_INLINE void stage_recover(std::size_t k, T smu, Vars& d, StepBound& bound) {
+  // Inequality steps of stage k from its Newton step dz_k (and dpi_k), added to the step bound;
+  // uses the complementarity targets of the stage_rhs() of the same Newton solve.
+  ROCKET_QP_INLINE void stage_recover(std::size_t k, Vars& d, StepBound& bound) {
     auto& w = ws_;
     const Vars& v = w.v[k];
-    Arr rcl, rcu, rnl, rnu;
-    comp_targets<Corrector>(k, smu, rcl, rcu, rnl, rnu);
+    const Arr& rcl = w.rcl[k];
+    const Arr& rcu = w.rcu[k];
+    const Arr& rnl = w.rnl[k];
+    const Arr& rnu = w.rnu[k];
     Arr& dr = w.drow[k];
     rows(k, w.dz[k], dr);
     d.s_l = -w.msl[k] * (w.w_l[k] + w.sig_l[k] * dr) * w.inv_gam_l[k];
@@ -641,9 +662,9 @@ class OcpQpIpm {
     if (k < Ns) bound.check += w.dpi[k].sum();
   }
 
-  // One Mehrotra predictor-corrector iteration; evaluate_iterate() has formed the residuals, the
-  // barrier-augmented Hessians and the predictor gradient. Three sweeps per Newton solve are fused:
-  // factorization with the predictor's backward pass, forward pass with the recovery of the
+  // One Mehrotra predictor-corrector iteration; evaluate_iterate() has formed the residuals. Three
+  // sweeps per Newton solve are fused: barrier terms, factorization and the predictor's backward
+  // pass (stage by stage); forward pass with the recovery of the
   // inequality steps and their step bound; the corrector's gradient is formed inside its backward
   // pass. Returns Solved when a step was taken. The centring target never drops below mu_floor (a
   // tenth of the complementarity tolerance): driving the products further to zero only makes
@@ -651,14 +672,18 @@ class OcpQpIpm {
   ROCKET_QP_NOINLINE QpStatus iterate(const Settings& s, T mu, T mu_floor) {
     auto& w = ws_;
     const Vec<NX> zero_x0 = Vec<NX>::Zero();
-    const int fb = riccati_factorize_backward(rws_, w.grad, w.rb, s.regularization);
+    // barrier terms and predictor gradient of each stage formed inside the factorization sweep
+    const int fb = riccati_factorize_backward_staged(rws_, w.rb, s.regularization, [&](std::size_t k, Vec<NZ>& gk) {
+      stage_barrier(k, s);
+      stage_rhs<false>(k, T(0), gk);
+    });
     total_fallbacks_ += fb;
     last_fallbacks_ = fb;
     have_factorization_ = true;
     // predictor (affine scaling): complementarity target 0
     StepBound pred;
     riccati_forward(rws_, w.rb, zero_x0, w.dz, w.dpi,
-                    [&](std::size_t k) { stage_recover<false>(k, T(0), w.dv_aff[k], pred); });
+                    [&](std::size_t k) { stage_recover(k, w.dv_aff[k], pred); });
     const T alpha_aff = pred.alpha();
     if (std::isnan(alpha_aff)) return QpStatus::NonFinite;
     T sigma = T(0);
@@ -681,7 +706,7 @@ class OcpQpIpm {
     riccati_backward(rws_, w.rb, [&](std::size_t k, Vec<NZ>& gk) { stage_rhs<true>(k, smu, gk); });
     StepBound corr;
     riccati_forward(rws_, w.rb, zero_x0, w.dz, w.dpi,
-                    [&](std::size_t k) { stage_recover<true>(k, smu, w.dv[k], corr); });
+                    [&](std::size_t k) { stage_recover(k, w.dv[k], corr); });
     const T alpha_max = corr.alpha();
     if (std::isnan(alpha_max)) return QpStatus::NonFinite;
     const T alpha = std::min(T(1), s.fraction_to_boundary * alpha_max);
@@ -738,10 +763,10 @@ class OcpQpIpm {
         sol.su_bx[k] = v.s_u.template segment<NBX>(OB).matrix();
       }
       if constexpr (NG > 0) {
-        sol.lam_lg[k] = v.lam_l.template tail<NG>().matrix();
-        sol.lam_ug[k] = v.lam_u.template tail<NG>().matrix();
-        sol.sl_g[k] = v.s_l.template tail<NG>().matrix();
-        sol.su_g[k] = v.s_u.template tail<NG>().matrix();
+        sol.lam_lg[k] = v.lam_l.template segment<NG>(OG).matrix();
+        sol.lam_ug[k] = v.lam_u.template segment<NG>(OG).matrix();
+        sol.sl_g[k] = v.s_l.template segment<NG>(OG).matrix();
+        sol.su_g[k] = v.s_u.template segment<NG>(OG).matrix();
       }
       obj += T(0.5) * z.dot(w.Hdata[k] * z) + w.gdata[k].dot(z);
       obj += (w.zl[k] * v.s_l + T(0.5) * w.Zl[k] * v.s_l.square()).sum() +

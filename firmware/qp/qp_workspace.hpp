@@ -45,9 +45,20 @@ struct StageIneqVars {
   Arr nu_l, nu_u;    // multipliers of s >= 0
 };
 
+// Rows of the per-stage inequality arrays: Dims::ni rounded up to a multiple of the SIMD packet of T
+// (2 doubles / 4 floats with SSE2, 1 on a scalar FPU), so that every array operation runs in whole
+// packets (landing QP on x86-64: 7 -> 8 rows, 6 % fewer instructions per landing, docs/qp-solver.md).
+// The padding rows are absent on both sides: no bounds, t = 1, every multiplier and slack 0.
+template <typename T, typename Dims>
+constexpr int ipm_row_storage() {
+  constexpr int packet = Eigen::internal::packet_traits<T>::size;
+  return (Dims::ni + packet - 1) / packet * packet;
+}
+
 template <typename T, typename Dims>
 struct IpmWorkspace {
-  static constexpr int NX = Dims::nx, NU = Dims::nu, NZ = Dims::nz, NG = Dims::ng, NI = Dims::ni;
+  static constexpr int NX = Dims::nx, NU = Dims::nu, NZ = Dims::nz, NG = Dims::ng;
+  static constexpr int NI = ipm_row_storage<T, Dims>();
   static constexpr std::size_t Ns = static_cast<std::size_t>(Dims::horizon);
   using Arr = Eigen::Array<T, NI, 1>;
   using Vars = StageIneqVars<T, NI>;
@@ -57,11 +68,18 @@ struct IpmWorkspace {
   std::array<Eigen::Matrix<T, NZ, 1>, Ns + 1> gdata;   // nz [r; q]
   std::array<Eigen::Matrix<T, NX, 1>, Ns> bdata;       // nx
   std::array<Eigen::Matrix<T, NG, NZ>, Ns + 1> G;      // ng x nz general rows [D C]
+  std::array<Eigen::Matrix<T, NZ, NG>, Ns + 1> Gt;     // nz x ng their transpose (column-major products)
   std::array<Arr, Ns + 1> lb, ub;                      // row bounds (0 where absent)
   std::array<Arr, Ns + 1> ml, mu;                      // 1 where the lower / upper side is present
   std::array<Arr, Ns + 1> msl, msu;                    // 1 where that side is present and soft
+  std::array<Arr, Ns + 1> nml, nmu, nmsl, nmsu;        // 1 - the masks above
   std::array<Arr, Ns + 1> Zl, Zu, zl, zu;              // slack weights per row (0 on hard rows)
   int num_pairs = 0;                                   // number of complementarity pairs
+  // Element-wise maxima over the stages of the data's terms in the residual scales: |g|, |b|,
+  // |lb|, |ub| and the soft L1 weights |zl|, |zu|.
+  Eigen::Matrix<T, NZ, 1> scale_g;
+  Eigen::Matrix<T, NX, 1> scale_b;
+  Arr scale_bounds, scale_soft;
 
   // Iterate.
   std::array<Eigen::Matrix<T, NZ, 1>, Ns + 1> z;       // [u_k; x_k] (z_0's x part = x0, z_N's u part = 0)
@@ -82,6 +100,7 @@ struct IpmWorkspace {
   std::array<Arr, Ns + 1> sig_l, sig_u;                // lam/t
   std::array<Arr, Ns + 1> inv_gam_l, inv_gam_u;        // 1/(Zl + lam/t + nu/s) on soft sides, 1 elsewhere
   std::array<Arr, Ns + 1> w_l, w_u;                    // soft-row condensed right-hand sides
+  std::array<Arr, Ns + 1> rcl, rcu, rnl, rnu;          // complementarity targets of the current Newton solve
   std::array<Eigen::Matrix<T, NZ, 1>, Ns + 1> grad;    // Riccati gradient of the predictor
   std::array<Eigen::Matrix<T, NZ, 1>, Ns + 1> dz;      // Newton step
   std::array<Eigen::Matrix<T, NX, 1>, Ns> dpi;
