@@ -101,7 +101,7 @@ struct IpmWorkspace {
   std::array<Arr, Ns + 1> inv_gam_l, inv_gam_u;        // 1/(Zl + lam/t + nu/s) on soft sides, 1 elsewhere
   std::array<Arr, Ns + 1> w_l, w_u;                    // soft-row condensed right-hand sides
   std::array<Arr, Ns + 1> rcl, rcu, rnl, rnu;          // complementarity targets of the current Newton solve
-  std::array<Eigen::Matrix<T, NZ, 1>, Ns + 1> grad;    // Riccati gradient of the predictor
+  std::array<Eigen::Matrix<T, NZ, 1>, Ns + 1> grad;    // Riccati gradient of the cold start's least-squares solve
   std::array<Eigen::Matrix<T, NZ, 1>, Ns + 1> dz;      // Newton step
   std::array<Eigen::Matrix<T, NX, 1>, Ns> dpi;
   std::array<Arr, Ns + 1> drow;

@@ -185,9 +185,11 @@ ROCKET_QP_NOINLINE int riccati_factorize(RiccatiWorkspace<T, Dims>& ws, T pivot_
   return fallbacks;
 }
 
-// Factorization and backward vector pass in one sweep, with stage k's Hessian ws.H[k] and gradient
-// produced on demand by stage(k, g_k) just before stage k is factored (k = N, N-1, ..., 0; g_0's x
-// part and g_N's u part are ignored), so a caller can form both inside the sweep.
+// Factorization and backward vector pass in one sweep (the same result as riccati_factorize()
+// followed by the first half of riccati_solve(); finish with riccati_forward()), with stage k's
+// Hessian ws.H[k] and gradient produced on demand by stage(k, g_k) just before stage k is factored
+// (k = N, N-1, ..., 0; g_0's x part and g_N's u part are ignored), so a caller can form both inside
+// the sweep. Returns the number of replaced pivots.
 template <typename T, typename Dims, typename StageFn>
 ROCKET_QP_INLINE int riccati_factorize_backward_staged(
     RiccatiWorkspace<T, Dims>& ws, const std::array<Eigen::Matrix<T, Dims::nx, 1>, static_cast<std::size_t>(Dims::horizon)>& c,
@@ -206,18 +208,6 @@ ROCKET_QP_INLINE int riccati_factorize_backward_staged(
   }
   ws.num_pivot_fallbacks = fallbacks;
   return fallbacks;
-}
-
-// Factorization and the backward vector pass for gradients g and offsets c in one sweep (the
-// same result as riccati_factorize() followed by the first half of riccati_solve(); finish with
-// riccati_forward()). Returns the number of replaced pivots.
-template <typename T, typename Dims>
-ROCKET_QP_NOINLINE int riccati_factorize_backward(
-    RiccatiWorkspace<T, Dims>& ws,
-    const std::array<Eigen::Matrix<T, Dims::nz, 1>, static_cast<std::size_t>(Dims::horizon) + 1>& g,
-    const std::array<Eigen::Matrix<T, Dims::nx, 1>, static_cast<std::size_t>(Dims::horizon)>& c, T pivot_min) {
-  return riccati_factorize_backward_staged(ws, c, pivot_min,
-                                           [&g](std::size_t k, Eigen::Matrix<T, Dims::nz, 1>& gk) { gk = g[k]; });
 }
 
 // Backward vector pass with the last factorization. The gradient of stage k is produced on
