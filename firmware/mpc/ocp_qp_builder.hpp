@@ -105,8 +105,10 @@ void set_stage_dynamics(int k, const model::State<T>& xbar, const model::Input<T
   d.b[sk] = s_next - d.A[sk] * xbar - d.B[sk] * ubar;
 }
 
-// Exact-Hessian stage k: M = H_cost + H_dyn + shift I (project = true: then projected onto
-// {eig >= floor}), and the linear terms re-centred so that the QP model keeps the NLP gradient at
+// Exact-Hessian stage k: M = H_cost + H_dyn + shift W (project = true: then projected onto
+// {eig >= floor}), W = diag(|Q_ii|, |R_jj|) of the stage cost, floored at 1e-6 of its largest entry:
+// the inertia correction is a uniform shift in variables scaled to unit cost curvature, so that it
+// distorts a thrust in N (weight 1e-4 per N^2) no more than an attitude in rad (weight 30), and the linear terms re-centred so that the QP model keeps the NLP gradient at
 // zbar = [xbar; ubar]:
 //   q = grad J(zbar) - M zbar.   H_dyn = Hessian of pi_k' F(x_k, u_k) (8 x 8, [x; u] order).
 template <typename T, typename Dims>
@@ -119,7 +121,11 @@ void set_stage_exact_hessian(int k, const OcpConfig<T>& c, const model::State<T>
   model::StateInputHessian<T> M = H_dyn;
   M.template topLeftCorner<NX, NX>() += d.Q[sk];
   M.template bottomRightCorner<NU, NU>() += d.R[sk];
-  M.diagonal().array() += shift;
+  if (shift > T(0)) {
+    Eigen::Matrix<T, NX + NU, 1> w;
+    w << d.Q[sk].diagonal().cwiseAbs(), d.R[sk].diagonal().cwiseAbs();
+    M.diagonal() += shift * w.cwiseMax(T(1e-6) * w.maxCoeff());
+  }
   if (project) {
     Eigen::Matrix<T, NX + NU, 1> lambda;
     model::StateInputHessian<T> V;

@@ -195,10 +195,11 @@ TEST(IpoptReference, AgreesWithSqpAlongReferenceLanding) {
   expect_agree(x0, 12.0, "reference t=12");
 }
 
-// Disabled (a target not met yet, docs/verification.md): both converge, Ipopt's solution satisfies the
-// SQP's KKT conditions to 5e-13 and the costs agree (1.1e-9), but the inputs differ by du_rel 3.7e-6 > 1e-6:
-// with R = 1e-4 on thrust the optimum is nearly flat in thrust, and the SQP's 1e-8 KKT test stops there.
-TEST(IpoptReference, DISABLED_AgreesWithSqpLateInTheReferenceLanding) {
+// Late in the descent (t = 16 s). Until 2026-12-14 this sample missed the agreement by du_rel 3.7e-6 > 1e-6
+// (the optimum is nearly flat in thrust, R = 1e-4); with the inertia correction scaled by the cost
+// weights (docs/design.md, "The SQP") the SQP ends at du_rel 1.3e-8, cost_rel 1.2e-11. Its neighbours
+// t = 14 s and 17 s still differ by du_rel 2e-6 at equal cost (docs/verification.md).
+TEST(IpoptReference, AgreesWithSqpLateInTheReferenceLanding) {
   State x0;
   x0 << 100.0, 600.0, 1.04, 0.0, 0.0, 0.0;
   expect_agree(x0, 16.0, "reference t=16");

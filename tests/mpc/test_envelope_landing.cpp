@@ -3,9 +3,7 @@
 // land inside the default tolerances by 35 s with the RTI controller against the RK4 plant.
 #include <gtest/gtest.h>
 
-#include <array>
 #include <cmath>
-#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -13,59 +11,17 @@
 #include "host_sim/plant/plant_factory.hpp"
 #include "host_sim/scenario/scenario.hpp"
 #include "host_sim/sim/simulator.hpp"
+#include "tests/support/envelope_starts.hpp"
 
 namespace rocket::sim {
 namespace {
 
 constexpr double kEnvelopeTouchdownBy = 35.0;  // [s]
 
-// Envelope box: [x, y, alpha, vx, vy, alpha_rate] lower and upper bounds (SI).
-const std::array<double, 6> kLow = {0.0, 700.0, -1.05, -20.0, -40.0, -0.2};
-const std::array<double, 6> kHigh = {800.0, 1000.0, 1.05, 20.0, 10.0, 0.2};
-
-struct Start {
-  std::string name;
-  Vec6 state;
-};
-
-Vec6 make_state(double x, double y, double a, double vx, double vy, double w) {
-  Vec6 s;
-  s << x, y, a, vx, vy, w;
-  return s;
-}
-
-// Deterministic on every platform (std:: distributions are not): 64-bit LCG, top 53 bits.
-class Lcg {
- public:
-  explicit Lcg(std::uint64_t seed) : state_(seed) {}
-  double uniform() {
-    state_ = state_ * 6364136223846793005ULL + 1442695040888963407ULL;
-    return static_cast<double>(state_ >> 11) * (1.0 / 9007199254740992.0);
-  }
-
- private:
-  std::uint64_t state_;
-};
-
-std::vector<Start> envelope_starts() {
-  std::vector<Start> v;
-  // Corners that combine distance from the pad, tilt and drift away from it, and the centre.
-  v.push_back({"corner_left_high_falling", make_state(0, 1000, 1.05, 20, -40, 0.2)});
-  v.push_back({"corner_right_high_falling", make_state(800, 1000, -1.05, -20, -40, -0.2)});
-  v.push_back({"corner_left_low_rising", make_state(0, 700, -1.05, -20, 10, 0.2)});
-  v.push_back({"corner_right_low_rising", make_state(800, 700, 1.05, 20, 10, -0.2)});
-  v.push_back({"corner_left_low_falling", make_state(0, 700, 1.05, -20, -40, -0.2)});
-  v.push_back({"corner_right_high_rising_away", make_state(800, 1000, 1.05, 20, 10, 0.2)});
-  v.push_back({"centre", make_state(400, 850, 0, 0, -15, 0)});
-  // Random points, fixed seed.
-  Lcg rng(20261213);
-  for (int i = 0; i < 5; ++i) {
-    Vec6 s;
-    for (int j = 0; j < 6; ++j) s[j] = kLow[static_cast<std::size_t>(j)] + rng.uniform() * (kHigh[static_cast<std::size_t>(j)] - kLow[static_cast<std::size_t>(j)]);
-    v.push_back({"random_" + std::to_string(i), s});
-  }
-  return v;
-}
+using test::EnvelopeStart;
+using test::envelope_starts;
+using test::Lcg;
+using Start = EnvelopeStart;
 
 // The start random_2 (it first drifts away from the pad, tilted, then descends from ~750 m) perturbed by
 // round-off: every component scaled by (1 + e), |e| <= 1e-12. Without the formulation's thrust floor

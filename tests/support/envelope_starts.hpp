@@ -1,0 +1,64 @@
+#pragma once
+// Start states across the landing envelope of the external contract (docs/cli.md, "The landing
+// envelope"): corners that combine distance from the pad, tilt and drift away from it, the centre, and
+// fixed-seed random points. Shared by the closed-loop envelope test and the full-mode SQP test.
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "firmware/model/model_types.hpp"
+
+namespace rocket::test {
+
+using EnvelopeState = model::State<double>;  // [x, y, alpha, vx, vy, alpha_rate], SI
+
+struct EnvelopeStart {
+  std::string name;
+  EnvelopeState state;
+};
+
+// Envelope box: lower and upper bounds (SI).
+inline constexpr std::array<double, 6> kEnvelopeLow = {0.0, 700.0, -1.05, -20.0, -40.0, -0.2};
+inline constexpr std::array<double, 6> kEnvelopeHigh = {800.0, 1000.0, 1.05, 20.0, 10.0, 0.2};
+
+inline EnvelopeState envelope_state(double x, double y, double a, double vx, double vy, double w) {
+  EnvelopeState s;
+  s << x, y, a, vx, vy, w;
+  return s;
+}
+
+// Deterministic on every platform (std:: distributions are not): 64-bit LCG, top 53 bits.
+class Lcg {
+ public:
+  explicit Lcg(std::uint64_t seed) : state_(seed) {}
+  double uniform() {
+    state_ = state_ * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state_ >> 11) * (1.0 / 9007199254740992.0);
+  }
+
+ private:
+  std::uint64_t state_;
+};
+
+// Six corners, the centre and five random points (seed 20261213), in this order.
+inline std::vector<EnvelopeStart> envelope_starts() {
+  std::vector<EnvelopeStart> v;
+  v.push_back({"corner_left_high_falling", envelope_state(0, 1000, 1.05, 20, -40, 0.2)});
+  v.push_back({"corner_right_high_falling", envelope_state(800, 1000, -1.05, -20, -40, -0.2)});
+  v.push_back({"corner_left_low_rising", envelope_state(0, 700, -1.05, -20, 10, 0.2)});
+  v.push_back({"corner_right_low_rising", envelope_state(800, 700, 1.05, 20, 10, -0.2)});
+  v.push_back({"corner_left_low_falling", envelope_state(0, 700, 1.05, -20, -40, -0.2)});
+  v.push_back({"corner_right_high_rising_away", envelope_state(800, 1000, 1.05, 20, 10, 0.2)});
+  v.push_back({"centre", envelope_state(400, 850, 0, 0, -15, 0)});
+  Lcg rng(20261213);
+  for (int i = 0; i < 5; ++i) {
+    EnvelopeState s;
+    for (std::size_t j = 0; j < 6; ++j) s[static_cast<Eigen::Index>(j)] = kEnvelopeLow[j] + rng.uniform() * (kEnvelopeHigh[j] - kEnvelopeLow[j]);
+    v.push_back({"random_" + std::to_string(i), s});
+  }
+  return v;
+}
+
+}  // namespace rocket::test
