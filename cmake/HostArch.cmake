@@ -1,13 +1,13 @@
 # Instruction set of the host build (simulator, benchmarks, tests, which run on the machine that
 # builds them). The flight targets set their own flags in toolchain/ and are not affected.
 #
-#   ROCKET_HOST_ARCH=auto      x86-64-v3 (AVX2, FMA, BMI2) when this CPU has it, else the compiler default
+#   ROCKET_HOST_ARCH=auto      x86-64-v3 (AVX2, BMI2; FMA left unused) when this CPU has it, else the compiler default
 #   ROCKET_HOST_ARCH=default   the compiler default (x86-64: SSE2), for binaries that must run elsewhere
 #   ROCKET_HOST_ARCH=<value>   passed as -march=<value>
 #
 # Floating-point contraction stays off in every host build: a fused multiply-add would change
 # results with the instruction set (and break the bit-for-bit comparisons of the RK4 code paths and
-# of the PIL twin), while measured it brought no speed (docs/performance.md, "Host instruction set").
+# of the PIL twin), while measured it brought no speed (docs/performance.md, "Measured 2026-12-15 (host instruction set: ...)").
 set(ROCKET_HOST_ARCH "auto" CACHE STRING "Host -march: auto, default, or a -march value")
 
 if(CMAKE_CROSSCOMPILING OR NOT ROCKET_BUILD_HOST)

@@ -106,10 +106,10 @@ void set_stage_dynamics(int k, const model::State<T>& xbar, const model::Input<T
 }
 
 // Exact-Hessian stage k: M = H_cost + H_dyn + shift W (project = true: then projected onto
-// {eig >= floor}), W = diag(|Q_ii|, |R_jj|) of the stage cost, floored at 1e-6 of its largest entry:
-// the inertia correction is a uniform shift in variables scaled to unit cost curvature, so that it
-// distorts a thrust in N (weight 1e-4 per N^2) no more than an attitude in rad (weight 30), and the linear terms re-centred so that the QP model keeps the NLP gradient at
-// zbar = [xbar; ubar]:
+// {eig >= floor}), and the linear terms re-centred so that the QP model keeps the NLP gradient at
+// zbar = [xbar; ubar]. W = diag(|Q_ii|, |R_jj|) of the stage cost, floored at 1e-6 of its largest
+// entry: the inertia correction is a uniform shift in variables scaled to unit cost curvature, so it
+// distorts a thrust in N (weight 1e-4 per N^2) no more than an attitude in rad (weight 30):
 //   q = grad J(zbar) - M zbar.   H_dyn = Hessian of pi_k' F(x_k, u_k) (8 x 8, [x; u] order).
 template <typename T, typename Dims>
 void set_stage_exact_hessian(int k, const OcpConfig<T>& c, const model::State<T>& xbar, const model::Input<T>& ubar,

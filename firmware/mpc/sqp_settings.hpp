@@ -36,8 +36,8 @@ struct SqpSettings {
   T exact_below_kkt = T(1e-3);                          // full mode: Gauss-Newton until the KKT residual is below
   int exact_after_iterations = 40;                      // ... or until this many SQP iterations; then exact, with
   T inertia_shift = T(1e-4);                            // ... where its QP is not convex, a diagonal shift of
-                                                        //     (times the stage cost diagonal: set_stage_exact_hessian)
-  T inertia_shift_growth = T(10);                       // ... this size, growing by this factor per attempt,
+                                                        // ... this size times the stage cost diagonal
+  T inertia_shift_growth = T(10);                       // ... (set_stage_exact_hessian), growing by this factor per attempt,
   int inertia_shift_attempts = 6;                       // ... over this many attempts, then the stage-wise projection
   T full_qp_tolerance = is_double ? T(1e-10) : T(1e-5); // full mode: all four QP tolerances
   T merit_noise = is_double ? T(1e-11) : T(1e-5);       // relative merit change treated as round-off

@@ -18,10 +18,9 @@ namespace {
 
 constexpr double kEnvelopeTouchdownBy = 35.0;  // [s]
 
-using test::EnvelopeStart;
 using test::envelope_starts;
 using test::Lcg;
-using Start = EnvelopeStart;
+using Start = test::EnvelopeStart;
 
 // The start random_2 (it first drifts away from the pad, tilted, then descends from ~750 m) perturbed by
 // round-off: every component scaled by (1 + e), |e| <= 1e-12. Without the formulation's thrust floor
