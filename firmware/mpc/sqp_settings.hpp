@@ -39,6 +39,8 @@ struct SqpSettings {
                                                         // ... this size times the stage cost diagonal
   T inertia_shift_growth = T(10);                       // ... (set_stage_exact_hessian), growing by this factor per attempt,
   int inertia_shift_attempts = 6;                       // ... over this many attempts, then the stage-wise projection
+  T newton_qp_inertia_shift = T(1e-4);                  // full mode: the IPM's per-iteration inertia correction in
+                                                        // ... the unmodified exact-Hessian QP (qp::OcpQpSettings)
   T full_qp_tolerance = is_double ? T(1e-10) : T(1e-5); // full mode: all four QP tolerances
   T merit_noise = is_double ? T(1e-11) : T(1e-5);       // relative merit change treated as round-off
   T hessian_min_eigenvalue = is_double ? T(1e-8) : T(1e-5);  // projection floor, relative to max(1, |H|)

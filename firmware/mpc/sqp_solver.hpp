@@ -6,8 +6,10 @@
 // Full mode:            solve(x0) iterates prepare + QP + merit line search until the NLP KKT
 //                       residual is below settings.kkt_tolerance. Hessian (HessianMode::Exact):
 //                       Gauss-Newton far from a solution; near it the unmodified exact Hessian
-//                       (Newton), with a diagonal shift (inertia correction) where its QP is not
-//                       convex on the null space of the dynamics, stage-wise projection last.
+//                       (Newton), whose QP the IPM solves with its own per-iteration inertia
+//                       correction; where the QP's solution is still not convex on the null space
+//                       of the dynamics, a diagonal shift of the whole QP, stage-wise projection
+//                       last; a Gauss-Newton step where that step fails the line search.
 // Heap-free: every array is a fixed-size member; one object holds the whole solver state.
 
 #include <array>
@@ -34,7 +36,7 @@ struct SqpStats {
   T objective = T(0);        // NLP objective of the returned iterate
   T max_defect = T(0);       // [state units] largest |F(x_k, u_k) - x_{k+1}| before the last step
   T step = T(0);             // last line-search step length (1 for RTI)
-  int hessian_corrections = 0;  // full mode: QPs redone with a shifted or projected exact Hessian
+  int hessian_corrections = 0;  // full mode: QPs redone with a shifted or projected exact Hessian, or Gauss-Newton
   qp::QpStatus qp_status = qp::QpStatus::InvalidInput;  // status of the last QP
 };
 
@@ -170,7 +172,7 @@ class SqpSolver {
       const T qp_tol = has_duals_ ? std::fmin(settings_.qp.tol_stationarity,
                                               std::fmax(settings_.full_qp_tolerance, T(0.01) * stats_.kkt))
                                   : settings_.qp.tol_stationarity;
-      qp::QpStatus qs = solve_qp(x0, cap, qp_tol, !newton);
+      qp::QpStatus qs = solve_qp(x0, cap, qp_tol, !newton, newton ? settings_.newton_qp_inertia_shift : T(0));
       if (newton && !convex_solution(qs)) {
         // The unmodified Hessian is not positive definite on the null space of the dynamics here:
         // shift its diagonal by delta, 10 delta, ... (inertia correction), then project stage-wise.
@@ -194,23 +196,20 @@ class SqpSolver {
       }
       if (!qp_usable(qs)) return SqpStatus::QpFailed;
 
-      // Weighted L1 merit phi = J + sum_k w_k' |defect_k|, one weight per defect component kept above
-      // its multiplier (Powell's update: weights may come down, never below margin * |pi|).
-      update_merit_weights(it == 0);
-      const T defect_l1 = weighted_defects_l1(defects_);
-      const T phi0 = stats_.objective + defect_l1;
-      const T predicted = model_at_iterate - qp_sol_.objective + defect_l1;  // QP model decrease
       T alpha = T(1);
-      bool accepted = false;
-      for (int bt = 0; bt <= settings_.max_backtracks; ++bt) {
-        trial(alpha);
-        const T phi = nlp_objective(xt_, ut_) + trial_defects_l1();
-        const T noise = settings_.merit_noise * std::fmax(T(1), std::fabs(phi0));
-        if (std::isfinite(phi) && (phi <= phi0 - settings_.armijo * alpha * std::fmax(predicted, T(0)) + noise)) {
-          accepted = true;
-          break;
-        }
-        alpha *= settings_.backtrack;
+      bool accepted = line_search(it == 0, model_at_iterate, alpha);
+      if (!accepted && exact_in_data_) {
+        // The exact-Hessian step (shifted or projected far from the unmodified Hessian) is not a
+        // descent direction of the merit here: redo this iteration with the Gauss-Newton Hessian.
+        ++stats_.hessian_corrections;
+        for (int k = 0; k <= N; ++k) set_stage_cost<T, Dims>(k, config_, data_);
+        exact_in_data_ = false;
+        model_at_iterate = ocp_objective<T, Dims>(data_, x_, u_);
+        qp_sol_ = multipliers_;
+        has_duals_ = true;
+        qs = solve_qp(x0, cap, qp_tol);
+        if (!qp_usable(qs)) return SqpStatus::QpFailed;
+        accepted = line_search(false, model_at_iterate, alpha);
       }
       if (!accepted) return SqpStatus::LineSearchFailed;
       x_ = xt_;
@@ -218,7 +217,7 @@ class SqpSolver {
       blend_multipliers(alpha);
       stats_.step = alpha;
 #ifdef SQP_TRACE
-      SQP_TRACE(it, stats_.kkt, stats_.objective, phi0, predicted, alpha, qp_sol_.iterations, stats_.max_defect, T(0));
+      SQP_TRACE(it, stats_.kkt, stats_.objective, alpha, qp_sol_.iterations, stats_.max_defect);
 #endif
     }
   }
@@ -321,7 +320,9 @@ class SqpSolver {
 
   // tolerance <= 0 keeps the QP settings' own tolerances. cold_retry: a failed warm-started QP is
   // solved once more from a cold start.
-  qp::QpStatus solve_qp(const State& x0, int max_iterations, T tolerance = T(0), bool cold_retry = true) {
+  // inertia_shift: the IPM's own inertia correction (qp::OcpQpSettings::inertia_shift).
+  qp::QpStatus solve_qp(const State& x0, int max_iterations, T tolerance = T(0), bool cold_retry = true,
+                        T inertia_shift = T(0)) {
     data_.x0 = x0;
     for (std::size_t k = 0; k <= Ns; ++k) qp_sol_.x[k] = x_[k];
     qp_sol_.x[0] = x0;
@@ -329,6 +330,7 @@ class SqpSolver {
     qp::OcpQpSettings<T> qs = settings_.qp;
     qs.max_iterations = max_iterations;
     qs.warm_start = has_duals_;
+    qs.inertia_shift = inertia_shift;
     if (tolerance > T(0)) {
       qs.tol_stationarity = qs.tol_equality = qs.tol_inequality = qs.tol_complementarity = tolerance;
     }
@@ -358,6 +360,26 @@ class SqpSolver {
     qp_sol_.su_bx[k] = qp_sol_.su_bx[from];
     qp_sol_.sl_g[k] = qp_sol_.sl_g[from];
     qp_sol_.su_g[k] = qp_sol_.su_g[from];
+  }
+
+  // Backtracking line search on the weighted L1 merit phi = J + sum_k w_k' |defect_k| along the QP
+  // step: one weight per defect component, kept above its multiplier (Powell's update: weights may
+  // come down, never below margin * |pi|). On success the trial point xt_, ut_ is accepted with
+  // step length alpha.
+  bool line_search(bool first, T model_at_iterate, T& alpha) {
+    update_merit_weights(first);
+    const T defect_l1 = weighted_defects_l1(defects_);
+    const T phi0 = stats_.objective + defect_l1;
+    const T predicted = model_at_iterate - qp_sol_.objective + defect_l1;  // QP model decrease
+    const T noise = settings_.merit_noise * std::fmax(T(1), std::fabs(phi0));
+    alpha = T(1);
+    for (int bt = 0; bt <= settings_.max_backtracks; ++bt) {
+      trial(alpha);
+      const T phi = nlp_objective(xt_, ut_) + trial_defects_l1();
+      if (std::isfinite(phi) && (phi <= phi0 - settings_.armijo * alpha * std::fmax(predicted, T(0)) + noise)) return true;
+      alpha *= settings_.backtrack;
+    }
+    return false;
   }
 
   void update_merit_weights(bool first) {

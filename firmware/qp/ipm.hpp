@@ -50,6 +50,8 @@ class OcpQpIpm {
   // holds the last iterate (always finite), its residuals, iteration count and status.
   [[nodiscard]] QpStatus solve(const Data& d, const Settings& s, Solution& sol) {
     sol.iterations = 0;
+    inertia_shift_ = T(0);
+    last_inertia_shift_ = T(0);
     have_factorization_ = false;
     if (!validate(d, s)) {
       sol.status = QpStatus::InvalidInput;
@@ -117,6 +119,8 @@ class OcpQpIpm {
   // Pivots replaced in the last factorization (0: the reduced Hessian with the barrier terms of the
   // last iterate was positive definite, so a solved QP is a strict local minimum of its model).
   int last_pivot_fallbacks() const { return last_fallbacks_; }
+  // Diagonal scaling delta of the last iteration's factorization (settings.inertia_shift; 0: unmodified).
+  T last_inertia_shift() const { return last_inertia_shift_; }
   const RiccatiWorkspace<T, Dims>& riccati_workspace() const { return rws_; }
 
   OcpQpIpm() {
@@ -139,6 +143,9 @@ class OcpQpIpm {
   T data_scale_ = T(1);
   int total_fallbacks_ = 0;
   int last_fallbacks_ = 0;
+  T factor_shift_ = T(0);        // delta added by stage_barrier() (inertia correction of this factorization)
+  T inertia_shift_ = T(0);       // delta of the previous iteration, if it made its factorization pivot-free
+  T last_inertia_shift_ = T(0);  // delta of the last iteration's factorization
   bool have_factorization_ = false;
 
   static bool present_lower(T v) { return v > -kBoundInfinity<T>; }
@@ -159,7 +166,8 @@ class OcpQpIpm {
   ROCKET_QP_NOINLINE bool validate(const Data& d, const Settings& s) const {
     if (s.max_iterations < 0 || !(s.fraction_to_boundary > T(0) && s.fraction_to_boundary < T(1)) ||
         !(s.mu0 > T(0)) || !(s.regularization >= T(0)) || !(s.min_step >= T(0)) ||
-        !(s.warm_start_floor > T(0)) || !(s.warm_start_mu > T(0)) || !(s.divergence_threshold > T(0)))
+        !(s.warm_start_floor > T(0)) || !(s.warm_start_mu > T(0)) || !(s.divergence_threshold > T(0)) ||
+        !(s.inertia_shift >= T(0)) || s.inertia_shift_attempts < 0)
       return false;
     if (!d.x0.allFinite()) return false;
     for (std::size_t i = 0; i < static_cast<std::size_t>(NBX); ++i)
@@ -579,6 +587,10 @@ class OcpQpIpm {
     H = w.Hdata[k];
     if (k < Ns)
       for (int i = 0; i < NU; ++i) H(i, i) += s.regularization;
+    if (factor_shift_ > T(0)) {
+      const T floor = T(1e-6) * w.Hdata[k].diagonal().cwiseAbs().maxCoeff();
+      for (int i = (k < Ns ? 0 : NU); i < NZ; ++i) H(i, i) += factor_shift_ * std::max(std::abs(w.Hdata[k](i, i)), floor);
+    }
     add_rows_weighted(k, sig_eff, H);
   }
 
@@ -673,12 +685,31 @@ class OcpQpIpm {
     auto& w = ws_;
     const Vec<NX> zero_x0 = Vec<NX>::Zero();
     // barrier terms and predictor gradient of each stage formed inside the factorization sweep
-    const int fb = riccati_factorize_backward_staged(rws_, w.rb, s.regularization, [&](std::size_t k, Vec<NZ>& gk) {
-      stage_barrier(k, s);
-      stage_rhs<false>(k, T(0), gk);
-    });
+    const auto factor = [&]() {
+      return riccati_factorize_backward_staged(rws_, w.rb, s.regularization, [&](std::size_t k, Vec<NZ>& gk) {
+        stage_barrier(k, s);
+        stage_rhs<false>(k, T(0), gk);
+      });
+    };
+    factor_shift_ = T(0);
+    int fb = factor();
     total_fallbacks_ += fb;
     last_fallbacks_ = fb;
+    // Inertia correction (settings.inertia_shift), Ipopt's rule: first a third of the previous
+    // iteration's delta (0 when that iteration needed none), then 10x per retry.
+    if (fb > 0 && s.inertia_shift > T(0) && s.inertia_shift_attempts > 0) {
+      factor_shift_ = std::max(s.inertia_shift, inertia_shift_ / T(3));
+      for (int attempt = 1;; ++attempt) {
+        fb = factor();
+        if (fb == 0 || attempt >= s.inertia_shift_attempts) break;
+        factor_shift_ *= T(10);
+      }
+      if (fb == 0) inertia_shift_ = factor_shift_;
+    } else if (fb == 0) {
+      inertia_shift_ = T(0);
+    }
+    last_inertia_shift_ = factor_shift_;
+    factor_shift_ = T(0);
     have_factorization_ = true;
     // predictor (affine scaling): complementarity target 0
     StepBound pred;

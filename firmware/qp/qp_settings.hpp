@@ -24,6 +24,15 @@ struct OcpQpSettings {
   T warm_start_floor = T(1e-2);     // warm start: slacks t, s raised to >= this
   T warm_start_mu = T(1e-2);        // warm start: every lam*t, nu*s raised to >= this * data scale
   T divergence_threshold = is_double ? T(1e12) : T(1e8);    // Infeasible if scaled multipliers exceed this
+  // Nonconvex QPs (an exact-Hessian SQP step; OcpQpIpm only, the dense IPM ignores it): an iteration
+  // whose Riccati factorization had to replace pivots is factored again with every stage Hessian's
+  // diagonal scaled up by delta (delta |H_ii| added, floored at 1e-6 of the stage's largest |H_ii|);
+  // delta starts at max(inertia_shift, a third of the previous iteration's delta) and grows 10x per
+  // retry, at most inertia_shift_attempts times (then the last factorization stands, its pivots
+  // replaced). The right-hand side is not modified, so the iterates still converge to a KKT point of
+  // the QP. 0: off.
+  T inertia_shift = T(0);
+  int inertia_shift_attempts = 12;
 
   static OcpQpSettings default_settings() { return OcpQpSettings{}; }
 };

@@ -141,20 +141,16 @@ TEST_F(FullSqp, RealTimeIterationTracksTheConvergedSolution) {
 }
 
 // Cold starts across the landing envelope (the starts of the closed-loop envelope test and the
-// reference start), full mode from the cold guess, 200 SQP iterations. Not yet met for every start:
-// measured 2026-12-15 (Release and sanitizer builds), 8 of the 13 reach the 1e-8 KKT tolerance, in 2 to 55
-// iterations. corner_right_high_rising_away, random_0 and random_1 end in a failed line search (KKT 1.5e-6,
-// 7e-5, 1.3e-3), random_3 and random_4 at the cap (1.1e-6, 1.4e-7): there the exact-Hessian iterates
-// slide along a nearly flat valley (the objective keeps falling by ~1 per iteration while the KKT
-// residual stays put; docs/design.md, "The SQP"). Before the inertia correction was scaled by the cost
-// weights, 5 of the 13 converged (the reference start did not). The floor guards that gain; every start
-// must end with a finite iterate and a status that says what happened.
-TEST(FullSqpEnvelope, ColdStartsReachTheKktToleranceAtMostEnvelopeStarts) {
+// reference start), full mode from the cold guess, 200 SQP iterations: every one reaches the 1e-8 KKT
+// tolerance. Measured 2026-12-15 (Release and sanitizer builds, identical): 2 to 183 iterations
+// (random_1: 183). Before the IPM's inertia correction and the Gauss-Newton retry 8 of the 13 converged,
+// before the cost-scaled shift 5. On a wider set the full mode still fails at some starts
+// (tests/mpc/full_sqp_cold_starts: 44 of 53; docs/design.md, "The SQP").
+TEST(FullSqpEnvelope, ColdStartsReachTheKktToleranceAtEveryEnvelopeStart) {
   std::vector<test::EnvelopeStart> starts = test::envelope_starts();
   starts.push_back({"reference", test::envelope_state(100, 600, 1.04, 0, 0, 0)});
   const OcpConfig<T> cfg = landing_config<T>();
   auto full = std::make_unique<Solver>();
-  int converged = 0;
   for (const test::EnvelopeStart& start : starts) {
     full->configure(cfg, SqpSettings<T>{});
     full->cold_start(start.state);
@@ -162,19 +158,13 @@ TEST(FullSqpEnvelope, ColdStartsReachTheKktToleranceAtMostEnvelopeStarts) {
     const SqpStats<T>& st = full->stats();
     std::printf("%-30s %-18s %3d iterations, KKT %.2e\n", start.name.c_str(), to_string(status), st.sqp_iterations,
                 static_cast<double>(st.kkt));
-    if (status == SqpStatus::Solved) {
-      ++converged;
-      EXPECT_LE(st.kkt, SqpSettings<T>{}.kkt_tolerance) << start.name;
-    } else {
-      EXPECT_TRUE(status == SqpStatus::MaxIterations || status == SqpStatus::LineSearchFailed)
-          << start.name << ": " << to_string(status);
-    }
+    EXPECT_EQ(status, SqpStatus::Solved) << start.name << ": KKT " << st.kkt;
+    EXPECT_LE(st.kkt, SqpSettings<T>{}.kkt_tolerance) << start.name;
     for (std::size_t k = 0; k < static_cast<std::size_t>(Dims::horizon); ++k) {
       EXPECT_TRUE(full->inputs()[k].allFinite()) << start.name;
       EXPECT_TRUE(full->states()[k + 1].allFinite()) << start.name;
     }
   }
-  EXPECT_GE(converged, 8) << "of " << starts.size();
 }
 
 }  // namespace

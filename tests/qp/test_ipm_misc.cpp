@@ -1,4 +1,5 @@
-// IPM: infeasible hard problem made feasible by soft rows, float instantiation, warm start on a random problem, status strings.
+// IPM: infeasible hard problem made feasible by soft rows, float instantiation, warm start on a random problem,
+// a nonconvex QP solved with the per-iteration inertia correction (which leaves a convex solve unchanged), status strings.
 #include "tests/qp/ipm_test_util.hpp"
 
 namespace rocket::qp::test {
@@ -114,6 +115,78 @@ TEST(QpIpm, WarmStartFromNearbyRandomProblem) {
   std::printf("random nearby problem: cold %d iterations, warm %d iterations\n", cold.sol->iterations,
               s.sol->iterations);
   EXPECT_LT(s.sol->iterations, cold.sol->iterations);
+}
+
+// Concave (R = -1, Q = -0.5 I) with random linear terms, inputs in [-1, 1], states in [-1, 1]^2 (hard):
+// the reduced Hessian is indefinite, and only the bounds' barrier curvature makes a solution a minimum.
+template <typename Dims>
+OcpQpData<double, Dims> concave_box_problem() {
+  OcpQpData<double, Dims> d;
+  std::mt19937 rng(77u);
+  std::uniform_real_distribution<double> lin(-0.5, 0.5);
+  for (std::size_t k = 0; k < 10; ++k) {
+    d.A[k] << 1.0, 0.1, 0.0, 1.0;
+    d.B[k] << 0.0, 0.1;
+    d.R[k](0, 0) = -1.0;
+    d.r[k](0) = lin(rng);
+    d.Q[k] = -0.5 * Eigen::Matrix2d::Identity();
+    d.q[k] << lin(rng), lin(rng);
+    d.lbu[k](0) = -1.0;
+    d.ubu[k](0) = 1.0;
+  }
+  d.Q[10] = -0.5 * Eigen::Matrix2d::Identity();
+  d.idxbx = {0, 1};
+  for (std::size_t k = 0; k <= 10; ++k) {
+    d.lbx[k].setConstant(-1.0);
+    d.ubx[k].setConstant(1.0);
+  }
+  d.x0 << 0.5, -0.2;
+  return d;
+}
+
+TEST(QpIpm, InertiaCorrectionSolvesANonconvexQp) {
+  using Dims = OcpQpDims<2, 1, 10, 2, 0>;
+  const auto d = concave_box_problem<Dims>();
+  Solver<Dims> plain;
+  const QpStatus st_plain = plain.solve(d, tight_settings());
+  std::printf("concave QP, pivots replaced: %s after %d iterations\n", to_string(st_plain), plain.sol->iterations);
+  EXPECT_NE(st_plain, QpStatus::Solved) << "the test problem does not need the inertia correction";
+
+  auto s = tight_settings();
+  s.inertia_shift = 1e-4;
+  Solver<Dims> corrected;
+  ASSERT_EQ(corrected.solve(d, s), QpStatus::Solved);
+  std::printf("with the inertia correction: solved after %d iterations, last shift %.1e\n", corrected.sol->iterations,
+              corrected.ipm->last_inertia_shift());
+  const KktErrors e = kkt_errors(d, *corrected.sol);
+  EXPECT_LT(e.stationarity, 1e-8);
+  EXPECT_LT(e.primal, 1e-8);
+  EXPECT_LT(e.dual, 1e-8);
+  EXPECT_LT(e.complementarity, 1e-8);
+  EXPECT_GE(e.active, 5);
+  // The last iterations are Newton steps of the unmodified matrix (the barrier curvature of the active
+  // bounds has made it positive definite on the null space of the dynamics): a strict local minimum.
+  EXPECT_EQ(corrected.ipm->last_pivot_fallbacks(), 0);
+  EXPECT_EQ(corrected.ipm->last_inertia_shift(), 0.0);
+}
+
+TEST(QpIpm, InertiaCorrectionLeavesAConvexSolveUnchanged) {
+  using Dims = OcpQpDims<4, 2, 20, 2, 2>;
+  auto d = random_ocp<Dims>(1101u);
+  random_general_rows(d, 1102u);
+  d.idxbx = {0, 1};
+  d.x0 << 0.5, -0.3, 0.2, 0.1;
+  for (auto& l : d.lbu) l.setConstant(-0.3);
+  for (auto& l : d.ubu) l.setConstant(0.3);
+  Solver<Dims> off;
+  ASSERT_EQ(off.solve(d, default_settings<double>()), QpStatus::Solved);
+  auto s = default_settings<double>();
+  s.inertia_shift = 1e-4;
+  Solver<Dims> on;
+  ASSERT_EQ(on.solve(d, s), QpStatus::Solved);
+  EXPECT_EQ(on.sol->iterations, off.sol->iterations);
+  for (std::size_t k = 0; k < 20; ++k) EXPECT_EQ(on.sol->u[k], off.sol->u[k]) << "k = " << k;
+  EXPECT_EQ(on.ipm->pivot_fallbacks(), 0);
 }
 
 TEST(QpIpm, StatusStringsAndDefaults) {
