@@ -202,8 +202,7 @@ class SqpSolver {
         // The exact-Hessian step (shifted or projected far from the unmodified Hessian) is not a
         // descent direction of the merit here: redo this iteration with the Gauss-Newton Hessian.
         ++stats_.hessian_corrections;
-        for (int k = 0; k <= N; ++k) set_stage_cost<T, Dims>(k, config_, data_);
-        exact_in_data_ = false;
+        restore_gauss_newton_costs();
         model_at_iterate = ocp_objective<T, Dims>(data_, x_, u_);
         qp_sol_ = multipliers_;
         has_duals_ = true;
@@ -273,10 +272,7 @@ class SqpSolver {
   // A, B, b of every interval and the defects F(x_k, u_k) - x_{k+1} at the current iterate; with
   // exact = true also the exact-Hessian stage costs from the current multipliers.
   bool linearize(bool exact) {
-    if (exact_in_data_) {
-      for (int k = 0; k <= N; ++k) set_stage_cost<T, Dims>(k, config_, data_);
-      exact_in_data_ = false;
-    }
+    restore_gauss_newton_costs();
     T max_defect = T(0);
     for (std::size_t k = 0; k < Ns; ++k) {
       State s_next;
@@ -287,6 +283,13 @@ class SqpSolver {
     stats_.max_defect = max_defect;
     if (exact) add_exact_hessian();
     return std::isfinite(max_defect);
+  }
+
+  // Puts the formulation's own (Gauss-Newton) stage costs back where data_ holds exact-Hessian ones.
+  void restore_gauss_newton_costs() {
+    if (!exact_in_data_) return;
+    for (int k = 0; k <= N; ++k) set_stage_cost<T, Dims>(k, config_, data_);
+    exact_in_data_ = false;
   }
 
   // Multiplier iterate after a step of length alpha towards the QP's multipliers.

@@ -54,13 +54,8 @@ int main(int argc, char** argv) {
   std::vector<test::EnvelopeStart> starts = test::envelope_starts();
   starts.push_back({"reference", test::envelope_state(100, 600, 1.04, 0, 0, 0)});
   test::Lcg rng(static_cast<std::uint64_t>(seed));
-  for (long i = 0; i < random; ++i) {
-    test::EnvelopeState s;
-    for (std::size_t j = 0; j < 6; ++j)
-      s[static_cast<Eigen::Index>(j)] =
-          test::kEnvelopeLow[j] + rng.uniform() * (test::kEnvelopeHigh[j] - test::kEnvelopeLow[j]);
-    starts.push_back({"seed" + std::to_string(seed) + "_" + std::to_string(i), s});
-  }
+  for (long i = 0; i < random; ++i)
+    starts.push_back({"seed" + std::to_string(seed) + "_" + std::to_string(i), test::random_envelope_state(rng)});
 
   const mpc::OcpConfig<T> cfg = mpc::landing_config<T>();
   auto solver = std::make_unique<Solver>();

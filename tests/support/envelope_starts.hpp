@@ -42,6 +42,14 @@ class Lcg {
   std::uint64_t state_;
 };
 
+// A uniform random point of the envelope box.
+inline EnvelopeState random_envelope_state(Lcg& rng) {
+  EnvelopeState s;
+  for (std::size_t j = 0; j < 6; ++j)
+    s[static_cast<Eigen::Index>(j)] = kEnvelopeLow[j] + rng.uniform() * (kEnvelopeHigh[j] - kEnvelopeLow[j]);
+  return s;
+}
+
 // Six corners, the centre and five random points (seed 20261213), in this order.
 inline std::vector<EnvelopeStart> envelope_starts() {
   std::vector<EnvelopeStart> v;
@@ -53,11 +61,7 @@ inline std::vector<EnvelopeStart> envelope_starts() {
   v.push_back({"corner_right_high_rising_away", envelope_state(800, 1000, 1.05, 20, 10, 0.2)});
   v.push_back({"centre", envelope_state(400, 850, 0, 0, -15, 0)});
   Lcg rng(20261213);
-  for (int i = 0; i < 5; ++i) {
-    EnvelopeState s;
-    for (std::size_t j = 0; j < 6; ++j) s[static_cast<Eigen::Index>(j)] = kEnvelopeLow[j] + rng.uniform() * (kEnvelopeHigh[j] - kEnvelopeLow[j]);
-    v.push_back({"random_" + std::to_string(i), s});
-  }
+  for (int i = 0; i < 5; ++i) v.push_back({"random_" + std::to_string(i), random_envelope_state(rng)});
   return v;
 }
 
