@@ -21,9 +21,14 @@ target_compile_options(rocket_warnings INTERFACE
 
 include(cmake/HostArch.cmake)
 
+# ASan + UBSan. Of UBSan's checks, alignment and null are left out: together they put a check on every
+# pointer and reference use inside Eigen's small inline functions and doubled both the compile time and the
+# run time of the instrumented build (docs/ci-time.md); a null dereference still faults and ASan reports
+# it, and misaligned accesses fault on the flight targets, whose tests run the same code under QEMU.
 if(ROCKET_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  set(ROCKET_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize=alignment,null)
+  add_compile_options(${ROCKET_SANITIZE_FLAGS} -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(${ROCKET_SANITIZE_FLAGS})
 endif()
 
 add_subdirectory(firmware)

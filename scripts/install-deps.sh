@@ -27,5 +27,5 @@ done
 sudo_cmd=()
 if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
 echo "install-deps: installing ${missing[*]}" >&2
-"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get update -qq >&2
 DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2

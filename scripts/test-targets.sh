@@ -2,31 +2,38 @@
 # Flight targets: cross builds (presets cortex-m7, cortex-m4f, aarch64-linux), the target-side tests under
 # QEMU through CTest, then the processor-in-the-loop landing (`rocketsim pil`) checked against its
 # acceptance limits. Run after scripts/test.sh (PIL uses its host build). docs/targets.md.
+# The emulated runs are single-threaded and their figures are instruction counts (QEMU -icount), not
+# times, so the three test suites and PIL run side by side; each one's output is printed whole when all
+# have finished (docs/ci-time.md).
 # Usage: scripts/test-targets.sh [PRESET...]     (default: all three)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/install-deps.sh cross
+source scripts/stage-timer.sh
+stage cross-deps scripts/install-deps.sh cross
 presets=("$@")
 [ ${#presets[@]} -eq 0 ] && presets=(cortex-m7 cortex-m4f aarch64-linux)
 
-start=$(date +%s)
 for p in "${presets[@]}"; do
   cmake --preset "$p" >/dev/null
-  cmake --build --preset "$p" -j "$(nproc)"
-done
-echo "test-targets: cross build time $(( $(date +%s) - start )) s (${presets[*]})"
-for p in "${presets[@]}"; do
-  ctest --preset "$p"
+  stage "build-$p" cmake --build --preset "$p" -j "$(nproc)"
 done
 
+logs=$(mktemp -d)
+trap 'rm -rf "$logs"' EXIT
+declare -A pids=()
+for p in "${presets[@]}"; do
+  ( stage "tests-$p" ctest --preset "$p" ) > "$logs/$p.log" 2>&1 &
+  pids[$p]=$!
+done
 # PIL: the reference landing with the controller on the emulated Cortex-M7.
+run_pil() {
 rocketsim=""
 for b in build/host-debug build/host-release; do
   if [ -x "$b/host_sim/rocketsim" ]; then rocketsim="$b/host_sim/rocketsim"; break; fi
 done
 if [[ " ${presets[*]} " == *" cortex-m7 "* ]] && [ -n "$rocketsim" ]; then
   out=build/cortex-m7/pil.json
-  "$rocketsim" pil --json > "$out"
+  "$rocketsim" pil --json > "$out" || return 1
   # Acceptance (docs/targets.md): landed like the native twin; a clean link; the instruction count within
   # ROCKET_PIL_INSTRUCTION_BUDGET (per tick, median; default 5e6, the design target) and every tick within
   # ROCKET_PIL_TICK_MAX (default 5e6: the design target holds for the worst tick too; 6.4e6 would be the
@@ -60,4 +67,20 @@ sys.exit(1 if failed else 0)
 PY
 else
   echo "test-targets: PIL skipped (needs the cortex-m7 preset and a host build of rocketsim)"
+fi
+}
+( stage pil run_pil ) > "$logs/pil.log" 2>&1 &
+pids[pil]=$!
+
+failed=()
+for name in "${presets[@]}" pil; do
+  wait "${pids[$name]}" || failed+=("$name")
+done
+for name in "${presets[@]}" pil; do
+  echo "==== $name"
+  cat "$logs/$name.log"
+done
+if [ ${#failed[@]} -ne 0 ]; then
+  echo "test-targets: failed: ${failed[*]}" >&2
+  exit 1
 fi

@@ -4,8 +4,8 @@ if(NOT TARGET rocket_verify)
   return()
 endif()
 
-rocket_add_test(test_ipopt_reference SOURCES test_ipopt_reference.cpp LIBS rocket_verify PkgConfig::IPOPT)
+rocket_add_test(test_ipopt_reference SOURCES test_ipopt_reference.cpp LIBS rocket_verify PkgConfig::IPOPT COST 25)
 
-rocket_add_test(test_ipopt_cli SOURCES test_ipopt_cli.cpp LIBS rocket_sim)
+rocket_add_test(test_ipopt_cli SOURCES test_ipopt_cli.cpp LIBS rocket_sim COST 20)
 target_compile_definitions(test_ipopt_cli PRIVATE ROCKETSIM_PATH="$<TARGET_FILE:rocketsim>")
 add_dependencies(test_ipopt_cli rocketsim)

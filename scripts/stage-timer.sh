@@ -1,0 +1,19 @@
+# Stage timer of the test scripts (sourced): `stage NAME CMD...` runs CMD, prints
+# "stage: NAME N s" on stderr and, when ROCKET_STAGE_LOG names a file, appends "NAME N" to it;
+# `stage_summary` prints every logged stage and the total as one line (.ci/run ends with it).
+stage() {
+  local name=$1 start rc=0
+  shift
+  start=$(date +%s)
+  "$@" || rc=$?
+  local secs=$(( $(date +%s) - start ))
+  echo "stage: $name $secs s$([ $rc -ne 0 ] && echo " (exit $rc)")" >&2
+  if [ -n "${ROCKET_STAGE_LOG:-}" ]; then echo "$name $secs" >> "$ROCKET_STAGE_LOG"; fi
+  return $rc
+}
+
+stage_summary() {
+  [ -n "${ROCKET_STAGE_LOG:-}" ] && [ -s "$ROCKET_STAGE_LOG" ] || return 0
+  awk '{ line = line sep $1 " " $2 " s"; sep = ", "; total += $2 }
+       END { print "ci-stages: " line "; total " total " s" }' "$ROCKET_STAGE_LOG"
+}
