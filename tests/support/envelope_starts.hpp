@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,10 @@ struct EnvelopeStart {
   std::string name;
   EnvelopeState state;
 };
+
+// How GoogleTest prints a test parameter (and so the CTest test names): the start's name, instead of its
+// bytes, padding included.
+inline void PrintTo(const EnvelopeStart& s, std::ostream* os) { *os << s.name; }
 
 // Envelope box: lower and upper bounds (SI).
 inline constexpr std::array<double, 6> kEnvelopeLow = {0.0, 700.0, -1.05, -20.0, -40.0, -0.2};
