@@ -31,6 +31,11 @@ target_link_libraries(rocket_sim
   PRIVATE rocket_warnings tomlplusplus::tomlplusplus)
 target_compile_features(rocket_sim PUBLIC cxx_std_17)
 
+# The double landing controller compiled once (host_sim/instances/landing_f64.hpp), linked by every library
+# and test that flies it.
+add_library(rocket_landing_f64 STATIC instances/landing_f64.cpp)
+target_link_libraries(rocket_landing_f64 PUBLIC rocket_firmware PRIVATE rocket_warnings)
+
 add_library(rocket_sim_controllers STATIC
   controllers/mpc_controller.cpp
   controllers/mpc_controller_landing.cpp
@@ -38,14 +43,14 @@ add_library(rocket_sim_controllers STATIC
   controllers/mpc_controller_paper.cpp
   controllers/pd_controller.cpp
   controllers/registry.cpp)
-target_link_libraries(rocket_sim_controllers PUBLIC rocket_sim PRIVATE rocket_warnings)
+target_link_libraries(rocket_sim_controllers PUBLIC rocket_sim rocket_landing_f64 PRIVATE rocket_warnings)
 
 # Ipopt reference (host verification only, never in firmware/), built only when pkg-config finds Ipopt:
 #   rocket_ipopt   the landing TNLP, its solver wrapper and the "ipopt" controller (host_sim/ipopt/)
 #   rocket_verify  the `rocketsim verify` harness (host_sim/verify/)
 if(TARGET PkgConfig::IPOPT)
   add_library(rocket_ipopt STATIC ipopt/landing_tnlp.cpp ipopt/ipopt_solver.cpp controllers/ipopt_controller.cpp)
-  target_link_libraries(rocket_ipopt PUBLIC rocket_sim PRIVATE PkgConfig::IPOPT rocket_warnings)
+  target_link_libraries(rocket_ipopt PUBLIC rocket_sim rocket_landing_f64 PRIVATE PkgConfig::IPOPT rocket_warnings)
   add_library(rocket_verify STATIC verify/verify.cpp)
   target_link_libraries(rocket_verify PUBLIC rocket_ipopt rocket_sim_controllers PRIVATE rocket_warnings)
   target_link_libraries(rocket_sim_controllers PRIVATE rocket_ipopt)
@@ -67,7 +72,7 @@ target_compile_definitions(rocketsim PRIVATE ROCKET_SOURCE_DIR="${PROJECT_SOURCE
 set_source_files_properties(pil/native_twin.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 # rocketsim bench: the fixed-tick runner (host_sim/bench/, docs/performance.md)
 add_library(rocket_bench STATIC bench/bench_stats.cpp bench/bench_runner.cpp bench/bench_controller.cpp)
-target_link_libraries(rocket_bench PUBLIC rocket_sim PRIVATE rocket_warnings)
+target_link_libraries(rocket_bench PUBLIC rocket_sim rocket_landing_f64 PRIVATE rocket_warnings)
 target_sources(rocketsim PRIVATE cli/bench_command.cpp)
 target_link_libraries(rocketsim PRIVATE rocket_bench)
 if(NOT ROCKET_SANITIZE)  # instruction counts of a sanitizer build mean nothing

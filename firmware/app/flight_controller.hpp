@@ -9,6 +9,7 @@
 #include "firmware/app/controller_status.hpp"
 #include "firmware/app/measurement_check.hpp"
 #include "firmware/common/clock.hpp"
+#include "firmware/common/noinline.hpp"
 #include "firmware/model/rk4_integrator.hpp"
 #include "firmware/mpc/safe_law.hpp"
 #include "firmware/mpc/sqp_solver.hpp"
@@ -51,8 +52,8 @@ class FlightController {
   using Input = model::Input<T>;
   using Solver = mpc::SqpSolver<T, Dims>;
 
-  void configure(const mpc::OcpConfig<T>& ocp, const mpc::SqpSettings<T>& sqp, const ControllerSettings<T>& settings,
-                 const MonotonicClock& clock) {
+  ROCKET_NOINLINE void configure(const mpc::OcpConfig<T>& ocp, const mpc::SqpSettings<T>& sqp,
+                                 const ControllerSettings<T>& settings, const MonotonicClock& clock) {
     ocp_ = ocp;
     settings_ = settings;
     clock_ = clock;
@@ -65,7 +66,7 @@ class FlightController {
   // guess at the expected initial state with up to `sqp_iterations` full-SQP iterations, so that the
   // first tick is already a warm-started real-time iteration. Returns the status of that solve; on
   // failure the controller stays uninitialized and the first step() starts cold.
-  mpc::SqpStatus initialize(const State& x_expected, int sqp_iterations) {
+  ROCKET_NOINLINE mpc::SqpStatus initialize(const State& x_expected, int sqp_iterations) {
     reset();
     if (check_measurement(x_expected, settings_) != MeasurementStatus::Valid) return mpc::SqpStatus::InvalidInput;
     solver_.cold_start(x_expected);
@@ -76,7 +77,7 @@ class FlightController {
   }
 
   // Forget the plan: the next step() starts cold.
-  void reset() {
+  ROCKET_NOINLINE void reset() {
     initialized_ = false;
     failures_ = 0;
     good_ticks_ = 0;
@@ -84,7 +85,7 @@ class FlightController {
     plan_age_ = 0;
   }
 
-  ControlOutput<T> step(const State& measurement) {
+  ROCKET_NOINLINE ControlOutput<T> step(const State& measurement) {
     const std::uint64_t t_start = clock_.now();
     ControlOutput<T> out;
     out.telemetry.measurement = check_measurement(measurement, settings_);

@@ -17,6 +17,7 @@
 #include <limits>
 
 #include "firmware/common/clock.hpp"
+#include "firmware/common/noinline.hpp"
 #include "firmware/model/rk4_integrator.hpp"
 #include "firmware/mpc/ocp_config.hpp"
 #include "firmware/mpc/ocp_kkt.hpp"
@@ -56,7 +57,7 @@ class SqpSolver {
   using InputTrajectory = std::array<Input, Ns>;      // nu x N, held over interval k
 
   // Sets the formulation; the next solve starts cold.
-  void configure(const OcpConfig<T>& config, const SqpSettings<T>& settings) {
+  ROCKET_NOINLINE void configure(const OcpConfig<T>& config, const SqpSettings<T>& settings) {
     config_ = config;
     settings_ = settings;
     params_ = model::model_parameters(config.vehicle);
@@ -68,7 +69,7 @@ class SqpSolver {
   }
 
   // Dynamically consistent guess: roll the model out under a simple guidance law from x0; zero duals.
-  void cold_start(const State& x0) {
+  ROCKET_NOINLINE void cold_start(const State& x0) {
     SafeLawGains<T> g;
     g.lateral_gain = T(0.003);
     g.lateral_rate_gain = T(0.05);
@@ -86,7 +87,7 @@ class SqpSolver {
 
   // Receding horizon: moves the primal-dual iterate forward by dt [s] (linear interpolation of the
   // states, piecewise-constant inputs, nearest-node duals); the tail repeats the last node.
-  void shift(T dt) {
+  ROCKET_NOINLINE void shift(T dt) {
     const T h = config_.interval;
     for (std::size_t k = 0; k <= Ns; ++k) {
       const T tau = (static_cast<T>(k) * h + dt) / h;  // position in old intervals
@@ -112,7 +113,7 @@ class SqpSolver {
   }
 
   // RTI preparation: linearizes the dynamics at the current iterate (no measurement needed).
-  [[nodiscard]] SqpStatus prepare() {
+  [[nodiscard]] ROCKET_NOINLINE SqpStatus prepare() {
     prepared_ = false;
     if (!linearize(settings_.rti_hessian == HessianMode::Exact && has_duals_)) return SqpStatus::NonFinite;
     prepared_ = true;
@@ -120,7 +121,7 @@ class SqpSolver {
   }
 
   // RTI feedback: one QP at x0 around the prepared linearization, full step.
-  [[nodiscard]] SqpStatus feedback(const State& x0) {
+  [[nodiscard]] ROCKET_NOINLINE SqpStatus feedback(const State& x0) {
     if (!x0.allFinite()) return SqpStatus::InvalidInput;
     if (!prepared_) return SqpStatus::NotPrepared;
     prepared_ = false;
@@ -138,7 +139,8 @@ class SqpSolver {
 
   // Full mode: SQP to the KKT tolerance with an L1-merit backtracking line search.
   // max_iterations < 0 uses settings.max_iterations; the deadline is checked between iterations.
-  [[nodiscard]] SqpStatus solve(const State& x0, int max_iterations = -1, const Deadline& deadline = Deadline{}) {
+  [[nodiscard]] ROCKET_NOINLINE SqpStatus solve(const State& x0, int max_iterations = -1,
+                                                const Deadline& deadline = Deadline{}) {
     if (!x0.allFinite()) return SqpStatus::InvalidInput;
     const int cap_sqp = max_iterations >= 0 ? max_iterations : settings_.max_iterations;
     stats_ = SqpStats<T>{};
@@ -232,7 +234,7 @@ class SqpSolver {
 
   // Replaces the multipliers (e.g. with those of a reference solution); the next QP is warm-started
   // from them. The primal part of m is not used: every QP starts from the iterate (x, u).
-  void set_multipliers(const QpSolution& m) {
+  ROCKET_NOINLINE void set_multipliers(const QpSolution& m) {
     qp_sol_ = m;
     has_duals_ = true;
     prepared_ = false;
@@ -240,7 +242,7 @@ class SqpSolver {
 
   // NLP KKT residual at the current primal iterate with multipliers m (relinearizes; the measure of
   // the full mode's termination test, mpc/ocp_kkt.hpp).
-  KktResidual<T> kkt_residual_at(const QpSolution& m) {
+  ROCKET_NOINLINE KktResidual<T> kkt_residual_at(const QpSolution& m) {
     prepared_ = false;
     if (!linearize(false)) {
       const T inf = std::numeric_limits<T>::infinity();
@@ -250,7 +252,7 @@ class SqpSolver {
   }
 
   // Replaces the primal iterate (e.g. with a plan from elsewhere); duals are kept.
-  void set_iterate(const StateTrajectory& x, const InputTrajectory& u) {
+  ROCKET_NOINLINE void set_iterate(const StateTrajectory& x, const InputTrajectory& u) {
     x_ = x;
     u_ = u;
     prepared_ = false;

@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 
+#include "firmware/common/noinline.hpp"
 #include "firmware/qp/qp_data.hpp"
 #include "firmware/qp/qp_dims.hpp"
 #include "firmware/qp/qp_settings.hpp"
@@ -48,7 +49,7 @@ class OcpQpIpm {
   // Solve the QP. With settings.warm_start, sol (primal and dual, e.g. a shifted previous
   // solution) is the starting point; otherwise a cold start is built from the data. On return sol
   // holds the last iterate (always finite), its residuals, iteration count and status.
-  [[nodiscard]] QpStatus solve(const Data& d, const Settings& s, Solution& sol) {
+  [[nodiscard]] ROCKET_NOINLINE QpStatus solve(const Data& d, const Settings& s, Solution& sol) {
     sol.iterations = 0;
     inertia_shift_ = T(0);
     last_inertia_shift_ = T(0);
@@ -106,7 +107,8 @@ class OcpQpIpm {
 
   // First-order change (du, dx) of the last solution for a change dx0 of x0 (tangential predictor
   // of the last Newton factorization: one forward substitution with the gains K_k). dx[0] = dx0.
-  void x0_sensitivity(const Vec<NX>& dx0, std::array<Vec<NU>, Ns>& du, std::array<Vec<NX>, Ns + 1>& dx) const {
+  ROCKET_NOINLINE void x0_sensitivity(const Vec<NX>& dx0, std::array<Vec<NU>, Ns>& du,
+                                      std::array<Vec<NX>, Ns + 1>& dx) const {
     riccati_gain_rollout(rws_, dx0, du, dx);
   }
 

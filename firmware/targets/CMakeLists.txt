@@ -24,6 +24,11 @@ endif()
 # Per-function stack usage and call graph (.su / .ci beside the objects): toolchain/stack_report.py.
 target_compile_options(rocket_target_board INTERFACE -fstack-usage -fcallgraph-info=su)
 
+# The flight controller of this build, compiled once (common/target_controller.hpp) and linked into every
+# image below; its objects are checked with each image's own.
+add_library(rocket_target_controller OBJECT common/target_controller.cpp)
+target_link_libraries(rocket_target_controller PRIVATE rocket_target_board)
+
 set(_tools ${PROJECT_SOURCE_DIR}/toolchain)
 if(ROCKET_TARGET_BOARD STREQUAL "mps2")
   set(_nm arm-none-eabi-nm)
@@ -40,18 +45,19 @@ endif()
 function(rocket_target_checks tgt)
   if(ROCKET_TARGET_BOARD STREQUAL "mps2")
     add_test(NAME ${tgt}_no_heap COMMAND ${_tools}/check-no-heap.sh ${_objdump} ${_nm} $<TARGET_FILE:${tgt}>
-             $<TARGET_OBJECTS:${tgt}>)
+             $<TARGET_OBJECTS:${tgt}> $<TARGET_OBJECTS:rocket_target_controller>)
     add_test(NAME ${tgt}_footprint COMMAND ${_tools}/check-footprint.sh ${_size} $<TARGET_FILE:${tgt}>
              ${ROCKET_TEXT_BUDGET} ${ROCKET_RAM_BUDGET})
     set_tests_properties(${tgt}_footprint PROPERTIES LABELS target)
   else()
-    add_test(NAME ${tgt}_no_heap COMMAND ${_tools}/check-no-heap.sh ${_objdump} ${_nm} - $<TARGET_OBJECTS:${tgt}>)
+    add_test(NAME ${tgt}_no_heap COMMAND ${_tools}/check-no-heap.sh ${_objdump} ${_nm} -
+             $<TARGET_OBJECTS:${tgt}> $<TARGET_OBJECTS:rocket_target_controller>)
   endif()
   set_tests_properties(${tgt}_no_heap PROPERTIES LABELS target)
 endfunction()
 
 function(rocket_target_test name source)
-  add_executable(${name} ${source})
+  add_executable(${name} ${source} $<TARGET_OBJECTS:rocket_target_controller>)
   target_link_libraries(${name} PRIVATE rocket_target_board)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES TIMEOUT 900 LABELS target)
@@ -62,17 +68,18 @@ rocket_target_test(target_units tests/test_units.cpp)
 rocket_target_test(target_landing tests/test_landing.cpp)
 
 if(ROCKET_TARGET_BOARD STREQUAL "mps2" AND NOT ROCKET_TARGET_FLOAT)
-  add_executable(rocket_pil_mps2 mps2/pil_main.cpp)
+  add_executable(rocket_pil_mps2 mps2/pil_main.cpp $<TARGET_OBJECTS:rocket_target_controller>)
   target_link_libraries(rocket_pil_mps2 PRIVATE rocket_target_board)
   rocket_target_checks(rocket_pil_mps2)
   # Worst-case stack of the control step from the static call graph (-fstack-usage data).
   add_test(NAME rocket_pil_mps2_stack
            COMMAND /usr/bin/python3 ${_tools}/stack_report.py "FlightController<.*>::step\\(" ${ROCKET_STACK_BUDGET}
-                   ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/rocket_pil_mps2.dir)
+                   ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/rocket_pil_mps2.dir
+                   ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/rocket_target_controller.dir)
   set_tests_properties(rocket_pil_mps2_stack PROPERTIES LABELS target)
 endif()
 if(ROCKET_TARGET_BOARD STREQUAL "linux")
-  add_executable(rocket_flight_linux linux/flight_main.cpp)
+  add_executable(rocket_flight_linux linux/flight_main.cpp $<TARGET_OBJECTS:rocket_target_controller>)
   target_link_libraries(rocket_flight_linux PRIVATE rocket_target_board)
   rocket_target_checks(rocket_flight_linux)
 endif()

@@ -6,6 +6,7 @@
 #include "firmware/app/flight_controller.hpp"
 #include "firmware/mpc/ocp_dims.hpp"
 #include "host_sim/controllers/ocp_from_scenario.hpp"
+#include "host_sim/instances/landing_f64.hpp"
 
 namespace rocket::sim::bench {
 

@@ -7,6 +7,7 @@
 #include "firmware/model/rk4_integrator.hpp"
 #include "firmware/mpc/sqp_solver.hpp"
 #include "host_sim/controllers/ocp_from_scenario.hpp"
+#include "host_sim/instances/landing_f64.hpp"
 
 namespace rocket::sim {
 

@@ -1,6 +1,7 @@
 #include "firmware/mpc/ocp_dims.hpp"
 #include "host_sim/controllers/mpc_controller.hpp"
 #include "host_sim/controllers/mpc_controller_impl.hpp"
+#include "host_sim/instances/landing_f64.hpp"
 
 namespace rocket::sim::detail {
 

@@ -15,6 +15,7 @@
 #include "host_sim/controllers/ipopt_controller.hpp"
 #include "host_sim/controllers/ocp_from_scenario.hpp"
 #include "host_sim/controllers/registry.hpp"
+#include "host_sim/instances/landing_f64.hpp"
 #include "host_sim/plant/plant_factory.hpp"
 #include "host_sim/sim/simulator.hpp"
 

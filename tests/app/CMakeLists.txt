@@ -1,1 +1,1 @@
-rocket_add_test(test_flight_controller SOURCES test_flight_controller.cpp LIBS rocket_test_alloc_counter)
+rocket_add_test(test_flight_controller SOURCES test_flight_controller.cpp LIBS rocket_test_alloc_counter rocket_landing_f64)

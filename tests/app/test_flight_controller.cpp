@@ -8,6 +8,7 @@
 
 #include "firmware/app/flight_controller.hpp"
 #include "firmware/mpc/ocp_dims.hpp"
+#include "host_sim/instances/landing_f64.hpp"
 #include "tests/support/alloc_counter.hpp"
 
 namespace rocket::app {

@@ -14,6 +14,7 @@
 #include "host_sim/ipopt/derivative_check.hpp"
 #include "host_sim/ipopt/ipopt_solver.hpp"
 #include "host_sim/ipopt/landing_tnlp.hpp"
+#include "host_sim/instances/landing_f64.hpp"
 #include "host_sim/verify/verify.hpp"
 
 namespace {

@@ -12,6 +12,7 @@
 #include "firmware/mpc/ocp_config.hpp"
 #include "firmware/mpc/ocp_dims.hpp"
 #include "firmware/mpc/sqp_solver.hpp"
+#include "host_sim/instances/landing_f64.hpp"
 #include "tests/support/envelope_starts.hpp"
 
 namespace rocket::mpc {

@@ -1,6 +1,7 @@
 // The aarch64 Linux flight executable: the same flight loop as the mps2 image, frames on stdin/stdout.
 // Ends when stdin closes.
 #include "firmware/targets/common/pil_loop.hpp"
+#include "firmware/targets/common/target_controller.hpp"
 #include "firmware/targets/linux/stdio_link.hpp"
 
 namespace {

@@ -3,6 +3,7 @@
 // set-up and FPU enable; board_init() sets flush-to-zero, masks interrupts (WFI wake-ups only) and
 // starts the timers.
 #include "firmware/targets/common/pil_loop.hpp"
+#include "firmware/targets/common/target_controller.hpp"
 #include "firmware/targets/mps2/heap_trap.hpp"
 #include "firmware/targets/mps2/uart_link.hpp"
 

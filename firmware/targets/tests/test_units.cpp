@@ -9,8 +9,9 @@
 #include "firmware/model/rk4_integrator.hpp"
 #include "firmware/model/vehicle_params.hpp"
 #include "firmware/targets/common/board.hpp"
+#include "firmware/targets/common/target_controller.hpp"
 #include "firmware/targets/common/target_formulation.hpp"
-#include "firmware/targets/tests/scalar.hpp"
+#include "firmware/targets/common/target_scalar.hpp"
 #include "firmware/targets/tests/target_check.hpp"
 #if defined(ROCKET_TARGET_BOARD_MPS2)
 #include "firmware/targets/mps2/heap_trap.hpp"
