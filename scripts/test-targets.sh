@@ -2,9 +2,9 @@
 # Flight targets: cross builds (presets cortex-m7, cortex-m4f, aarch64-linux), the target-side tests under
 # QEMU through CTest, then the processor-in-the-loop landing (`rocketsim pil`) checked against its
 # acceptance limits. Run after scripts/test.sh (PIL uses its host build). docs/targets.md.
-# The emulated runs are single-threaded and their figures are instruction counts (QEMU -icount), not
-# times, so the three test suites and PIL run side by side; each one's output is printed whole when all
-# have finished (docs/ci-time.md).
+# The three cross builds run side by side, then the three emulated test suites and PIL (single-threaded,
+# and their figures are instruction counts under QEMU -icount, not times); each job's output is printed
+# whole when its group has finished (docs/ci-time.md).
 # Usage: scripts/test-targets.sh [PRESET...]     (default: all three)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -13,14 +13,30 @@ stage cross-deps scripts/install-deps.sh cross
 presets=("$@")
 [ ${#presets[@]} -eq 0 ] && presets=(cortex-m7 cortex-m4f aarch64-linux)
 
-for p in "${presets[@]}"; do
-  cmake --preset "$p" >/dev/null
-  stage "build-$p" cmake --build --preset "$p" -j "$(nproc)"
-done
-
 logs=$(mktemp -d)
 trap 'rm -rf "$logs"' EXIT
 declare -A pids=()
+
+# The three cross builds side by side (each has a handful of heavy translation units; one after the other
+# they leave a core idle at the end of each), then their logs in order.
+for p in "${presets[@]}"; do
+  cmake --preset "$p" >/dev/null
+  ( stage "build-$p" cmake --build --preset "$p" -j "$(nproc)" ) > "$logs/build-$p.log" 2>&1 &
+  pids[$p]=$!
+done
+failed=()
+for p in "${presets[@]}"; do
+  wait "${pids[$p]}" || failed+=("build-$p")
+done
+for p in "${presets[@]}"; do
+  echo "==== build $p"
+  cat "$logs/build-$p.log"
+done
+if [ ${#failed[@]} -ne 0 ]; then
+  echo "test-targets: failed: ${failed[*]}" >&2
+  exit 1
+fi
+
 for p in "${presets[@]}"; do
   ( stage "tests-$p" ctest --preset "$p" ) > "$logs/$p.log" 2>&1 &
   pids[$p]=$!
