@@ -6,8 +6,8 @@
 --build DIR   a build directory (default build/host-debug): its .ninja_log gives the wall time of every
               compile and link step of the last build, Testing/Temporary/CTestCostData.txt the time of
               every test of the last `ctest` run (grouped here by test binary / suite)
---stages FILE the stage log of a CI run (the lines "NAME SECONDS" that scripts/stage-timer.sh writes to
-              ROCKET_STAGE_LOG), or a saved CI output holding the "ci-stages:" line
+--stages FILE the stage log of a CI run (the lines "NAME SECONDS START" that scripts/stage-timer.sh writes
+              to ROCKET_STAGE_LOG), or a saved CI output holding the "ci-stages:" line
 --top N       rows of the per-step and per-test tables (default 25)
 
 Prints Markdown tables on stdout (docs/ci-time.md is made from them). Ninja's times are wall times with

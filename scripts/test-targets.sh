@@ -15,49 +15,56 @@ presets=("$@")
 
 logs=$(mktemp -d)
 trap 'rm -rf "$logs"' EXIT
-declare -A pids=()
+
+# side_by_side NAME CMD... [--- NAME CMD...]...: runs the jobs in the background, each as a stage with its
+# output in a log, waits for all, prints the logs in order and fails if any job failed.
+side_by_side() {
+  local names=() pids=() failed=() i
+  while [ $# -gt 0 ]; do
+    local name=$1 cmd=()
+    shift
+    while [ $# -gt 0 ] && [ "$1" != "---" ]; do cmd+=("$1"); shift; done
+    [ $# -gt 0 ] && shift
+    ( stage "$name" "${cmd[@]}" ) > "$logs/$name.log" 2>&1 &
+    names+=("$name"); pids+=($!)
+  done
+  for i in "${!pids[@]}"; do wait "${pids[$i]}" || failed+=("${names[$i]}"); done
+  for name in "${names[@]}"; do
+    echo "==== $name"
+    cat "$logs/$name.log"
+  done
+  if [ ${#failed[@]} -ne 0 ]; then
+    echo "test-targets: failed: ${failed[*]}" >&2
+    return 1
+  fi
+}
 
 # The three cross builds side by side (each has a handful of heavy translation units; one after the other
-# they leave a core idle at the end of each), then their logs in order.
+# they leave a core idle at the end of each).
+jobs=()
 for p in "${presets[@]}"; do
   cmake --preset "$p" >/dev/null
-  ( stage "build-$p" cmake --build --preset "$p" -j "$(nproc)" ) > "$logs/build-$p.log" 2>&1 &
-  pids[$p]=$!
+  jobs+=("build-$p" cmake --build --preset "$p" -j "$(nproc)" ---)
 done
-failed=()
-for p in "${presets[@]}"; do
-  wait "${pids[$p]}" || failed+=("build-$p")
-done
-for p in "${presets[@]}"; do
-  echo "==== build $p"
-  cat "$logs/build-$p.log"
-done
-if [ ${#failed[@]} -ne 0 ]; then
-  echo "test-targets: failed: ${failed[*]}" >&2
-  exit 1
-fi
+side_by_side "${jobs[@]}"
 
-for p in "${presets[@]}"; do
-  ( stage "tests-$p" ctest --preset "$p" ) > "$logs/$p.log" 2>&1 &
-  pids[$p]=$!
-done
 # PIL: the reference landing with the controller on the emulated Cortex-M7.
 run_pil() {
-rocketsim=""
-for b in build/host-debug build/host-release; do
-  if [ -x "$b/host_sim/rocketsim" ]; then rocketsim="$b/host_sim/rocketsim"; break; fi
-done
-if [[ " ${presets[*]} " == *" cortex-m7 "* ]] && [ -n "$rocketsim" ]; then
-  out=build/cortex-m7/pil.json
-  "$rocketsim" pil --json > "$out" || return 1
-  # Acceptance (docs/targets.md): landed like the native twin; a clean link; the instruction count within
-  # ROCKET_PIL_INSTRUCTION_BUDGET (per tick, median; default 5e6, the design target) and every tick within
-  # ROCKET_PIL_TICK_MAX (default 5e6: the design target holds for the worst tick too; 6.4e6 would be the
-  # 20 ms period at 480 MHz and CPI 1.5; the cold start is the pre-flight solve, before the first tick);
-  # the closed-loop trajectories agree within
-  # ROCKET_PIL_STATE_DIFF [m or rad].
-  /usr/bin/python3 - "$out" "${ROCKET_PIL_INSTRUCTION_BUDGET:-5e6}" "${ROCKET_PIL_STATE_DIFF:-1.0}" \
-    "${ROCKET_PIL_TICK_MAX:-5e6}" <<'PY'
+  rocketsim=""
+  for b in build/host-debug build/host-release; do
+    if [ -x "$b/host_sim/rocketsim" ]; then rocketsim="$b/host_sim/rocketsim"; break; fi
+  done
+  if [[ " ${presets[*]} " == *" cortex-m7 "* ]] && [ -n "$rocketsim" ]; then
+    out=build/cortex-m7/pil.json
+    "$rocketsim" pil --json > "$out" || return 1
+    # Acceptance (docs/targets.md): landed like the native twin; a clean link; the instruction count within
+    # ROCKET_PIL_INSTRUCTION_BUDGET (per tick, median; default 5e6, the design target) and every tick within
+    # ROCKET_PIL_TICK_MAX (default 5e6: the design target holds for the worst tick too; 6.4e6 would be the
+    # 20 ms period at 480 MHz and CPI 1.5; the cold start is the pre-flight solve, before the first tick);
+    # the closed-loop trajectories agree within
+    # ROCKET_PIL_STATE_DIFF [m or rad].
+    /usr/bin/python3 - "$out" "${ROCKET_PIL_INSTRUCTION_BUDGET:-5e6}" "${ROCKET_PIL_STATE_DIFF:-1.0}" \
+      "${ROCKET_PIL_TICK_MAX:-5e6}" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))
 budget, diff_limit, tick_max = float(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4])
@@ -81,22 +88,10 @@ failed = sum(not ok for ok in checks.values())
 print("pil: %d passed, %d failed" % (len(checks) - failed, failed))
 sys.exit(1 if failed else 0)
 PY
-else
-  echo "test-targets: PIL skipped (needs the cortex-m7 preset and a host build of rocketsim)"
-fi
+  else
+    echo "test-targets: PIL skipped (needs the cortex-m7 preset and a host build of rocketsim)"
+  fi
 }
-( stage pil run_pil ) > "$logs/pil.log" 2>&1 &
-pids[pil]=$!
-
-failed=()
-for name in "${presets[@]}" pil; do
-  wait "${pids[$name]}" || failed+=("$name")
-done
-for name in "${presets[@]}" pil; do
-  echo "==== $name"
-  cat "$logs/$name.log"
-done
-if [ ${#failed[@]} -ne 0 ]; then
-  echo "test-targets: failed: ${failed[*]}" >&2
-  exit 1
-fi
+jobs=()
+for p in "${presets[@]}"; do jobs+=("tests-$p" ctest --preset "$p" ---); done
+side_by_side "${jobs[@]}" pil run_pil

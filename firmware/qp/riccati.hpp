@@ -22,6 +22,7 @@
 
 #include <Eigen/Core>
 
+#include "firmware/common/noinline.hpp"
 #include "firmware/qp/qp_data.hpp"
 #include "firmware/qp/qp_workspace.hpp"
 
@@ -29,11 +30,7 @@
 // functions the compiler has to optimize (instrumented test builds otherwise take many minutes and
 // gigabytes per translation unit). Define ROCKET_QP_NOINLINE empty to let the compiler decide.
 #ifndef ROCKET_QP_NOINLINE
-#if defined(__GNUC__)
-#define ROCKET_QP_NOINLINE __attribute__((noinline))
-#else
-#define ROCKET_QP_NOINLINE
-#endif
+#define ROCKET_QP_NOINLINE ROCKET_NOINLINE
 #endif
 // Small per-stage kernels called inside those loops: optimized builds define ROCKET_QP_INLINE as
 // always-inline (firmware/CMakeLists.txt; the loop is the unit the compiler should optimize, a call
