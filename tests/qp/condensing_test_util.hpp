@@ -1,6 +1,7 @@
 #pragma once
-// Shared problems and comparison of the condensing tests (test_condensing.cpp,
-// test_full_condensing.cpp).
+// Shared problems and comparison of the condensing tests (test_condensing.cpp, test_full_condensing.cpp,
+// test_condensing_alloc.cpp); the problems and the conversions at SmallDims are compiled once
+// (condensing_test_util.cpp).
 
 #include <gtest/gtest.h>
 
@@ -8,6 +9,7 @@
 #include <cmath>
 
 #include "tests/qp/ipm_test_util.hpp"
+#include "tests/qp/qp_test_instances.hpp"
 
 namespace rocket::qp::condensing_test {
 
@@ -22,52 +24,17 @@ inline OcpQpSettings<double> tight_settings() {
 }
 
 constexpr int kN = 20;
-using Dims = OcpQpDims<4, 2, kN, 2, 2>;
+using Dims = test::SmallDims;
+static_assert(Dims::horizon == kN);
 using Data = OcpQpData<double, Dims>;
 using Sol = OcpQpSolution<double, Dims>;
 
 // Active input bounds, soft state bounds (one row soft, necessarily violated near x0; one hard),
 // one soft and one hard general row, an L1-only stage.
-inline Data mixed_problem(unsigned seed) {
-  auto d = test::random_ocp<Dims>(seed);
-  test::random_general_rows(d, seed + 1u);
-  d.idxbx = {0, 3};
-  d.soft_bx = {true, false};
-  d.soft_g = {true, false};
-  d.x0 << 2.0, -1.0, 0.5, 1.5;
-  for (auto& l : d.lbu) l.setConstant(-0.5);
-  for (auto& u : d.ubu) u.setConstant(0.5);
-  for (std::size_t k = 0; k <= static_cast<std::size_t>(kN); ++k) {
-    d.lbx[k] << -0.05, -3.0;
-    d.ubx[k] << 0.05, 3.0;
-    d.lg[k] << -0.2, -kInf;
-    d.ug[k] << 0.2, 4.0;
-  }
-  test::set_soft_weights(d, 10.0, 1.0);
-  d.Zl_bx[3].setZero();  // L1-only penalty on one stage
-  d.Zu_bx[3].setZero();
-  return d;
-}
+Data mixed_problem(unsigned seed);
 
 // Everything soft, tight boxes: many active and violated rows.
-inline Data soft_problem(unsigned seed) {
-  auto d = test::random_ocp<Dims>(seed);
-  test::random_general_rows(d, seed + 1u);
-  d.idxbx = {1, 2};
-  d.soft_bx = {true, true};
-  d.soft_g = {true, true};
-  d.x0 << 1.0, 0.8, -0.6, 0.5;
-  for (auto& l : d.lbu) l.setConstant(-0.4);
-  for (auto& u : d.ubu) u.setConstant(0.4);
-  for (std::size_t k = 0; k <= static_cast<std::size_t>(kN); ++k) {
-    d.lbx[k] << -0.3, -0.1;
-    d.ubx[k] << 0.3, 0.1;
-    d.lg[k] << -0.3, -0.8;
-    d.ug[k] << 0.3, 0.8;
-  }
-  test::set_soft_weights(d, 5.0, 0.5);
-  return d;
-}
+Data soft_problem(unsigned seed);
 
 template <typename V>
 double max_diff(const V& a, const V& b, double& scale) {
@@ -99,3 +66,9 @@ void expect_same_solution(const SolT& s, const SolT& ref) {
 }
 
 }  // namespace rocket::qp::condensing_test
+
+namespace rocket::qp::test {
+extern template OcpQpData<float, SmallDims> to_float<SmallDims>(const OcpQpData<double, SmallDims>&);
+extern template KktErrors kkt_errors<SmallDims>(const OcpQpData<double, SmallDims>&,
+                                                const OcpQpSolution<double, SmallDims>&);
+}  // namespace rocket::qp::test

@@ -12,6 +12,7 @@
 
 #include <Eigen/Dense>
 
+#include "firmware/common/noinline.hpp"
 #include "firmware/qp/qp_data.hpp"
 #include "firmware/qp/qp_solution.hpp"
 
@@ -147,8 +148,9 @@ template <typename Dims>
 double primal_deviation(const OcpQpSolution<double, Dims>& s, const Eigen::VectorXd& y) {
   return primal_deviation(to_dyn(s), y);
 }
+// noinline: an explicit instantiation declaration then keeps it out of the calling unit (condensing_test_util.hpp).
 template <typename Dims>
-KktErrors kkt_errors(const OcpQpData<double, Dims>& d, const OcpQpSolution<double, Dims>& s) {
+ROCKET_NOINLINE KktErrors kkt_errors(const OcpQpData<double, Dims>& d, const OcpQpSolution<double, Dims>& s) {
   return kkt_errors(to_dyn(d), to_dyn(s));
 }
 

@@ -8,9 +8,11 @@
 #include <limits>
 #include <memory>
 
+#include "firmware/common/noinline.hpp"
 #include "firmware/qp/ipm.hpp"
 #include "firmware/qp/qp_dims.hpp"
 #include "tests/qp/dense_reference.hpp"
+#include "tests/qp/qp_test_instances.hpp"
 #include "tests/qp/qp_test_problems.hpp"
 
 namespace rocket::qp::test {
@@ -27,7 +29,9 @@ template <typename Dims>
 struct Solver {
   std::unique_ptr<OcpQpIpm<double, Dims>> ipm = std::make_unique<OcpQpIpm<double, Dims>>();
   std::unique_ptr<OcpQpSolution<double, Dims>> sol = std::make_unique<OcpQpSolution<double, Dims>>();
-  QpStatus solve(const OcpQpData<double, Dims>& d, const OcpQpSettings<double>& s) { return ipm->solve(d, s, *sol); }
+  QpStatus solve(const OcpQpData<double, Dims>& d, const OcpQpSettings<double>& s) {
+    return compiled_solve(*ipm, d, s, *sol);
+  }
 };
 
 template <typename Dims>
@@ -82,7 +86,7 @@ void set_soft_weights(OcpQpData<double, Dims>& d, double Z, double z) {
 }
 
 template <typename Dims>
-OcpQpData<float, Dims> to_float(const OcpQpData<double, Dims>& d) {
+ROCKET_NOINLINE OcpQpData<float, Dims> to_float(const OcpQpData<double, Dims>& d) {
   OcpQpData<float, Dims> f;
   for (std::size_t k = 0; k < d.A.size(); ++k) {
     f.A[k] = d.A[k].template cast<float>();

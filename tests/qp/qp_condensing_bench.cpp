@@ -7,7 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include "firmware/qp/ipm.hpp"
-#include "firmware/qp/partial_condensing.hpp"
+#include "host_sim/qp_condensing/partial_condensing.hpp"
 #include "tests/qp/condensing_bench_common.hpp"
 
 namespace rocket::qp::bench {

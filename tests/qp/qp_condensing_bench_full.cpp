@@ -3,7 +3,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "firmware/qp/full_condensing.hpp"
+#include "host_sim/qp_condensing/full_condensing.hpp"
 #include "tests/qp/condensing_bench_common.hpp"
 
 namespace rocket::qp::bench {

@@ -1,7 +1,7 @@
 // Every QP-solver entry point runs without touching the heap: Eigen's runtime malloc check is armed
 // and global operator new / malloc / calloc / realloc are counted (malloc family via the linker's
-// --wrap; tests/support/alloc_counter.hpp).
-#define EIGEN_RUNTIME_NO_MALLOC
+// --wrap; tests/support/alloc_counter.hpp). EIGEN_RUNTIME_NO_MALLOC comes from qp_test_instances, so the
+// solvers compiled there carry the check too.
 #include <Eigen/Core>
 
 #include <gtest/gtest.h>
@@ -12,8 +12,9 @@
 #include "firmware/qp/ipm.hpp"
 #include "firmware/qp/qp_dims.hpp"
 #include "firmware/qp/riccati.hpp"
-#include "tests/support/alloc_counter.hpp"
+#include "tests/qp/qp_test_instances.hpp"
 #include "tests/qp/qp_test_problems.hpp"
+#include "tests/support/alloc_counter.hpp"
 
 namespace rocket::qp::test {
 namespace {
@@ -39,14 +40,14 @@ TEST(QpAlloc, IpmSolveColdWarmAndSensitivityAllocateNothing) {
   auto du = std::make_unique<std::array<Eigen::Matrix<double, 2, 1>, 100>>();
   auto dx = std::make_unique<std::array<Eigen::Matrix<double, 6, 1>, 101>>();
   auto settings = default_settings<double>();
-  ASSERT_EQ(ipm->solve(d, settings, *sol), QpStatus::Solved);  // first call (may touch anything)
+  ASSERT_EQ(test::compiled_solve(*ipm, d, settings, *sol), QpStatus::Solved);  // first call (may touch anything)
 
   QpStatus cold = QpStatus::InvalidInput, warm = QpStatus::InvalidInput;
-  EXPECT_EQ(allocations_during([&] { cold = ipm->solve(d, settings, *sol); }), 0);
+  EXPECT_EQ(allocations_during([&] { cold = test::compiled_solve(*ipm, d, settings, *sol); }), 0);
   EXPECT_EQ(cold, QpStatus::Solved);
   settings.warm_start = true;
   sol->shift();
-  EXPECT_EQ(allocations_during([&] { warm = ipm->solve(d, settings, *sol); }), 0);
+  EXPECT_EQ(allocations_during([&] { warm = test::compiled_solve(*ipm, d, settings, *sol); }), 0);
   EXPECT_EQ(warm, QpStatus::Solved);
   const Eigen::Matrix<double, 6, 1> dx0 = Eigen::Matrix<double, 6, 1>::Constant(0.1);
   double k00 = 0.0;
@@ -60,7 +61,7 @@ TEST(QpAlloc, IpmSolveColdWarmAndSensitivityAllocateNothing) {
   auto bad = std::make_unique<OcpQpData<double, Dims>>(d);
   bad->A[7](0, 0) = std::numeric_limits<double>::quiet_NaN();
   QpStatus invalid = QpStatus::Solved;
-  EXPECT_EQ(allocations_during([&] { invalid = ipm->solve(*bad, settings, *sol); }), 0);
+  EXPECT_EQ(allocations_during([&] { invalid = test::compiled_solve(*ipm, *bad, settings, *sol); }), 0);
   EXPECT_EQ(invalid, QpStatus::InvalidInput);
 }
 
@@ -82,9 +83,9 @@ TEST(QpAlloc, FloatSolveAllocatesNothing) {
   auto ipm = std::make_unique<OcpQpIpm<float, Dims>>();
   auto sol = std::make_unique<OcpQpSolution<float, Dims>>();
   const auto settings = default_settings<float>();
-  ASSERT_EQ(ipm->solve(*d, settings, *sol), QpStatus::Solved);
+  ASSERT_EQ(test::compiled_solve(*ipm, *d, settings, *sol), QpStatus::Solved);
   QpStatus st = QpStatus::InvalidInput;
-  EXPECT_EQ(allocations_during([&] { st = ipm->solve(*d, settings, *sol); }), 0);
+  EXPECT_EQ(allocations_during([&] { st = test::compiled_solve(*ipm, *d, settings, *sol); }), 0);
   EXPECT_EQ(st, QpStatus::Solved);
 }
 

@@ -72,7 +72,7 @@ TEST(QpIpm, FloatSolvesWellScaledProblemToFloatPrecision) {
   const auto f = to_float(d);
   auto ipm = std::make_unique<OcpQpIpm<float, Dims>>();
   auto sol = std::make_unique<OcpQpSolution<float, Dims>>();
-  ASSERT_EQ(ipm->solve(f, default_settings<float>(), *sol), QpStatus::Solved);
+  ASSERT_EQ(test::compiled_solve(*ipm, f, default_settings<float>(), *sol), QpStatus::Solved);
   double dev = 0.0;
   for (std::size_t k = 0; k < 20; ++k) {
     dev = std::max(dev, (sol->u[k].cast<double>() - ref.sol->u[k]).lpNorm<Eigen::Infinity>());

@@ -21,6 +21,7 @@
 
 #include <Eigen/Core>
 
+#include "firmware/common/noinline.hpp"
 #include "firmware/qp/ipm.hpp"  // kBoundInfinity, ROCKET_QP_NOINLINE
 #include "firmware/qp/qp_settings.hpp"
 #include "firmware/qp/qp_status.hpp"
@@ -85,7 +86,7 @@ class DenseQpIpm {
 
   // Same contract as OcpQpIpm::solve: warm start from sol (primal and dual) with
   // settings.warm_start; on return sol holds the last (finite) iterate and the status.
-  [[nodiscard]] QpStatus solve(const Data& d, const Settings& s, Sol& sol) {
+  [[nodiscard]] ROCKET_NOINLINE QpStatus solve(const Data& d, const Settings& s, Sol& sol) {
     sol.iterations = 0;
     if (!validate(d, s)) {
       sol.status = QpStatus::InvalidInput;

@@ -23,12 +23,13 @@
 
 #include <Eigen/Core>
 
-#include "firmware/qp/dense_ipm.hpp"
-#include "firmware/qp/partial_condensing.hpp"  // ocp_qp_objective
+#include "firmware/common/noinline.hpp"
 #include "firmware/qp/qp_data.hpp"
 #include "firmware/qp/qp_settings.hpp"
 #include "firmware/qp/qp_solution.hpp"
 #include "firmware/qp/qp_status.hpp"
+#include "host_sim/qp_condensing/dense_ipm.hpp"
+#include "host_sim/qp_condensing/partial_condensing.hpp"  // ocp_qp_objective
 
 namespace rocket::qp {
 
@@ -50,7 +51,7 @@ class FullCondenser {
   using DenseSolution = DenseQpSolution<T, NV, NC>;
 
   // Returns false if idxbx is out of range (other invalid input carries over to dd).
-  [[nodiscard]] bool condense(const Data& d, DenseData& dd) {
+  [[nodiscard]] ROCKET_NOINLINE bool condense(const Data& d, DenseData& dd) {
     for (std::size_t i = 0; i < static_cast<std::size_t>(NBX); ++i)
       if (d.idxbx[i] < 0 || d.idxbx[i] >= NX) return false;
     forward(d);
@@ -101,7 +102,7 @@ class FullCondenser {
   // Dense solution -> stage solution: inputs, states by forward simulation from x0, row
   // multipliers and slacks 1:1, pi by the adjoint recursion (stationarity in x_N, ..., x_1),
   // objective from the stage data; iterations, residuals and status copied.
-  void expand(const Data& d, const DenseSolution& ds, Solution& sol) const {
+  ROCKET_NOINLINE void expand(const Data& d, const DenseSolution& ds, Solution& sol) const {
     sol.x[0] = d.x0;
     for (std::size_t k = 0; k <= Ns; ++k) {
       const int ki = static_cast<int>(k);
@@ -152,7 +153,7 @@ class FullCondenser {
   }
 
   // Stage solution -> dense point (warm start): v = stacked inputs, row multipliers / slacks 1:1.
-  void condense_solution(const Solution& sol, DenseSolution& ds) const {
+  ROCKET_NOINLINE void condense_solution(const Solution& sol, DenseSolution& ds) const {
     ds.set_zero();
     for (std::size_t k = 0; k <= Ns; ++k) {
       const int ki = static_cast<int>(k);
@@ -239,7 +240,7 @@ class FullCondensingQpSolver {
   using Solution = OcpQpSolution<T, Dims>;
   static constexpr int NV = Condenser::NV, NC = Condenser::NC;
 
-  [[nodiscard]] QpStatus solve(const Data& d, const Settings& s, Solution& sol) {
+  [[nodiscard]] ROCKET_NOINLINE QpStatus solve(const Data& d, const Settings& s, Solution& sol) {
     sol.iterations = 0;
     if (!condenser_.condense(d, ddata_)) {
       sol.status = QpStatus::InvalidInput;

@@ -32,6 +32,7 @@
 
 #include <Eigen/Core>
 
+#include "firmware/common/noinline.hpp"
 #include "firmware/qp/ipm.hpp"
 #include "firmware/qp/qp_data.hpp"
 #include "firmware/qp/qp_dims.hpp"
@@ -107,7 +108,7 @@ class PartialCondenser {
   // Stage QP -> block QP. Returns false (bd unspecified) if idxbx is out of range; every other
   // invalid input (NaN, lb > ub on hard rows, bad weights) carries over to bd and is reported by
   // the block solver.
-  [[nodiscard]] bool condense(const Data& d, BlockData& bd) {
+  [[nodiscard]] ROCKET_NOINLINE bool condense(const Data& d, BlockData& bd) {
     for (std::size_t i = 0; i < static_cast<std::size_t>(NBX); ++i)
       if (d.idxbx[i] < 0 || d.idxbx[i] >= NX) return false;
     bd.idxbx = d.idxbx;
@@ -128,7 +129,7 @@ class PartialCondenser {
   // the block state), slacks and row multipliers (1:1), pi at block ends (1:1) and inside blocks
   // from the adjoint (stationarity in x_k) recursion, objective from the stage data. Iterations,
   // residuals (those of the block QP) and status are copied.
-  void expand(const Data& d, const BlockSolution& bs, Solution& sol) const {
+  ROCKET_NOINLINE void expand(const Data& d, const BlockSolution& bs, Solution& sol) const {
     for (std::size_t K = 0; K < Nbs; ++K) {
       const std::size_t k0 = K * NBs;
       sol.x[k0] = K == 0 ? d.x0 : bs.x[K];
@@ -201,7 +202,7 @@ class PartialCondenser {
 
   // Stage solution -> block solution (the inverse map of expand(), used for warm starts): block
   // inputs stacked, X_K = x_{K*NB}, Pi_K = pi_{K*NB+NB-1}, row multipliers and slacks 1:1.
-  void condense_solution(const Solution& sol, BlockSolution& bs) const {
+  ROCKET_NOINLINE void condense_solution(const Solution& sol, BlockSolution& bs) const {
     for (std::size_t K = 0; K <= Nbs; ++K) {
       const std::size_t k0 = K * NBs;
       bs.x[K] = sol.x[k0];
@@ -401,7 +402,7 @@ class PartialCondensingQpSolver {
   using Solution = OcpQpSolution<T, Dims>;
   static constexpr int block_size = NB;
 
-  [[nodiscard]] QpStatus solve(const Data& d, const Settings& s, Solution& sol) {
+  [[nodiscard]] ROCKET_NOINLINE QpStatus solve(const Data& d, const Settings& s, Solution& sol) {
     sol.iterations = 0;
     if (!condenser_.condense(d, bdata_)) {
       sol.status = QpStatus::InvalidInput;
