@@ -6,6 +6,7 @@
 #include <variant>
 #include <vector>
 
+#include "firmware/generated/rocket_dims.hpp"
 #include "host_sim/common/format.hpp"
 #include "host_sim/scenario/compiled_dims.hpp"
 #include "host_sim/scenario/scenario_error.hpp"
@@ -84,6 +85,42 @@ void check_vehicle_limits(const std::string& section, const VehicleConfig& v) {
   }
 }
 
+// The controller's vehicle must be able to hover: thrust_max above its weight. (A heavier [plant] is a
+// legitimate dispersion and stays allowed.)
+void check_can_lift(const VehicleConfig& v) {
+  const double weight = v.mass * v.gravity;  // [N]
+  if (!(v.thrust_max > weight)) {
+    fail(ScenarioErrorKind::OutOfRange, "vehicle.thrust_max",
+         "vehicle.thrust_max (" + format_double(v.thrust_max) + " N) cannot lift vehicle.mass (" +
+             format_double(v.mass) + " kg, weight " + format_short(weight) + " N)");
+  }
+}
+
+// The initial state must be physically possible and inside the simulation's divergence limits: the lowest
+// point of the body (the truth's geometry, model::lowest_point_height) at or above the ground.
+void check_initial_state(const Scenario& s) {
+  const Vec6& x = s.initial.state;
+  const double lowest = model::lowest_point_height(x, s.plant);  // [m]
+  if (lowest < 0.0) {
+    fail(ScenarioErrorKind::OutOfRange, "initial.state",
+         "initial.state puts the body below the ground (lowest point at " + format_short(lowest) +
+             " m for y = " + format_double(x(gen::kY)) + ", alpha = " + format_double(x(gen::kAlpha)) + ")");
+  }
+  const SimulationConfig& sim = s.simulation;
+  if (std::abs(x(gen::kX) - s.target.x) > sim.max_distance || std::abs(x(gen::kY)) > sim.max_distance) {
+    fail(ScenarioErrorKind::OutOfRange, "initial.state",
+         "initial.state is beyond simulation.max_distance (" + format_double(sim.max_distance) + " m) from the pad");
+  }
+  if (std::abs(x(gen::kVx)) > sim.max_speed || std::abs(x(gen::kVy)) > sim.max_speed) {
+    fail(ScenarioErrorKind::OutOfRange, "initial.state",
+         "initial.state speed is beyond simulation.max_speed (" + format_double(sim.max_speed) + " m/s)");
+  }
+  if (std::abs(x(gen::kAlphaRate)) > sim.max_alpha_rate) {
+    fail(ScenarioErrorKind::OutOfRange, "initial.state[5]",
+         "initial.state[5] is beyond simulation.max_alpha_rate (" + format_double(sim.max_alpha_rate) + " rad/s)");
+  }
+}
+
 void check_alpha_bound(const std::string& section, const FormulationConfig& f) {
   if (f.alpha_bound_enabled && !(f.alpha_max > 0.0)) {
     fail(ScenarioErrorKind::OutOfRange, section + ".alpha_max",
@@ -146,6 +183,8 @@ void validate(const Scenario& s) {
   });
   check_vehicle_limits("vehicle", s.vehicle);
   check_vehicle_limits("plant", s.plant);
+  check_can_lift(s.vehicle);
+  check_initial_state(s);
   check_alpha_bound("formulation.paper", s.formulation.paper);
   check_alpha_bound("formulation.landing", s.formulation.landing);
   check_thrust_floor("formulation.paper", s.formulation.paper, s.vehicle);

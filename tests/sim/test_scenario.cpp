@@ -213,6 +213,29 @@ TEST(SimScenario, OutOfRangeNamesKeyAndValue) {
       << alpha.what();
 }
 
+TEST(SimScenario, PhysicallyImpossibleScenariosAreRejected) {
+  // the body below the ground, judged by its lowest point (not by y): y = -50; y = -3 tilted by 0.5 rad
+  const ScenarioError below = parse_error("[initial]\nstate = [100.0, -50.0, 0.0, 0.0, 0.0, 0.0]\n");
+  EXPECT_EQ(below.key(), "initial.state");
+  EXPECT_EQ(below.line(), 2);
+  EXPECT_NE(std::string(below.what()).find("below the ground"), std::string::npos) << below.what();
+  const ScenarioError tilted = parse_error("[initial]\nstate = [100.0, -3.0, 0.5, 0.0, 0.0, 0.0]\n");
+  EXPECT_EQ(tilted.key(), "initial.state");
+  // standing upright on the pad is possible (lowest point exactly 0), and so is y = -1 tilted by 1 rad (the
+  // centre of mass is lower than upright, the lowest corner 1.3 m above the ground)
+  EXPECT_NO_THROW(parse_scenario("[initial]\nstate = [400.0, 0.0, 0.0, 0.0, 0.0, 0.0]\n", "scen.toml"));
+  EXPECT_NO_THROW(parse_scenario("[initial]\nstate = [400.0, -1.0, 1.0, 0.0, 0.0, 0.0]\n", "scen.toml"));
+  // a vehicle that cannot lift itself: 80 kg, 600 N
+  const ScenarioError heavy = parse_error("[vehicle]\nmass = 80.0\n");
+  EXPECT_EQ(heavy.key(), "vehicle.thrust_max");
+  EXPECT_NE(std::string(heavy.what()).find("cannot lift vehicle.mass"), std::string::npos) << heavy.what();
+  // a heavy plant is a legitimate dispersion
+  EXPECT_NO_THROW(parse_scenario("[plant]\nmass = 80.0\n", "scen.toml"));
+  // a start the simulator would call diverged at once
+  const ScenarioError far = parse_error("[initial]\nstate = [100.0, 600.0, 0.0, 2000.0, 0.0, 0.0]\n");
+  EXPECT_NE(std::string(far.what()).find("simulation.max_speed"), std::string::npos) << far.what();
+}
+
 TEST(SimScenario, NonFiniteValues) {
   const ScenarioError e = parse_error("[vehicle]\nmass = inf\n");
   EXPECT_EQ(e.kind(), ScenarioErrorKind::NonFinite);
