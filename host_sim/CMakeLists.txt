@@ -13,6 +13,7 @@ add_library(rocket_sim STATIC
   scenario/scenario_json.cpp
   scenario/scenario_loader.cpp
   scenario/scenario_reference.cpp
+  scenario/scenario_toml.cpp
   plant/disturbance.cpp
   plant/plant.cpp
   plant/plant_factory.cpp
@@ -57,12 +58,27 @@ if(TARGET PkgConfig::IPOPT)
   target_compile_definitions(rocket_sim_controllers PRIVATE ROCKET_HAVE_IPOPT=1)
 endif()
 
+# Monte Carlo campaigns (host_sim/montecarlo/, `rocketsim montecarlo`):
+#   rocket_campaign    campaign files and the portable sampler (no controller: the campaign fuzzer links it)
+#   rocket_montecarlo  per-run rows, the summary, the fingerprint and the thread pool that flies the runs
+find_package(Threads REQUIRED)
+add_library(rocket_campaign STATIC montecarlo/campaign.cpp montecarlo/sampler.cpp)
+target_link_libraries(rocket_campaign PUBLIC rocket_sim PRIVATE rocket_warnings tomlplusplus::tomlplusplus)
+add_library(rocket_montecarlo STATIC
+  montecarlo/campaign_runner.cpp
+  montecarlo/campaign_summary.cpp
+  montecarlo/fingerprint.cpp
+  montecarlo/run_row.cpp)
+target_link_libraries(rocket_montecarlo
+  PUBLIC rocket_campaign rocket_sim_controllers Threads::Threads
+  PRIVATE rocket_warnings)
+
 add_executable(rocketsim
   cli/main.cpp
   cli/human_summary.cpp
-  cli/simulate_command.cpp
-  cli/stub_commands.cpp)
-target_link_libraries(rocketsim PRIVATE rocket_sim_controllers CLI11::CLI11 rocket_warnings)
+  cli/montecarlo_command.cpp
+  cli/simulate_command.cpp)
+target_link_libraries(rocketsim PRIVATE rocket_montecarlo rocket_sim_controllers CLI11::CLI11 rocket_warnings)
 target_compile_definitions(rocketsim PRIVATE ROCKET_VERSION="${PROJECT_VERSION}")
 target_sources(rocketsim PRIVATE cli/verify_command.cpp)
 # rocketsim pil: the controller on the emulated flight target (host_sim/pil/, docs/targets.md)

@@ -21,7 +21,12 @@ add_library(rocket_test_alloc_counter STATIC support/alloc_counter.cpp)
 target_link_libraries(rocket_test_alloc_counter PUBLIC rocket_firmware PRIVATE rocket_warnings)
 target_link_options(rocket_test_alloc_counter INTERFACE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
 
-foreach(area model qp mpc app sim codegen ipopt comm scripts)
+if(ROCKET_FUZZ)  # the fuzz preset builds the harnesses only (scripts/fuzz.sh)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
+foreach(area model qp mpc app sim montecarlo codegen ipopt comm scripts)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

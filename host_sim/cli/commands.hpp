@@ -42,7 +42,4 @@ struct SimulateOptions {
 // UnknownChoiceError) on bad input.
 int run_simulate(const SimulateOptions& options);
 
-// The subcommands that exist in the interface but not in this build: throws CommandError(kExitNotImplemented).
-[[noreturn]] void not_implemented(const std::string& subcommand);
-
 }  // namespace rocket::sim::cli

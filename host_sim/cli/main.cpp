@@ -3,6 +3,7 @@
 // one-line error on stderr naming the option, file or key.
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
 #include <cstring>
 #include <iostream>
 #include <string>
@@ -11,6 +12,7 @@
 
 #include "host_sim/cli/bench_command.hpp"
 #include "host_sim/cli/commands.hpp"
+#include "host_sim/cli/montecarlo_command.hpp"
 #include "host_sim/cli/pil_command.hpp"
 #include "host_sim/cli/verify_command.hpp"
 #include "host_sim/common/errors.hpp"
@@ -135,17 +137,32 @@ int main(int argc, char** argv) {
       ->type_name("DIR");
   bench->add_flag("--quiet", bench_opts.quiet, "no progress messages on stderr");
 
-  // montecarlo
-  long mc_runs = 0;
-  long mc_seed = 0;
-  long mc_jobs = 0;
-  std::string mc_shard;
-  bool mc_json = false;
-  CLI::App* montecarlo = app.add_subcommand("montecarlo", "dispersed landings over the envelope");
-  montecarlo->add_option("--runs", mc_runs, "number of runs")->required()->type_name("N")->check(CLI::PositiveNumber);
-  montecarlo->add_option("--seed", mc_seed, "random seed")->type_name("S")->check(CLI::NonNegativeNumber);
-  montecarlo->add_option("--jobs", mc_jobs, "parallel jobs")->type_name("J")->check(CLI::PositiveNumber);
-  montecarlo->add_option("--shard", mc_shard, "run shard I of K (0 <= I < K)")
+  // montecarlo (docs/cli.md; host_sim/montecarlo/)
+  rocket::sim::cli::MonteCarloOptions mc;
+  std::int64_t mc_runs = 0;
+  std::int64_t mc_replay = 0;
+  CLI::App* montecarlo = app.add_subcommand("montecarlo", "dispersion campaign of landings (and: montecarlo merge)");
+  CLI::Option* mc_runs_opt = montecarlo->add_option("--runs", mc_runs, "number of runs (default: the campaign's)")
+                                 ->type_name("N")
+                                 ->check(CLI::Range(std::int64_t{1}, std::int64_t{100000000}));
+  montecarlo->add_option("--campaign", mc.campaign, "built-in campaign (nominal, stretch, dispersed) or file")
+      ->type_name("NAME|FILE");
+  montecarlo->add_option("--seed", mc.seed, "campaign seed (default 1)")->type_name("S");
+  montecarlo->add_option("--jobs", mc.jobs, "threads (default: the cores)")->type_name("J")->check(CLI::Range(1, 1024));
+  montecarlo->add_option("--out", mc.out_dir, "write DIR/rows.csv, summary.json, shard.json, timing.*, figures")
+      ->type_name("DIR");
+  montecarlo->add_option("--controller", mc.controller, "controller (default rti)")
+      ->type_name("NAME")
+      ->check(CLI::IsMember(rocket::sim::controller_registry().names()));
+  montecarlo->add_option("--plant", mc.plant, "simulated truth (default rk4)")
+      ->type_name("NAME")
+      ->check(CLI::IsMember(rocket::sim::plant_names()));
+  CLI::Option* mc_replay_opt =
+      montecarlo->add_option("--replay", mc_replay, "fly run I alone into --out DIR (scenario, log, figures)")
+          ->type_name("I")
+          ->check(CLI::NonNegativeNumber);
+  montecarlo->add_flag("--quiet", mc.quiet, "no progress on stderr");
+  montecarlo->add_option("--shard", mc.shard, "run shard I of K (0 <= I < K): the runs i with i % K == I")
       ->type_name("I/K")
       ->check(CLI::Validator(
           [](std::string& value) -> std::string {
@@ -160,7 +177,13 @@ int main(int argc, char** argv) {
             return "";
           },
           "I/K"));
-  montecarlo->add_flag("--json", mc_json, "print the result as one JSON object on stdout");
+  montecarlo->add_flag("--json", mc.json, "print the summary as one JSON object on stdout");
+  rocket::sim::cli::MergeOptions merge_opts;
+  CLI::App* merge = montecarlo->add_subcommand("merge", "combine shard directories into one campaign output");
+  merge->add_option("dirs", merge_opts.dirs, "shard output directories")->required()->type_name("DIR...");
+  merge->add_option("--out", merge_opts.out_dir, "output directory")->required()->type_name("DIR");
+  merge->add_flag("--json", merge_opts.json, "print the summary as one JSON object on stdout");
+  merge->add_flag("--quiet", merge_opts.quiet, "no messages on stderr");
 
   // pil
   std::string pil_target = "cortex-m7";
@@ -199,8 +222,17 @@ int main(int argc, char** argv) {
       bench_opts.run.lock_memory = !bench_no_mlock;
       return rocket::sim::cli::run_bench_command(bench_opts);
     }
+    if (merge->parsed()) {
+      return rocket::sim::cli::run_montecarlo_merge(merge_opts);
+    }
     if (montecarlo->parsed()) {
-      rocket::sim::cli::not_implemented("montecarlo");
+      if (mc_runs_opt->count() > 0) {
+        mc.runs = mc_runs;
+      }
+      if (mc_replay_opt->count() > 0) {
+        mc.replay = mc_replay;
+      }
+      return rocket::sim::cli::run_montecarlo(mc);
     }
     if (pil->parsed()) {
       return rocket::sim::cli::run_pil({pil_target, pil_scenario, pil_firmware, pil_json});

@@ -1,4 +1,5 @@
 #include "host_sim/scenario/scenario_loader.hpp"
+#include "host_sim/scenario/scenario_table.hpp"
 
 #include <toml++/toml.h>
 
@@ -317,6 +318,11 @@ Scenario parse_scenario(std::string_view text, const std::string& source, const 
     throw ScenarioError(ScenarioErrorKind::Syntax, source, "", static_cast<int>(begin.line),
                         static_cast<int>(begin.column), "TOML syntax error: " + std::string(e.description()));
   }
+  Loader loader(root, source);
+  return loader.run(base);
+}
+
+Scenario parse_scenario_table(const toml::table& root, const std::string& source, const Scenario& base) {
   Loader loader(root, source);
   return loader.run(base);
 }

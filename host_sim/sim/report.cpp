@@ -64,6 +64,7 @@ nlohmann::ordered_json to_json(const SimulationReport& r) {
   j["command_bounds_violated"] = r.command_bounds_violated;
   j["nonfinite_commands"] = r.nonfinite_commands;
   j["plant_clamps"] = r.plant_clamps;
+  j["thrust_impulse"] = r.thrust_impulse;
   j["solve_us"] = stats_json(r.solve_us);
   j["iterations"] = stats_json(r.iterations);
   j["status_counts"] = nlohmann::ordered_json::object();

@@ -4,13 +4,15 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
-#include <random>
 #include <utility>
+
+#include "host_sim/common/portable_random.hpp"
 
 namespace rocket::sim {
 namespace {
 
-// Measurement noise: zero-mean Gaussian per component with disturbance.noise_std, seeded by disturbance.seed.
+// Measurement noise: zero-mean Gaussian per component with disturbance.noise_std, seeded by disturbance.seed
+// (portable: the same seed gives the same noise on every platform).
 class MeasurementNoise {
  public:
   explicit MeasurementNoise(const DisturbanceConfig& d)
@@ -23,7 +25,7 @@ class MeasurementNoise {
     Vec6 m = s;
     for (int i = 0; i < kStateSize; ++i) {
       if (std_(i) > 0.0) {
-        m(i) += std_(i) * normal_(rng_);
+        m(i) += std_(i) * rng_.normal();
       }
     }
     return m;
@@ -32,8 +34,7 @@ class MeasurementNoise {
  private:
   Vec6 std_;
   bool active_;
-  std::mt19937_64 rng_;
-  std::normal_distribution<double> normal_{0.0, 1.0};
+  Xoshiro256ss rng_;
 };
 
 }  // namespace
@@ -118,7 +119,9 @@ SimulationResult simulate(const Scenario& scenario, Controller& controller, Plan
     actuator(gen::kNozzle) += dist.nozzle_bias;
 
     const double t_next = static_cast<double>(k + 1) * period;
-    const PlantAdvance adv = plant.advance(actuator, t_next - plant.time());
+    const double t_before = plant.time();
+    const PlantAdvance adv = plant.advance(actuator, t_next - t_before);
+    rep.thrust_impulse += adv.applied(gen::kThrust) * (plant.time() - t_before);
     rec.applied = adv.applied;
     rec.plant_clamped = adv.clamped;
     rep.plant_clamps += adv.clamped ? 1 : 0;

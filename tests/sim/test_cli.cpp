@@ -167,6 +167,34 @@ TEST(SimCli, BadScenarioKeyIsNamed) {
   EXPECT_NE(q.err.find("vehicle.mass must be > 0 (got -3)"), std::string::npos) << q.err;
 }
 
+TEST(SimCli, ImpossibleScenarioFailsWithoutOutputFiles) {
+  for (const char* text : {"[initial]\nstate = [100.0, -50.0, 0.0, 0.0, 0.0, 0.0]\n", "[vehicle]\nmass = 80.0\n"}) {
+    const fs::path scen = write_scenario("impossible.toml", text);
+    const fs::path out = temp_dir() / "impossible_out";
+    fs::remove_all(out);
+    const CliRun r = rocketsim("simulate --controller pd --json --scenario " + scen.string() + " --out " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << text;
+    EXPECT_TRUE(one_line(r.err)) << r.err;
+    EXPECT_NE(r.err.find("impossible.toml:"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << text;
+  }
+}
+
+TEST(SimCli, MonteCarloCampaignErrorsAreOneLine) {
+  const fs::path bad = write_scenario("bad_campaign.toml", "name = \"x\"\n[dispersion]\nthrust_scale = [1.2, 0.8]\n");
+  const CliRun r = rocketsim("montecarlo --campaign " + bad.string() + " --runs 2 --json");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(one_line(r.err)) << r.err;
+  EXPECT_NE(r.err.find("dispersion.thrust_scale"), std::string::npos) << r.err;
+  EXPECT_TRUE(nlohmann::json::parse(r.out).contains("error"));
+  const CliRun unknown = rocketsim("montecarlo --campaign nosuch --runs 2");
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_NE(unknown.err.find("nominal"), std::string::npos) << unknown.err;
+  const CliRun replay = rocketsim("montecarlo --runs 2 --replay 1");
+  EXPECT_EQ(replay.exit_code, 2);
+  EXPECT_NE(replay.err.find("--replay"), std::string::npos) << replay.err;
+}
+
 TEST(SimCli, MissingScenarioFileIsNamed) {
   const CliRun r = rocketsim("simulate --controller pd --scenario /nonexistent/none.toml");
   EXPECT_EQ(r.exit_code, 2);
@@ -175,8 +203,7 @@ TEST(SimCli, MissingScenarioFileIsNamed) {
 }
 
 TEST(SimCli, UnimplementedSubcommandsFailClearly) {
-  for (const char* args : {"montecarlo --runs 3 --json",
-                           "simulate --controller pd --plant chipmunk --json"}) {
+  for (const char* args : {"simulate --controller pd --plant chipmunk --json"}) {
     const CliRun r = rocketsim(args);
     EXPECT_EQ(r.exit_code, 4) << args;
     EXPECT_TRUE(one_line(r.err)) << args << ": " << r.err;
@@ -186,7 +213,7 @@ TEST(SimCli, UnimplementedSubcommandsFailClearly) {
 }
 
 TEST(SimCli, SubcommandOptionsAreChecked) {
-  const CliRun runs = rocketsim("montecarlo");
+  const CliRun runs = rocketsim("montecarlo --runs 0");
   EXPECT_EQ(runs.exit_code, 2);
   EXPECT_NE(runs.err.find("--runs"), std::string::npos) << runs.err;
   const CliRun shard = rocketsim("montecarlo --runs 4 --shard 3/2");

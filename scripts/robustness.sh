@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Runs the built-in campaigns with the host release build and writes docs/robustness.md from their outputs.
+# Usage: scripts/robustness.sh [NOMINAL_RUNS [STRETCH_RUNS [DISPERSED_RUNS]]]
+#   (default: each campaign's own run count, 1000)
+# Outputs stay in build/robustness/<campaign>/ (rows.csv, summary.json, figures).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+counts=("${1:-}" "${2:-}" "${3:-}")
+cmake --preset host-release >&2
+cmake --build --preset host-release --target rocketsim >&2
+dirs=()
+i=0
+for c in nominal stretch dispersed; do
+  runs=()
+  if [ -n "${counts[$i]}" ]; then runs=(--runs "${counts[$i]}"); fi
+  i=$((i + 1))
+  build/host-release/host_sim/rocketsim montecarlo --campaign "$c" "${runs[@]}" --seed 1 --out "build/robustness/$c" \
+    > /dev/null
+  dirs+=("build/robustness/$c")
+done
+scripts/robustness-report.py "${dirs[@]}" > docs/robustness.md
+echo "wrote docs/robustness.md" >&2
