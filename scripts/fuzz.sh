@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer harnesses (preset fuzz, clang + ASan + UBSan) and runs each for a bounded time on a
+# copy of its seed corpus (tests/fuzz/corpus/<name>; new inputs stay in build/fuzz/corpus-<name>).
+# Usage: scripts/fuzz.sh [SECONDS_EACH] [JOBS]   (default 60 s each, the harnesses two at a time)
+# Exit non-zero on any finding (the crashing input is saved in build/fuzz/ as crash-*).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-60}
+jobs=${2:-2}
+scripts/install-deps.sh fuzz
+cmake --preset fuzz >&2
+cmake --build --preset fuzz --target fuzz_frame_decoder fuzz_scenario fuzz_campaign >&2
+run_one() {
+  local name=$1 seconds=$2
+  local corpus=build/fuzz/corpus-$name
+  mkdir -p "$corpus"
+  cp -n tests/fuzz/corpus/"$name"/* "$corpus"/ 2>/dev/null || true
+  local rc=0
+  (cd build/fuzz && ./tests/fuzz/fuzz_"$name" -max_total_time="$seconds" -print_final_stats=1 \
+     -artifact_prefix=crash-"$name"- "corpus-$name" > "fuzz-$name.log" 2>&1) || rc=$?
+  grep -E "stat::number_of_executed_units|ERROR|SUMMARY" "build/fuzz/fuzz-$name.log" | sed "s/^/fuzz_$name: /" >&2
+  return "$rc"
+}
+export -f run_one
+status=0
+printf '%s\n' frame_decoder scenario campaign | xargs -P "$jobs" -I{} bash -c "run_one {} $seconds" || status=$?
+exit "$status"
