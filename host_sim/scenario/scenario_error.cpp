@@ -1,5 +1,6 @@
 #include "host_sim/scenario/scenario_error.hpp"
 
+#include <string>
 #include <utility>
 
 namespace rocket::sim {
@@ -18,15 +19,37 @@ const char* to_string(ScenarioErrorKind kind) {
   return "unknown";
 }
 
+namespace {
+
+// Messages are one line: line breaks of library texts (toml++'s syntax errors) become "; ".
+std::string one_line(const std::string& s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '\r' || s[i] == '\n') {
+      while (i + 1 < s.size() && (s[i + 1] == '\r' || s[i + 1] == '\n')) {
+        ++i;
+      }
+      if (i + 1 < s.size()) {
+        out += "; ";
+      }
+    } else {
+      out += s[i];
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 ScenarioError::ScenarioError(ScenarioErrorKind kind, std::string file, std::string key, int line, int column,
                              std::string detail)
-    : std::runtime_error(compose(file, line, column, detail)),
+    : std::runtime_error(compose(file, line, column, one_line(detail))),
       kind_(kind),
       file_(std::move(file)),
       key_(std::move(key)),
       line_(line),
       column_(column),
-      detail_(std::move(detail)) {}
+      detail_(one_line(detail)) {}
 
 ScenarioError ScenarioError::located(const std::string& file, int line, int column) const {
   return ScenarioError(kind_, file, key_, line, column, detail_);

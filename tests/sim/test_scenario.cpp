@@ -281,8 +281,12 @@ TEST(SimScenario, MissingFileNamesIt) {
 
 TEST(SimScenario, MessagesAreOneLine) {
   for (const char* text :
-       {"[vehicle]\nmas = 3\n", "[vehicle\n", "[vehicle]\nmass = -1\n", "[formulation.paper]\nhorizon = 7\n"}) {
-    EXPECT_EQ(std::string(parse_error(text).what()).find('\n'), std::string::npos) << text;
+       {"[vehicle]\nmas = 3\n", "[vehicle\n", "[vehicle]\nmass = -1\n", "[formulation.paper]\nhorizon = 7\n",
+        // found by tests/fuzz/fuzz_scenario: toml++'s message for this syntax error has line breaks
+        "naturbenois = n\n[0iitial]\n+state = [10]\n"}) {
+    const ScenarioError e = parse_error(text);
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << text;
+    EXPECT_EQ(e.detail().find('\n'), std::string::npos) << text;
   }
 }
 
