@@ -24,29 +24,31 @@ void apply(const RunDispersion& d, const Dispersions& spec, Scenario& s) {
   s.disturbance.delay_ticks = d.delay_ticks;
 }
 
-// Each range drawn with one value (fixed ranges too, so the stream position of every draw is the same in every
-// campaign).
-RunDispersion draw(const Campaign& c, Xoshiro256ss& rng) {
+// The run's dispersions, each range resolved by pick(range) in this fixed order (a random draw uses one value
+// of the stream per range, fixed ranges too, so every draw has the same stream position in every campaign);
+// pick_ticks(range) resolves the integer delay range.
+template <class Pick, class PickTicks>
+RunDispersion resolve(const Campaign& c, Pick&& pick, PickTicks&& pick_ticks) {
   const Dispersions& s = c.dispersion;
-  const auto u = [&rng](const Range& r) { return r.lo + (r.hi - r.lo) * rng.uniform01(); };
   RunDispersion d;
-  d.plant_mass = u(s.plant_mass_scale) * c.base.vehicle.mass;
-  d.plant_length = u(s.plant_length_scale) * c.base.vehicle.length;
-  d.thrust_scale = u(s.thrust_scale);
-  d.thrust_bias = u(s.thrust_bias);
-  d.nozzle_bias = u(s.nozzle_bias);
-  d.wind_x = u(s.wind_x);
-  d.wind_y = u(s.wind_y);
-  d.torque = u(s.torque);
-  d.gust_x = u(s.gust_x);
-  d.gust_y = u(s.gust_y);
-  d.gust_start = u(s.gust_start);
-  d.gust_duration = u(s.gust_duration);
-  d.noise_scale = u(s.noise_scale);
-  d.delay_ticks = static_cast<int>(rng.uniform_int(static_cast<std::int64_t>(std::lround(s.delay_ticks.lo)),
-                                                   static_cast<std::int64_t>(std::lround(s.delay_ticks.hi))));
+  d.plant_mass = pick(s.plant_mass_scale) * c.base.vehicle.mass;
+  d.plant_length = pick(s.plant_length_scale) * c.base.vehicle.length;
+  d.thrust_scale = pick(s.thrust_scale);
+  d.thrust_bias = pick(s.thrust_bias);
+  d.nozzle_bias = pick(s.nozzle_bias);
+  d.wind_x = pick(s.wind_x);
+  d.wind_y = pick(s.wind_y);
+  d.torque = pick(s.torque);
+  d.gust_x = pick(s.gust_x);
+  d.gust_y = pick(s.gust_y);
+  d.gust_start = pick(s.gust_start);
+  d.gust_duration = pick(s.gust_duration);
+  d.noise_scale = pick(s.noise_scale);
+  d.delay_ticks = pick_ticks(s.delay_ticks);
   return d;
 }
+
+std::int64_t tick_count(double v) { return static_cast<std::int64_t>(std::lround(v)); }
 
 }  // namespace
 
@@ -90,30 +92,18 @@ RunSpec sample_run(const Campaign& c, std::uint64_t seed, std::int64_t index) {
       run.scenario.initial.state = drawn;
     }
   }
-  run.dispersion = draw(c, rng);
+  run.dispersion = resolve(
+      c, [&rng](const Range& r) { return r.lo + (r.hi - r.lo) * rng.uniform01(); },
+      [&rng](const Range& r) { return static_cast<int>(rng.uniform_int(tick_count(r.lo), tick_count(r.hi))); });
   apply(run.dispersion, c.dispersion, run.scenario);
   run.scenario.disturbance.seed = static_cast<std::int64_t>(rng.next() >> 1U);  // noise stream of this run
   return run;
 }
 
 Scenario apply_dispersion_extreme(const Campaign& c, bool high) {
-  const Dispersions& s = c.dispersion;
   const auto pick = [high](const Range& r) { return high ? r.hi : r.lo; };
-  RunDispersion d;
-  d.plant_mass = pick(s.plant_mass_scale) * c.base.vehicle.mass;
-  d.plant_length = pick(s.plant_length_scale) * c.base.vehicle.length;
-  d.thrust_scale = pick(s.thrust_scale);
-  d.thrust_bias = pick(s.thrust_bias);
-  d.nozzle_bias = pick(s.nozzle_bias);
-  d.wind_x = pick(s.wind_x);
-  d.wind_y = pick(s.wind_y);
-  d.torque = pick(s.torque);
-  d.gust_x = pick(s.gust_x);
-  d.gust_y = pick(s.gust_y);
-  d.gust_start = pick(s.gust_start);
-  d.gust_duration = pick(s.gust_duration);
-  d.noise_scale = pick(s.noise_scale);
-  d.delay_ticks = static_cast<int>(std::lround(pick(s.delay_ticks)));
+  const RunDispersion d = resolve(c, pick, [&pick](const Range& r) { return static_cast<int>(tick_count(pick(r))); });
+  const Dispersions& s = c.dispersion;
   Scenario sc = c.base;
   apply(d, s, sc);
   for (int i = 0; i < kStateSize; ++i) {
