@@ -36,6 +36,15 @@ target_compile_features(rocket_sim PUBLIC cxx_std_17)
 # and test that flies it.
 add_library(rocket_landing_f64 STATIC instances/landing_f64.cpp)
 target_link_libraries(rocket_landing_f64 PUBLIC rocket_firmware PRIVATE rocket_warnings)
+# The same unit without the sanitizers, at -O2, for the long closed-loop tests of a sanitizer build whose
+# subject is landing quality (tests/mpc: the envelope landings; docs/ci-time.md). A test adds these objects
+# to its own: they come before every archive on the link line, so the linker takes the controller from them
+# and never pulls the sanitized member (if it did, the duplicate definitions would fail the link).
+if(ROCKET_SANITIZE)
+  add_library(rocket_landing_f64_unsanitized OBJECT instances/landing_f64.cpp)
+  target_link_libraries(rocket_landing_f64_unsanitized PRIVATE rocket_firmware rocket_warnings)
+  target_compile_options(rocket_landing_f64_unsanitized PRIVATE -fno-sanitize=all -O2)
+endif()
 
 add_library(rocket_sim_controllers STATIC
   controllers/mpc_controller.cpp

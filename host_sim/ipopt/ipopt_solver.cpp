@@ -47,6 +47,7 @@ struct IpoptLandingSolver::Impl {
       : config(config_in), options(o), tnlp(new LandingTnlp(config_in)), app(new Ipopt::IpoptApplication(false)) {
     Ipopt::OptionsList& opt = *app->Options();
     opt.SetStringValue("linear_solver", o.linear_solver);
+    if (o.linear_solver == "mumps") opt.SetIntegerValue("mumps_mem_percent", o.mumps_mem_percent);
     opt.SetStringValue("hessian_approximation", "exact");
     opt.SetStringValue("nlp_scaling_method", o.nlp_scaling_method);
     opt.SetNumericValue("tol", o.tol);

@@ -45,6 +45,9 @@ struct IpoptOptions {
   double warm_mu_init = 1e-2;         // mu_init on a warm start (Ipopt default 0.1)
   double bound_relax_factor = 0.0;    // 0: bounds exactly as the SQP's QP has them
   std::string linear_solver = "mumps";
+  // [%] MUMPS workspace beyond its own estimate. Ipopt's default, 1000, allocates and frees ten times the
+  // estimate at every factorization; Ipopt doubles the value and refactors when MUMPS reports it too small.
+  int mumps_mem_percent = 50;
   std::string nlp_scaling_method = "gradient-based";  // Ipopt's default; "none" solves the NLP unscaled
   std::string output_file;            // non-empty: Ipopt's log (file_print_level 5) goes there
 };

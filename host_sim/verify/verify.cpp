@@ -431,7 +431,7 @@ nlohmann::ordered_json to_json(const VerifyReport& r) {
   j["ipopt_converged"] = r.ipopt_converged;
   j["tolerances"] = {{"du_rel", r.options.du_tolerance}, {"cost_rel", r.options.cost_tolerance}};
   const ipopt::IpoptOptions& o = r.options.ipopt;
-  j["ipopt_options"] = {{"linear_solver", o.linear_solver}, {"nlp_scaling_method", o.nlp_scaling_method}, {"tol", o.tol}, {"constr_viol_tol", o.constr_viol_tol},
+  j["ipopt_options"] = {{"linear_solver", o.linear_solver}, {"mumps_mem_percent", o.mumps_mem_percent}, {"nlp_scaling_method", o.nlp_scaling_method}, {"tol", o.tol}, {"constr_viol_tol", o.constr_viol_tol},
                         {"compl_inf_tol", o.compl_inf_tol}, {"dual_inf_tol", o.dual_inf_tol},
                         {"acceptable_iter", 0}, {"max_iter", o.max_iter}, {"warm_start", o.warm_start},
                         {"bound_push", o.warm_start ? o.warm_bound_push : 0.01},

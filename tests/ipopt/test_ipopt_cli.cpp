@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -17,7 +18,12 @@ CliRun rocketsim(const std::string& args) {
 }
 
 TEST(IpoptCli, VerifyJsonSmoke) {
-  const CliRun r = rocketsim("verify --json --samples 2 --random 0");
+  // The reference scenario cut to 4 s: the trajectory sample comes from a short flight, not a landing.
+  const std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "rocketsim_ipopt_test";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path scenario = dir / "verify_short.toml";
+  std::ofstream(scenario) << "[simulation]\nt_max = 4.0\n";
+  const CliRun r = rocketsim("verify --json --samples 2 --random 0 --scenario " + scenario.string());
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out);  // stdout is exactly one JSON object
   for (const char* key : {"samples", "agree", "max_du_rel", "max_cost_rel", "sqp_us_median", "ipopt_us_median",
