@@ -1,6 +1,7 @@
 #pragma once
 // Options of the fixed-tick flight controller (the app around the SQP).
 
+#include <array>
 #include <cstdint>
 
 namespace rocket::app {
@@ -23,6 +24,12 @@ struct ControllerSettings {
   T max_abs_attitude = T(3.2);        // [rad]
   T max_abs_velocity = T(1e3);        // [m/s]
   T max_abs_rate = T(50);             // [rad/s]
+  // Innovation gate: |measurement - prediction| per component [m, m, rad, m/s, m/s, rad/s] beyond which a
+  // plausible measurement is rejected as an outlier (0: that component unchecked). Wide against sensor noise
+  // and one tick of model error; after max_rejected_ticks ticks in a row without an accepted measurement the
+  // next plausible one is accepted whatever the gate says.
+  std::array<T, 6> innovation_gate = {T(10), T(10), T(0.3), T(5), T(5), T(1)};
+  int max_rejected_ticks = 10;
 };
 
 }  // namespace rocket::app

@@ -9,6 +9,7 @@
 #include "firmware/app/controller_status.hpp"
 #include "firmware/app/measurement_check.hpp"
 #include "firmware/common/clock.hpp"
+#include "firmware/common/fault_hook.hpp"
 #include "firmware/common/noinline.hpp"
 #include "firmware/model/rk4_integrator.hpp"
 #include "firmware/mpc/safe_law.hpp"
@@ -35,7 +36,9 @@ struct Telemetry {
   std::uint64_t feedback_ns = 0;    // [ns] measurement -> command
   std::uint64_t prepare_ns = 0;     // [ns] shift + linearization for the next tick (after the command)
   std::uint64_t total_ns = 0;       // [ns] whole step()
+  bool overrun = false;             // total_ns exceeded the tick period: the tick returned late
   int consecutive_failures = 0;     // ticks in a row without a usable solve
+  int consecutive_rejected = 0;     // ticks in a row without an accepted measurement
 };
 
 template <typename T>
@@ -83,20 +86,67 @@ class FlightController {
     good_ticks_ = 0;
     in_safe_law_ = false;
     plan_age_ = 0;
+    have_prediction_ = false;
+    have_last_valid_ = false;
+    rejected_ = 0;
   }
 
+  // Test-only (firmware/common/fault_hook.hpp; an empty type in flight images): faults injected into the QPs.
+  void set_fault_hook(const FaultHook& hook) { solver_.set_fault_hook(hook); }
+
+  // One tick with a measurement.
   ROCKET_NOINLINE ControlOutput<T> step(const State& measurement) {
     const std::uint64_t t_start = clock_.now();
+    MeasurementStatus m = check_measurement(measurement, settings_);
+    if (m == MeasurementStatus::Valid && have_last_valid_ && measurement == last_valid_) m = MeasurementStatus::Frozen;
+    if (m == MeasurementStatus::Valid && !consistent_with_prediction(measurement)) m = MeasurementStatus::Inconsistent;
+    if (m != MeasurementStatus::Valid) return step_unmeasured(m, t_start);
+    return step_measured(measurement, t_start);
+  }
+
+  // One tick whose measurement did not arrive (lost, late, sensor silent): flown like a rejected one.
+  ROCKET_NOINLINE ControlOutput<T> step_without_measurement() {
+    return step_unmeasured(MeasurementStatus::Missing, clock_.now());
+  }
+
+  const Solver& solver() const { return solver_; }
+  const ControllerSettings<T>& settings() const { return settings_; }
+  const mpc::OcpConfig<T>& ocp() const { return ocp_; }
+
+ private:
+  // No usable measurement this tick: the previous plan while it lasts (and the controller is not in the safe
+  // law), else the safe law, both around the dead-reckoned state (the last prediction under the commands flown).
+  ControlOutput<T> step_unmeasured(MeasurementStatus why, std::uint64_t t_start) {
     ControlOutput<T> out;
-    out.telemetry.measurement = check_measurement(measurement, settings_);
-    if (out.telemetry.measurement != MeasurementStatus::Valid) {
-      out.status = ControllerStatus::InvalidMeasurement;
-      const Input u = (initialized_ && !in_safe_law_ && !plan_exhausted()) ? plan_input() : safe_input(last_valid_);
-      finish(out, u, last_valid_, t_start, t_start);
-      advance_plan();
-      return out;
+    out.telemetry.measurement = why;
+    out.status = ControllerStatus::InvalidMeasurement;
+    ++rejected_;
+    const State x = have_prediction_ ? prediction_ : last_valid_;
+    const Input u = (initialized_ && !in_safe_law_ && !plan_exhausted()) ? plan_input() : safe_input(x);
+    finish(out, u, x, t_start, t_start);
+    advance_plan();
+    out.telemetry.total_ns = elapsed(t_start, clock_.now());
+    out.telemetry.overrun = out.telemetry.total_ns > tick_ns();
+    return out;
+  }
+
+  // Innovation gate: a plausible measurement far from the model's prediction of it (an outlier) is rejected,
+  // unless max_rejected_ticks ticks in a row had none accepted (the prediction is then the stale one).
+  bool consistent_with_prediction(const State& x) const {
+    if (!have_prediction_ || rejected_ >= settings_.max_rejected_ticks) return true;
+    for (int i = 0; i < Dims::nx; ++i) {
+      const T gate = settings_.innovation_gate[static_cast<std::size_t>(i)];
+      if (gate > T(0) && !(std::fabs(x[i] - prediction_[i]) <= gate)) return false;
     }
+    return true;
+  }
+
+  ControlOutput<T> step_measured(const State& measurement, std::uint64_t t_start) {
+    ControlOutput<T> out;
+    out.telemetry.measurement = MeasurementStatus::Valid;
+    rejected_ = 0;
     last_valid_ = measurement;
+    have_last_valid_ = true;
 
     mpc::SqpStatus st;
     if (!initialized_) {
@@ -144,16 +194,17 @@ class FlightController {
     if (initialized_ && settings_.mode == SolverMode::RealTimeIteration) {
       prepared_ = solver_.prepare() == mpc::SqpStatus::Solved;
     }
-    out.telemetry.prepare_ns = clock_.now() - t_prep;
-    out.telemetry.total_ns = clock_.now() - t_start;
+    const std::uint64_t t_end = clock_.now();
+    out.telemetry.prepare_ns = elapsed(t_prep, t_end);
+    out.telemetry.total_ns = elapsed(t_start, t_end);
+    out.telemetry.overrun = out.telemetry.total_ns > tick_ns();
     return out;
   }
 
-  const Solver& solver() const { return solver_; }
-  const ControllerSettings<T>& settings() const { return settings_; }
-  const mpc::OcpConfig<T>& ocp() const { return ocp_; }
+  // [ns] from a to b; 0 when the clock went backwards (a jump), never a wrapped-around huge value.
+  static std::uint64_t elapsed(std::uint64_t a, std::uint64_t b) { return b >= a ? b - a : 0U; }
 
- private:
+  std::uint64_t tick_ns() const { return static_cast<std::uint64_t>(static_cast<double>(settings_.tick) * 1e9); }
   Deadline deadline(std::uint64_t t_start) const {
     Deadline d;
     d.clock = clock_;
@@ -201,8 +252,11 @@ class FlightController {
     out.telemetry.kkt = stats.kkt;
     out.telemetry.cost = stats.objective;
     out.telemetry.consecutive_failures = failures_;
+    out.telemetry.consecutive_rejected = rejected_;
     out.telemetry.predicted_next = model::rk4_step<1>(x, u, params_, settings_.tick);
-    out.telemetry.feedback_ns = t_feedback - t_start;
+    out.telemetry.feedback_ns = elapsed(t_start, t_feedback);
+    prediction_ = out.telemetry.predicted_next;
+    have_prediction_ = prediction_.allFinite();
   }
 
   Solver solver_{};
@@ -211,6 +265,10 @@ class FlightController {
   MonotonicClock clock_{};
   model::ModelParams<T> params_ = model::ModelParams<T>::Zero();
   State last_valid_ = State::Zero();
+  State prediction_ = State::Zero();  // model prediction of this tick's state, from the last tick and its command
+  bool have_prediction_ = false;
+  bool have_last_valid_ = false;
+  int rejected_ = 0;                  // ticks in a row without an accepted measurement
   bool initialized_ = false;
   bool prepared_ = false;
   bool in_safe_law_ = false;

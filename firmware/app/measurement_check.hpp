@@ -10,13 +10,23 @@
 
 namespace rocket::app {
 
-enum class MeasurementStatus : std::uint8_t { Valid, NonFinite, OutOfRange };
+enum class MeasurementStatus : std::uint8_t {
+  Valid,
+  NonFinite,     // NaN or Inf in a component
+  OutOfRange,    // beyond the plausibility limits of ControllerSettings
+  Inconsistent,  // plausible, but beyond the innovation gate around the model's prediction (an outlier)
+  Frozen,        // bit for bit the previous accepted measurement (a stuck sensor: a flying vehicle never repeats)
+  Missing,       // no measurement arrived this tick
+};
 
 constexpr const char* to_string(MeasurementStatus s) {
   switch (s) {
     case MeasurementStatus::Valid: return "valid";
     case MeasurementStatus::NonFinite: return "non_finite";
     case MeasurementStatus::OutOfRange: return "out_of_range";
+    case MeasurementStatus::Inconsistent: return "inconsistent";
+    case MeasurementStatus::Frozen: return "frozen";
+    case MeasurementStatus::Missing: return "missing";
   }
   return "unknown";
 }

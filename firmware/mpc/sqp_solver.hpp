@@ -17,6 +17,7 @@
 #include <limits>
 
 #include "firmware/common/clock.hpp"
+#include "firmware/common/fault_hook.hpp"
 #include "firmware/common/noinline.hpp"
 #include "firmware/model/rk4_integrator.hpp"
 #include "firmware/mpc/ocp_config.hpp"
@@ -111,6 +112,9 @@ class SqpSolver {
     }
     prepared_ = false;
   }
+
+  // Test-only (firmware/common/fault_hook.hpp; an empty type in flight images): faults injected into the QPs.
+  void set_fault_hook(const FaultHook& hook) { fault_hook_ = hook; }
 
   // RTI preparation: linearizes the dynamics at the current iterate (no measurement needed).
   [[nodiscard]] ROCKET_NOINLINE SqpStatus prepare() {
@@ -339,7 +343,7 @@ class SqpSolver {
     if (tolerance > T(0)) {
       qs.tol_stationarity = qs.tol_equality = qs.tol_inequality = qs.tol_complementarity = tolerance;
     }
-    qp::QpStatus status = qp_.solve(data_, qs, qp_sol_);
+    qp::QpStatus status = run_qp(qs);
     stats_.qp_iterations += qp_sol_.iterations;
     if (cold_retry && !qp_usable(status) && qs.warm_start && status != qp::QpStatus::InvalidInput) {
       // A stale dual warm start can stall the IPM: retry once from a cold start.
@@ -348,11 +352,26 @@ class SqpSolver {
       for (std::size_t k = 0; k < Ns; ++k) qp_sol_.u[k] = u_[k];
       qs.warm_start = false;
       qs.max_iterations = settings_.cold_qp_max_iterations;
-      status = qp_.solve(data_, qs, qp_sol_);
+      status = run_qp(qs);
       stats_.qp_iterations += qp_sol_.iterations;
     }
     stats_.qp_status = status;
     has_duals_ = qp_usable(status);
+    return status;
+  }
+
+  // One IPM solve, with the injected fault if there is one (never in a flight image: there the fault is the
+  // constant None and these branches compile away). A NaN in the dynamics offset b lasts until the next
+  // linearization rewrites it.
+  qp::QpStatus run_qp(qp::OcpQpSettings<T> qs) {
+    const QpFault fault = fault_hook_.qp();
+    if (fault == QpFault::IterationCap) {
+      qs.tol_stationarity = qs.tol_equality = qs.tol_inequality = qs.tol_complementarity = T(0);
+    } else if (fault == QpFault::NonFiniteData) {
+      data_.b[Ns / 2][0] = std::numeric_limits<T>::quiet_NaN();
+    }
+    qp::QpStatus status = qp_.solve(data_, qs, qp_sol_);
+    if (fault == QpFault::Failure && qp_usable(status)) status = qp::QpStatus::MinStep;
     return status;
   }
 
@@ -434,6 +453,7 @@ class SqpSolver {
   T last_shift_ = T(0);       // full mode: the last diagonal shift that made the exact-Hessian QP convex
   bool has_duals_ = false;    // qp_sol_ holds multipliers usable as a warm start
   bool prepared_ = false;     // prepare() ran since the last iterate change
+  FaultHook fault_hook_{};    // test-only fault injection (empty in flight images)
 };
 
 }  // namespace rocket::mpc

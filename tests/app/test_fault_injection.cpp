@@ -1,0 +1,295 @@
+// Fault injection into the flight controller (docs/faults.md): measurement faults (NaN, Inf, out of range,
+// frozen, missing, outliers), solver faults through the test-only hook (iteration cap, failure, non-finite data,
+// a run of failures into the safe law), timing faults through the injected clock (overrun, jumps both ways).
+// Every tick of every case: a finite command inside the actuator box; during the fault the status names it;
+// after it the controller is back on its own solve within the stated number of ticks.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+
+#include "firmware/app/flight_controller.hpp"
+#include "firmware/mpc/ocp_dims.hpp"
+#include "host_sim/instances/landing_f64.hpp"
+
+namespace rocket::app {
+namespace {
+
+using T = double;
+using Dims = mpc::LandingOcpDims;
+using Controller = FlightController<T, Dims>;
+using State = model::State<T>;
+
+// [ns] fake clock: per_call ns per reading; `jump` ns added (or taken, if negative) at reading number
+// jump_at_call of the next tick (0 = its first reading).
+struct FakeClock {
+  std::uint64_t t = 1'000'000'000'000ULL;
+  std::uint64_t per_call = 1000;
+  std::int64_t jump = 0;
+  int jump_at_call = -1;
+  static std::uint64_t now(void* ctx) {
+    auto* c = static_cast<FakeClock*>(ctx);
+    c->t += c->per_call;
+    if (c->jump_at_call == 0) c->t = static_cast<std::uint64_t>(static_cast<std::int64_t>(c->t) + c->jump);
+    if (c->jump_at_call >= 0) --c->jump_at_call;
+    return c->t;
+  }
+};
+
+// The QP fault of every solve while set.
+struct QpScript {
+  QpFault fault = QpFault::None;
+  int faulted_solves = 0;
+  static QpFault next(void* ctx) {
+    auto* s = static_cast<QpScript*>(ctx);
+    if (s->fault != QpFault::None) ++s->faulted_solves;
+    return s->fault;
+  }
+};
+
+bool on_own_solve(ControllerStatus s) { return s == ControllerStatus::Optimal || s == ControllerStatus::SuboptimalSolve; }
+
+struct Faults : ::testing::Test {
+  static Controller& controller() {
+    static Controller c;  // large: static storage, as on the target
+    return c;
+  }
+  void SetUp() override { configure(ControllerSettings<T>{}); }
+  void configure(const ControllerSettings<T>& settings) {
+    clock.now_ns = &FakeClock::now;
+    clock.context = &fake;
+    controller().configure(mpc::landing_config<T>(), mpc::SqpSettings<T>{}, settings, clock);
+    FaultHook hook;
+    hook.next_qp = &QpScript::next;
+    hook.context = &script;
+    controller().set_fault_hook(hook);
+    x << 100, 600, 1.04, 0, 0, 0;
+    ASSERT_TRUE(mpc::usable(controller().initialize(x, settings.init_sqp_iterations)));
+  }
+  // Plant stand-in: the model itself over one tick.
+  void advance(const ControlOutput<T>& o) {
+    const model::Input<T> u(o.command.thrust, o.command.nozzle);
+    x = model::rk4_step<20>(x, u, model::model_parameters(controller().ocp().vehicle), controller().settings().tick);
+  }
+  // One tick (measured or not), with the checks every tick must pass.
+  ControlOutput<T> tick(const std::function<ControlOutput<T>()>& step) {
+    const ControlOutput<T> o = step();
+    const auto& v = controller().ocp().vehicle;
+    EXPECT_TRUE(std::isfinite(o.command.thrust) && std::isfinite(o.command.nozzle));
+    EXPECT_GE(o.command.thrust, v.thrust_min);
+    EXPECT_LE(o.command.thrust, v.thrust_max);
+    EXPECT_LE(std::fabs(o.command.nozzle), v.nozzle_max);
+    max_qp_iterations = std::max(max_qp_iterations, o.telemetry.qp_iterations);
+    advance(o);
+    return o;
+  }
+  ControlOutput<T> measured(const State& m) {
+    return tick([&] { return controller().step(m); });
+  }
+  ControlOutput<T> nominal() { return measured(x); }
+  // Ticks after a fault until the command comes from the controller's own solve again (1 = the first).
+  int ticks_to_recover(int limit = 50) {
+    for (int i = 1; i <= limit; ++i) {
+      if (on_own_solve(nominal().status)) return i;
+    }
+    return limit + 1;
+  }
+  void fly_nominal(int ticks) {
+    for (int i = 0; i < ticks; ++i) EXPECT_TRUE(on_own_solve(nominal().status));
+  }
+
+  FakeClock fake;
+  QpScript script;
+  MonotonicClock clock;
+  State x;
+  int max_qp_iterations = 0;
+};
+
+// --- Measurements ---------------------------------------------------------------------------------------
+
+void expect_rejected(const ControlOutput<T>& o, MeasurementStatus why) {
+  EXPECT_EQ(o.status, ControllerStatus::InvalidMeasurement);
+  EXPECT_EQ(o.telemetry.measurement, why) << to_string(o.telemetry.measurement);
+}
+
+TEST_F(Faults, NonFiniteMeasurementsAreRejectedAndTheLoopRecoversAtOnce) {
+  fly_nominal(10);
+  for (int i = 0; i < 8; ++i) {
+    State m = x;
+    m[i % 6] = (i % 2 == 0) ? std::numeric_limits<T>::quiet_NaN() : std::numeric_limits<T>::infinity();
+    expect_rejected(measured(m), MeasurementStatus::NonFinite);
+  }
+  EXPECT_EQ(ticks_to_recover(), 1);
+}
+
+TEST_F(Faults, OutOfRangeMeasurementsAreRejected) {
+  fly_nominal(10);
+  const T far[6] = {2e5, -2e5, 4.0, 2e3, -2e3, 80.0};
+  for (int i = 0; i < 6; ++i) {
+    State m = x;
+    m[i] = far[i];
+    expect_rejected(measured(m), MeasurementStatus::OutOfRange);
+  }
+  EXPECT_EQ(ticks_to_recover(), 1);
+}
+
+TEST_F(Faults, FrozenMeasurementIsRejectedUntilTheSensorMovesAgain) {
+  fly_nominal(10);
+  const State stuck = x;
+  EXPECT_TRUE(on_own_solve(measured(stuck).status));  // the first copy is still a new measurement
+  for (int i = 0; i < 15; ++i) expect_rejected(measured(stuck), MeasurementStatus::Frozen);
+  EXPECT_EQ(ticks_to_recover(), 1);
+}
+
+TEST_F(Faults, MissingMeasurementsFlyThePlanAndTheLoopRecoversAtOnce) {
+  fly_nominal(10);
+  for (int i = 0; i < 8; ++i) {  // fewer than max_rejected_ticks: the gate still applies when data returns
+    const auto o = tick([] { return controller().step_without_measurement(); });
+    expect_rejected(o, MeasurementStatus::Missing);
+    EXPECT_EQ(o.telemetry.consecutive_rejected, i + 1);
+  }
+  EXPECT_EQ(ticks_to_recover(), 1);  // the dead-reckoned prediction lets the returning measurement in
+}
+
+TEST_F(Faults, BurstOfOutliersIsRejectedByTheInnovationGate) {
+  fly_nominal(10);
+  const T offset[6] = {40.0, -25.0, 0.6, 12.0, -9.0, 2.5};  // each beyond its gate, alone
+  for (int i = 0; i < 6; ++i) {
+    State m = x;
+    m[i] += offset[i];
+    expect_rejected(measured(m), MeasurementStatus::Inconsistent);
+  }
+  EXPECT_EQ(ticks_to_recover(), 1);
+}
+
+TEST_F(Faults, AMeasurementStillInconsistentAfterTheRejectionLimitIsAccepted) {
+  // The prediction itself can be wrong (a long outage, a wrong model): the gate must not lock the sensor out.
+  fly_nominal(10);
+  const int limit = controller().settings().max_rejected_ticks;
+  const State shifted_by = (State() << 30.0, 0, 0, 0, 0, 0).finished();
+  for (int i = 0; i < limit; ++i) expect_rejected(measured(State(x + shifted_by)), MeasurementStatus::Inconsistent);
+  const auto o = measured(State(x + shifted_by));
+  EXPECT_EQ(o.telemetry.measurement, MeasurementStatus::Valid);
+  EXPECT_TRUE(on_own_solve(o.status)) << to_string(o.status);
+}
+
+// --- Solver ---------------------------------------------------------------------------------------------
+
+TEST_F(Faults, QpForcedToItsIterationCapGivesASuboptimalPlanOfBoundedWork) {
+  fly_nominal(10);
+  const mpc::SqpSettings<T> sqp{};
+  script.fault = QpFault::IterationCap;
+  for (int i = 0; i < 5; ++i) {
+    const auto o = nominal();
+    EXPECT_EQ(o.status, ControllerStatus::SuboptimalSolve) << to_string(o.status);
+    EXPECT_EQ(o.telemetry.sqp_status, mpc::SqpStatus::QpMaxIterations) << mpc::to_string(o.telemetry.sqp_status);
+    EXPECT_EQ(o.telemetry.qp_iterations, sqp.rti_qp_max_iterations);  // the cap, exactly: no retry is paid
+  }
+  EXPECT_GT(script.faulted_solves, 0);
+  script.fault = QpFault::None;
+  EXPECT_EQ(ticks_to_recover(), 1);
+}
+
+TEST_F(Faults, QpFailureFliesThePreviousPlan) {
+  fly_nominal(10);
+  script.fault = QpFault::Failure;
+  for (int i = 0; i < controller().settings().max_consecutive_failures; ++i) {
+    const auto o = nominal();
+    EXPECT_EQ(o.status, ControllerStatus::PreviousPlan) << to_string(o.status);
+    EXPECT_EQ(o.telemetry.sqp_status, mpc::SqpStatus::QpFailed);
+    EXPECT_EQ(o.telemetry.consecutive_failures, i + 1);
+  }
+  script.fault = QpFault::None;
+  EXPECT_EQ(ticks_to_recover(), 1);
+}
+
+TEST_F(Faults, NonFiniteQpDataIsCaughtBeforeTheSolve) {
+  fly_nominal(10);
+  script.fault = QpFault::NonFiniteData;
+  for (int i = 0; i < 3; ++i) {
+    const auto o = nominal();
+    EXPECT_EQ(o.status, ControllerStatus::PreviousPlan) << to_string(o.status);
+    EXPECT_EQ(o.telemetry.qp_status, qp::QpStatus::InvalidInput) << qp::to_string(o.telemetry.qp_status);
+  }
+  script.fault = QpFault::None;
+  EXPECT_EQ(ticks_to_recover(), 1);
+}
+
+TEST_F(Faults, RunOfFailuresReachesTheSafeLawAndTheControllerRecovers) {
+  fly_nominal(10);
+  script.fault = QpFault::Failure;
+  const int to_safe_law = controller().settings().max_consecutive_failures + 1;
+  for (int i = 0; i < to_safe_law + 5; ++i) {
+    const auto o = nominal();
+    EXPECT_EQ(o.status, i + 1 < to_safe_law ? ControllerStatus::PreviousPlan : ControllerStatus::SafeLaw)
+        << "tick " << i << ": " << to_string(o.status);
+  }
+  script.fault = QpFault::None;
+  EXPECT_LE(ticks_to_recover(), controller().settings().recovery_ticks);
+  fly_nominal(20);
+}
+
+// --- Timing ---------------------------------------------------------------------------------------------
+
+TEST_F(Faults, OverrunningTickIsReportedAndTheNextIsOnTime) {
+  fly_nominal(5);
+  fake.per_call = 30'000'000;  // 30 ms per clock reading: the tick (20 ms) returns late
+  const auto late = nominal();
+  EXPECT_TRUE(late.telemetry.overrun);
+  EXPECT_TRUE(on_own_solve(late.status));
+  fake.per_call = 1000;
+  const auto next = nominal();
+  EXPECT_FALSE(next.telemetry.overrun);
+  EXPECT_TRUE(on_own_solve(next.status));
+}
+
+TEST_F(Faults, ClockJumpingBackwardsGivesZeroDurationsNotWrappedOnes) {
+  fly_nominal(5);
+  fake.jump = -500'000'000;  // half a second back, between the tick's first and second reading
+  fake.jump_at_call = 1;
+  const auto o = nominal();
+  EXPECT_LE(o.telemetry.total_ns, 20'000'000U);
+  EXPECT_LE(o.telemetry.feedback_ns, 20'000'000U);
+  EXPECT_FALSE(o.telemetry.overrun);
+  EXPECT_TRUE(on_own_solve(o.status));
+  fly_nominal(5);
+}
+
+TEST_F(Faults, ClockJumpingForwardEndsAFullSqpSolveAtTheBudget) {
+  ControllerSettings<T> s;
+  s.mode = SolverMode::FullSqp;
+  s.budget_ns = 50'000'000;  // 50 ms
+  configure(s);
+  for (int i = 0; i < 3; ++i) EXPECT_TRUE(on_own_solve(nominal().status));
+  fake.jump = 1'000'000'000;  // one second forward inside the tick
+  fake.jump_at_call = 1;
+  const auto o = nominal();
+  EXPECT_EQ(o.telemetry.sqp_status, mpc::SqpStatus::BudgetExhausted) << mpc::to_string(o.telemetry.sqp_status);
+  EXPECT_EQ(o.status, ControllerStatus::SuboptimalSolve);
+  EXPECT_TRUE(o.telemetry.overrun);
+  EXPECT_EQ(ticks_to_recover(), 1);
+}
+
+TEST_F(Faults, WorstQpWorkOfAnRtiTickUnderFaultsIsTheRetryBound) {
+  // Every fault above, one after the other, in RTI mode: no tick exceeds the RTI cap plus one cold retry
+  // (docs/faults.md; the re-initialization after the safe law is counted separately below).
+  const mpc::SqpSettings<T> sqp{};
+  fly_nominal(5);
+  for (QpFault f : {QpFault::IterationCap, QpFault::Failure, QpFault::NonFiniteData}) {
+    script.fault = f;
+    for (int i = 0; i < 3; ++i) {
+      const auto o = nominal();
+      EXPECT_LE(o.telemetry.qp_iterations, sqp.rti_qp_max_iterations + sqp.cold_qp_max_iterations) << to_string(f);
+    }
+    script.fault = QpFault::None;
+    fly_nominal(3);
+  }
+  RecordProperty("max_qp_iterations_per_tick", max_qp_iterations);
+}
+
+}  // namespace
+}  // namespace rocket::app
