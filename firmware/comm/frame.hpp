@@ -110,7 +110,8 @@ struct LinkErrorCounters {
   std::uint32_t bad_crc = 0;
   std::uint32_t bad_length = 0;
   std::uint32_t bad_type = 0;
-  std::uint32_t bad_sequence = 0;  // counted by the receiver (SequenceCheck), not by the decoder
+  std::uint32_t bad_sequence = 0;  // repeated or older (reordered) frames, dropped by the receiver's SequenceCheck
+  std::uint32_t lost = 0;          // frames the sequence skipped over (never arrived), counted by SequenceCheck
   std::uint32_t truncated = 0;     // partial frame abandoned (abort_partial(), e.g. on a receive timeout)
   std::uint32_t skipped_bytes = 0; // bytes outside any frame while hunting for sync
   std::uint32_t total() const { return bad_crc + bad_length + bad_type + bad_sequence + truncated; }
@@ -201,13 +202,18 @@ class FrameDecoder {
 
 // Receiver-side sequence check: each accepted frame must carry the previous accepted number + 1
 // (the first one after reset() is accepted as is). A frame out of sequence is rejected and counted.
+// Receiver side of the 16-bit frame sequence: a frame newer than the last accepted one (ahead by 1 to 32767,
+// modulo 2^16) is accepted and the frames it skips are counted lost; a repeated or older frame (a duplicate,
+// or one overtaken by a newer frame) is dropped. After a loss the link goes on with the newest frame.
 class SequenceCheck {
  public:
   bool accept(std::uint16_t seq, LinkErrorCounters& errors) {
-    if (have_ && seq != static_cast<std::uint16_t>(last_ + 1U)) {
+    const auto ahead = static_cast<std::uint16_t>(seq - last_);  // forward distance, modulo 2^16
+    if (have_ && (ahead == 0U || ahead > 0x7FFFU)) {
       ++errors.bad_sequence;
       return false;
     }
+    if (have_) errors.lost += static_cast<std::uint32_t>(ahead - 1U);
     have_ = true;
     last_ = seq;
     return true;

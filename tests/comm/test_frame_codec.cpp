@@ -272,18 +272,24 @@ TEST(FrameDecoder, FuzzedStreams) {
   }
 }
 
-TEST(SequenceCheck, AcceptsIncrementsRejectsGapsAndRepeats) {
+TEST(SequenceCheck, AcceptsNewerFramesCountsLossesDropsRepeatsAndOlderFrames) {
   LinkErrorCounters e;
   SequenceCheck s;
   EXPECT_TRUE(s.accept(10, e));
   EXPECT_TRUE(s.accept(11, e));
-  EXPECT_FALSE(s.accept(11, e));  // repeat
-  EXPECT_FALSE(s.accept(13, e));  // gap
-  EXPECT_TRUE(s.accept(12, e));
+  EXPECT_FALSE(s.accept(11, e));  // repeat (duplicated frame)
+  EXPECT_TRUE(s.accept(14, e));   // 12 and 13 lost: the link goes on with the newest frame
+  EXPECT_EQ(e.lost, 2U);
+  EXPECT_FALSE(s.accept(12, e));  // older: overtaken by 14 (reordered)
+  EXPECT_TRUE(s.accept(15, e));   // and the link goes on
   EXPECT_EQ(e.bad_sequence, 2U);
+  EXPECT_EQ(e.lost, 2U);
   s.reset();
   EXPECT_TRUE(s.accept(0xFFFF, e));
-  EXPECT_TRUE(s.accept(0, e));  // wraps
+  EXPECT_TRUE(s.accept(0, e));       // wraps
+  EXPECT_FALSE(s.accept(0x8001, e)); // half the sequence space ahead: treated as older
+  EXPECT_TRUE(s.accept(0x7FFF, e));  // the most a frame can be ahead
+  EXPECT_EQ(e.lost, 2U + 0x7FFEU);
 }
 
 }  // namespace

@@ -6,13 +6,12 @@
 // Safety: only frames that pass the decoder (sync, type, length, CRC) and the sequence check are acted
 // on; a measurement or an Initialize before a valid Config is ignored. Initialize (after Config, before
 // the first measurement) runs the pre-flight solve outside the tick loop and answers with a Telemetry
-// frame of tick comm::kPreflightTick; without it the first measurement starts cold. When measurements stop for link_timeout_ms, the
-// controller is stepped with an invalid (NaN) measurement every tick period, which flies the previous
+// frame of tick comm::kPreflightTick; without it the first measurement starts cold. When measurements stop for
+// link_timeout_ms, the controller is stepped without a measurement every tick period, which flies the previous
 // plan and then the safe law (FlightController's fallbacks); those commands carry LinkState::Fallback.
 
 #include <array>
 #include <cstdint>
-#include <limits>
 
 #include "firmware/app/flight_controller.hpp"
 #include "firmware/comm/messages.hpp"
@@ -95,7 +94,7 @@ class PilLoop {
     measuring_ = true;
     in_fallback_ = false;
     last_tick_ = m.tick;
-    step_and_reply(x, m.tick, comm::LinkState::Ok);
+    step_and_reply(&x, m.tick, comm::LinkState::Ok);
   }
 
   // The wire's state (binary64, SI units) in the controller's scalar type.
@@ -129,14 +128,13 @@ class PilLoop {
   void fallback_tick() {
     in_fallback_ = true;
     ++last_tick_;
-    model::State<T> nan_state;
-    nan_state.setConstant(std::numeric_limits<T>::quiet_NaN());
-    step_and_reply(nan_state, last_tick_, comm::LinkState::Fallback);
+    step_and_reply(nullptr, last_tick_, comm::LinkState::Fallback);
   }
 
-  void step_and_reply(const model::State<T>& x, std::uint32_t tick, comm::LinkState link) {
+  // x: the measurement, or nullptr when none arrived (the controller flies its fallbacks).
+  void step_and_reply(const model::State<T>* x, std::uint32_t tick, comm::LinkState link) {
     const std::uint64_t c0 = cost_counter();
-    const app::ControlOutput<T> o = flight_.step(x);
+    const app::ControlOutput<T> o = x != nullptr ? flight_.step(*x) : flight_.step_without_measurement();
     const std::uint64_t c1 = cost_counter();
     comm::CommandMsg cmd;
     cmd.tick = tick;
