@@ -2,7 +2,8 @@
 # Builds the libFuzzer harnesses (preset fuzz, clang + ASan + UBSan) and runs each for a bounded time on a
 # copy of its seed corpus (tests/fuzz/corpus/<name>; new inputs stay in build/fuzz/corpus-<name>).
 # Usage: scripts/fuzz.sh [SECONDS_EACH] [JOBS]   (default 60 s each, the harnesses two at a time)
-# Exit non-zero on any finding (the crashing input is saved in build/fuzz/ as crash-*).
+# Exit non-zero on any finding (the crashing input is saved in build/fuzz/ as crash-*). Each harness's
+# executions, time and result go to build/fuzz/fuzz-summary.csv (scripts/robustness-report.py reads it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
@@ -19,9 +20,15 @@ run_one() {
   (cd build/fuzz && ./tests/fuzz/fuzz_"$name" -max_total_time="$seconds" -print_final_stats=1 \
      -artifact_prefix=crash-"$name"- "corpus-$name" > "fuzz-$name.log" 2>&1) || rc=$?
   grep -E "stat::number_of_executed_units|ERROR|SUMMARY" "build/fuzz/fuzz-$name.log" | sed "s/^/fuzz_$name: /" >&2
+  local execs
+  execs=$(awk '/stat::number_of_executed_units/ {print $2}' "build/fuzz/fuzz-$name.log")
+  echo "$name,${execs:-0},$seconds,$([ "$rc" -eq 0 ] && echo 0 || echo 1)" > "build/fuzz/fuzz-$name.csv"
   return "$rc"
 }
 export -f run_one
 status=0
 printf '%s\n' frame_decoder scenario campaign | xargs -P "$jobs" -I{} bash -c "run_one {} $seconds" || status=$?
+{ echo "harness,executions,seconds,findings"
+  cat build/fuzz/fuzz-frame_decoder.csv build/fuzz/fuzz-scenario.csv build/fuzz/fuzz-campaign.csv 2>/dev/null; } \
+  > build/fuzz/fuzz-summary.csv
 exit "$status"

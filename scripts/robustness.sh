@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs the built-in campaigns with the host release build and writes docs/robustness.md from their outputs.
-# Usage: scripts/robustness.sh [NOMINAL_RUNS [STRETCH_RUNS [DISPERSED_RUNS]]]
-#   (default: each campaign's own run count, 1000)
+# Usage: [FUZZ_SECONDS=S] scripts/robustness.sh [NOMINAL_RUNS [STRETCH_RUNS [DISPERSED_RUNS]]]
+#   (default: each campaign's own run count, 1000; with FUZZ_SECONDS, scripts/fuzz.sh runs each harness that
+#   long, two at a time, and the page gets its table)
 # Outputs stay in build/robustness/<campaign>/ (rows.csv, summary.json, figures).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,5 +19,10 @@ for c in nominal stretch dispersed; do
     > /dev/null
   dirs+=("build/robustness/$c")
 done
-scripts/robustness-report.py "${dirs[@]}" > docs/robustness.md
+fuzz=()
+if [ -n "${FUZZ_SECONDS:-}" ]; then
+  scripts/fuzz.sh "$FUZZ_SECONDS" 2
+  fuzz=(--fuzz build/fuzz/fuzz-summary.csv)
+fi
+scripts/robustness-report.py "${fuzz[@]}" "${dirs[@]}" > docs/robustness.md
 echo "wrote docs/robustness.md" >&2
