@@ -116,21 +116,29 @@ void controller_ticks(targets::test::Harness& h) {
   app::ControlOutput<T> o = g_flight.step(x0);
   TARGET_CHECK(h, o.status == app::ControllerStatus::Optimal || o.status == app::ControllerStatus::SuboptimalSolve);
   TARGET_CHECK(h, in_box(o));
-  o = g_flight.step(x0);
+  State x = o.telemetry.predicted_next;  // the next measurement: the plant as the model predicts it
+  o = g_flight.step(x);
   TARGET_CHECK(h, o.status == app::ControllerStatus::Optimal);
   TARGET_CHECK(h, in_box(o));
   TARGET_CHECK(h, o.telemetry.total_ns > 0U);
+  // The same measurement again, bit for bit: a stuck sensor, rejected (docs/faults.md).
+  o = g_flight.step(x);
+  TARGET_CHECK(h, o.status == app::ControllerStatus::InvalidMeasurement);
+  TARGET_CHECK(h, o.telemetry.measurement == app::MeasurementStatus::Frozen);
+  TARGET_CHECK(h, in_box(o));
   // A NaN measurement is never passed to the solver: previous plan flown, status says so.
-  State bad = x0;
+  x = o.telemetry.predicted_next;
+  State bad = x;
   bad[gen::kVy] = std::numeric_limits<T>::quiet_NaN();
   o = g_flight.step(bad);
   TARGET_CHECK(h, o.status == app::ControllerStatus::InvalidMeasurement);
-  TARGET_CHECK(h, o.telemetry.measurement != app::MeasurementStatus::Valid);
+  TARGET_CHECK(h, o.telemetry.measurement == app::MeasurementStatus::NonFinite);
   TARGET_CHECK(h, in_box(o));
   TARGET_CHECK(h, std::isfinite(o.command.thrust) && std::isfinite(o.command.nozzle));
   // Back to a good measurement: solved again.
-  o = g_flight.step(x0);
+  o = g_flight.step(o.telemetry.predicted_next);
   TARGET_CHECK(h, o.status == app::ControllerStatus::Optimal || o.status == app::ControllerStatus::SuboptimalSolve);
+  TARGET_CHECK(h, in_box(o));
 }
 
 }  // namespace
