@@ -1,13 +1,17 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer harnesses (preset fuzz, clang + ASan + UBSan) and runs each for a bounded time on a
 # copy of its seed corpus (tests/fuzz/corpus/<name>; new inputs stay in build/fuzz/corpus-<name>).
-# Usage: scripts/fuzz.sh [SECONDS_EACH] [JOBS]   (default 60 s each, the harnesses two at a time)
+# Usage: scripts/fuzz.sh [SECONDS_EACH] [JOBS] [HARNESS...]
+#   (default 60 s each, the harnesses two at a time; HARNESS: frame_decoder, scenario, campaign; default all)
 # Exit non-zero on any finding (the crashing input is saved in build/fuzz/ as crash-*). Each harness's
-# executions, time and result go to build/fuzz/fuzz-summary.csv (scripts/robustness-report.py reads it).
+# executions, time and result go to build/fuzz/fuzz-NAME.csv, and the latest of each harness to
+# build/fuzz/fuzz-summary.csv (scripts/robustness-report.py reads it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
 jobs=${2:-2}
+harnesses=("${@:3}")
+[ ${#harnesses[@]} -eq 0 ] && harnesses=(frame_decoder scenario campaign)
 scripts/install-deps.sh fuzz
 cmake --preset fuzz >&2
 cmake --build --preset fuzz --target fuzz_frame_decoder fuzz_scenario fuzz_campaign >&2
@@ -27,7 +31,7 @@ run_one() {
 }
 export -f run_one
 status=0
-printf '%s\n' frame_decoder scenario campaign | xargs -P "$jobs" -I{} bash -c "run_one {} $seconds" || status=$?
+printf '%s\n' "${harnesses[@]}" | xargs -P "$jobs" -I{} bash -c "run_one {} $seconds" || status=$?
 { echo "harness,executions,seconds,findings"
   cat build/fuzz/fuzz-frame_decoder.csv build/fuzz/fuzz-scenario.csv build/fuzz/fuzz-campaign.csv 2>/dev/null; } \
   > build/fuzz/fuzz-summary.csv
