@@ -1,4 +1,5 @@
-// The fixed-tick controller: bounded commands, invalid measurements, forced failures, recovery, no heap.
+// The fixed-tick controller: bounded commands, invalid measurements, recovery, no heap. Forced solver failures,
+// the safe law and its recovery: test_fault_injection.cpp.
 #define EIGEN_RUNTIME_NO_MALLOC
 #include <gtest/gtest.h>
 
@@ -74,30 +75,6 @@ TEST_F(Fixture, InvalidMeasurementsNeverReachTheSolverAndTheLoopRecovers) {
     EXPECT_NE(o.telemetry.measurement, MeasurementStatus::Valid);
     advance(o);
   }
-  const auto o = controller().step(x);
-  expect_bounded(o);
-  EXPECT_TRUE(o.status == ControllerStatus::Optimal || o.status == ControllerStatus::SuboptimalSolve)
-      << to_string(o.status);
-}
-
-TEST_F(Fixture, ForcedQpFailureFallsBackToPlanThenSafeLawThenRecovers) {
-  for (int i = 0; i < 5; ++i) advance(controller().step(x));
-  // A minimum step above 1 makes every IPM iteration end in MinStep: every QP fails.
-  mpc::SqpSettings<T> failing;
-  failing.qp.min_step = T(2);
-  ControllerSettings<T> settings;
-  auto ocp = mpc::landing_config<T>();
-  controller().configure(ocp, failing, settings, clock);
-  bool saw_safe_law = false;
-  for (int i = 0; i < 10; ++i) {
-    const auto o = controller().step(x);
-    expect_bounded(o);
-    EXPECT_NE(o.status, ControllerStatus::Optimal);
-    saw_safe_law = saw_safe_law || o.status == ControllerStatus::SafeLaw;
-    advance(o);
-  }
-  EXPECT_TRUE(saw_safe_law);
-  controller().configure(ocp, mpc::SqpSettings<T>{}, settings, clock);
   const auto o = controller().step(x);
   expect_bounded(o);
   EXPECT_TRUE(o.status == ControllerStatus::Optimal || o.status == ControllerStatus::SuboptimalSolve)
