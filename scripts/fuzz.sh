@@ -10,11 +10,12 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
 jobs=${2:-2}
+all=(frame_decoder scenario campaign)
 harnesses=("${@:3}")
-[ ${#harnesses[@]} -eq 0 ] && harnesses=(frame_decoder scenario campaign)
+[ ${#harnesses[@]} -eq 0 ] && harnesses=("${all[@]}")
 scripts/install-deps.sh fuzz
 cmake --preset fuzz >&2
-cmake --build --preset fuzz --target fuzz_frame_decoder fuzz_scenario fuzz_campaign >&2
+cmake --build --preset fuzz --target "${all[@]/#/fuzz_}" >&2
 run_one() {
   local name=$1 seconds=$2
   local corpus=build/fuzz/corpus-$name
@@ -33,6 +34,5 @@ export -f run_one
 status=0
 printf '%s\n' "${harnesses[@]}" | xargs -P "$jobs" -I{} bash -c "run_one {} $seconds" || status=$?
 { echo "harness,executions,seconds,findings"
-  cat build/fuzz/fuzz-frame_decoder.csv build/fuzz/fuzz-scenario.csv build/fuzz/fuzz-campaign.csv 2>/dev/null; } \
-  > build/fuzz/fuzz-summary.csv
+  for name in "${all[@]}"; do cat "build/fuzz/fuzz-$name.csv" 2>/dev/null || true; done; } > build/fuzz/fuzz-summary.csv
 exit "$status"

@@ -205,6 +205,7 @@ class FlightController {
   static std::uint64_t elapsed(std::uint64_t a, std::uint64_t b) { return b >= a ? b - a : 0U; }
 
   std::uint64_t tick_ns() const { return static_cast<std::uint64_t>(static_cast<double>(settings_.tick) * 1e9); }
+
   Deadline deadline(std::uint64_t t_start) const {
     Deadline d;
     d.clock = clock_;

@@ -200,11 +200,10 @@ class FrameDecoder {
   std::uint32_t frames_ok_ = 0;
 };
 
-// Receiver-side sequence check: each accepted frame must carry the previous accepted number + 1
-// (the first one after reset() is accepted as is). A frame out of sequence is rejected and counted.
 // Receiver side of the 16-bit frame sequence: a frame newer than the last accepted one (ahead by 1 to 32767,
 // modulo 2^16) is accepted and the frames it skips are counted lost; a repeated or older frame (a duplicate,
-// or one overtaken by a newer frame) is dropped. After a loss the link goes on with the newest frame.
+// or one overtaken by a newer frame) is dropped. After a loss the link goes on with the newest frame; the
+// first frame after reset() is accepted as is.
 class SequenceCheck {
  public:
   bool accept(std::uint16_t seq, LinkErrorCounters& errors) {
