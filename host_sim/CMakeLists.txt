@@ -20,6 +20,7 @@ add_library(rocket_sim STATIC
   plant/rk4_plant.cpp
   sim/controller.cpp
   sim/csv_log.cpp
+  sim/fault_schedule.cpp
   sim/outcome.cpp
   sim/report.cpp
   sim/run_output.cpp

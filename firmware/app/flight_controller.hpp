@@ -114,13 +114,21 @@ class FlightController {
   const mpc::OcpConfig<T>& ocp() const { return ocp_; }
 
  private:
-  // No usable measurement this tick: the previous plan while it lasts (and the controller is not in the safe
-  // law), else the safe law, both around the dead-reckoned state (the last prediction under the commands flown).
+  // No usable measurement this tick. While the controller flies its own solves, it solves around the
+  // dead-reckoned state (the last prediction under the command flown), as on a measured tick; before its first
+  // solve, or in the safe law, it flies the previous plan while that lasts, else the safe law, around that state.
   ControlOutput<T> step_unmeasured(MeasurementStatus why, std::uint64_t t_start) {
     ControlOutput<T> out;
+    ++rejected_;
+    if (initialized_ && !in_safe_law_ && have_prediction_) {
+      const State x = prediction_;
+      control(x, t_start, out);
+      if (out.status != ControllerStatus::SafeLaw) out.status = ControllerStatus::InvalidMeasurement;
+      out.telemetry.measurement = why;
+      return out;
+    }
     out.telemetry.measurement = why;
     out.status = ControllerStatus::InvalidMeasurement;
-    ++rejected_;
     const State x = have_prediction_ ? prediction_ : last_valid_;
     const Input u = (initialized_ && !in_safe_law_ && !plan_exhausted()) ? plan_input() : safe_input(x);
     finish(out, u, x, t_start, t_start);
@@ -147,16 +155,22 @@ class FlightController {
     rejected_ = 0;
     last_valid_ = measurement;
     have_last_valid_ = true;
+    control(measurement, t_start, out);
+    return out;
+  }
 
+  // The tick's work from state x (a measurement, or the dead-reckoned state): the solve, the fallbacks of a
+  // failed one, the command and the preparation for the next tick.
+  void control(const State& x, std::uint64_t t_start, ControlOutput<T>& out) {
     mpc::SqpStatus st;
     if (!initialized_) {
-      solver_.cold_start(measurement);
-      st = solver_.solve(measurement, settings_.init_sqp_iterations, deadline(t_start));
+      solver_.cold_start(x);
+      st = solver_.solve(x, settings_.init_sqp_iterations, deadline(t_start));
       initialized_ = true;
     } else if (settings_.mode == SolverMode::RealTimeIteration) {
-      st = prepared_ ? solver_.feedback(measurement) : prepare_then_feedback(measurement);
+      st = prepared_ ? solver_.feedback(x) : prepare_then_feedback(x);
     } else {
-      st = solver_.solve(measurement, -1, deadline(t_start));
+      st = solver_.solve(x, -1, deadline(t_start));
     }
     const std::uint64_t t_feedback = clock_.now();
     out.telemetry.sqp_status = st;
@@ -168,7 +182,7 @@ class FlightController {
       u = solver_.inputs()[0];
       if (in_safe_law_ && ++good_ticks_ < settings_.recovery_ticks) {
         out.status = ControllerStatus::SafeLaw;
-        u = safe_input(measurement);
+        u = safe_input(x);
       } else {
         in_safe_law_ = false;
         out.status = (st == mpc::SqpStatus::Solved) ? ControllerStatus::Optimal : ControllerStatus::SuboptimalSolve;
@@ -179,16 +193,16 @@ class FlightController {
       if (failures_ > settings_.max_consecutive_failures || plan_exhausted() || in_safe_law_) {
         in_safe_law_ = true;
         out.status = ControllerStatus::SafeLaw;
-        u = safe_input(measurement);
-        initialized_ = false;  // re-initialize from the next good measurement
+        u = safe_input(x);
+        initialized_ = false;  // re-initialize from the next good x
       } else {
         out.status = ControllerStatus::PreviousPlan;
         u = plan_input();  // the last plan, already shifted to this tick
       }
     }
-    finish(out, u, measurement, t_start, t_feedback);
+    finish(out, u, x, t_start, t_feedback);
 
-    // Preparation for the next tick, off the measurement-to-command path.
+    // Preparation for the next tick, off the x-to-command path.
     const std::uint64_t t_prep = clock_.now();
     advance_plan();
     if (initialized_ && settings_.mode == SolverMode::RealTimeIteration) {
@@ -198,7 +212,6 @@ class FlightController {
     out.telemetry.prepare_ns = elapsed(t_prep, t_end);
     out.telemetry.total_ns = elapsed(t_start, t_end);
     out.telemetry.overrun = out.telemetry.total_ns > tick_ns();
-    return out;
   }
 
   // [ns] from a to b; 0 when the clock went backwards (a jump), never a wrapped-around huge value.

@@ -367,6 +367,7 @@ class SqpSolver {
     const QpFault fault = fault_hook_.qp();
     if (fault == QpFault::IterationCap) {
       qs.tol_stationarity = qs.tol_equality = qs.tol_inequality = qs.tol_complementarity = T(0);
+      qs.min_step = T(0);  // past convergence the steps shrink: no MinStep exit before the cap
     } else if (fault == QpFault::NonFiniteData) {
       data_.b[Ns / 2][0] = std::numeric_limits<T>::quiet_NaN();
     }

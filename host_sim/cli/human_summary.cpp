@@ -47,6 +47,11 @@ void print_human_summary(std::ostream& out, const SimulationReport& r) {
   }
   const double min_height = std::abs(r.min_height) < 1e-9 ? 0.0 : r.min_height;  // no "-0.0000"
   out << "min height  " << fmt("%.4f", min_height) << " m (lowest base corner)\n";
+  out << "thrust      impulse " << fmt("%.0f", r.thrust_impulse) << " N s";
+  if (r.fuel_used) {
+    out << "    fuel used " << fmt("%.3f", *r.fuel_used) << " kg";
+  }
+  out << '\n';
   out << "ticks       " << r.ticks << "    command bounds violated " << r.command_bounds_violated
       << "    non-finite commands " << r.nonfinite_commands << "    plant clamps " << r.plant_clamps << '\n';
   out << "step time   median " << fmt("%.1f", r.solve_us.median) << " us    p99 " << fmt("%.1f", r.solve_us.p99)

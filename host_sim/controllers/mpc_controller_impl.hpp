@@ -10,6 +10,7 @@
 #include "firmware/app/flight_controller.hpp"
 #include "host_sim/controllers/ocp_from_scenario.hpp"
 #include "host_sim/sim/controller.hpp"
+#include "host_sim/sim/fault_schedule.hpp"
 
 namespace rocket::sim::detail {
 
@@ -30,16 +31,51 @@ class MpcController final : public Controller {
     app::ControllerSettings<T> settings;
     settings.mode = mode_;
     settings.tick = static_cast<T>(1.0 / scenario.simulation.rate_hz);
+    // The scenario's [faults] reach the controller through its clock and its fault hook only.
+    faults_ = scenario.faults;
+    fault_clock_ = FaultClock(faults_);
     MonotonicClock clock;
-    clock.now_ns = &steady_now_ns;
+    clock.now_ns = &faulty_now_ns;
+    clock.context = this;
     fc_->configure(ocp, mpc::SqpSettings<T>{}, settings, clock);
+    FaultHook hook;
+    hook.next_qp = &next_qp_fault;
+    hook.context = this;
+    fc_->set_fault_hook(hook);
     // Pre-flight: the plan for the expected start state is solved before the first tick.
+    tick_t_ = -1.0;  // before the flight: no tick's faults apply
     (void)fc_->initialize(scenario.initial.state.template cast<T>(), settings.init_sqp_iterations);
   }
 
-  ControllerOutput step(double /*t*/, const Vec6& measurement) override {
-    const model::State<T> x = measurement.cast<T>();
-    const app::ControlOutput<T> o = fc_->step(x);
+  ControllerOutput step(double t, const Vec6& measurement) override {
+    begin_tick(t);
+    return output(fc_->step(measurement.cast<T>()));
+  }
+
+  std::optional<ControllerOutput> step_without_measurement(double t) override {
+    begin_tick(t);
+    return output(fc_->step_without_measurement());
+  }
+
+  std::string name() const override { return name_; }
+
+ private:
+  using Flight = app::FlightController<T, Dims>;
+
+  static std::uint64_t faulty_now_ns(void* self) {
+    return static_cast<MpcController*>(self)->fault_clock_.read(steady_now_ns(nullptr));
+  }
+  static QpFault next_qp_fault(void* self) {
+    const auto* me = static_cast<const MpcController*>(self);
+    return me->tick_t_ < 0.0 ? QpFault::None : qp_fault_at(me->faults_, me->tick_t_);
+  }
+
+  void begin_tick(double t) {
+    tick_t_ = t;
+    fault_clock_.begin_tick(t);
+  }
+
+  static ControllerOutput output(const app::ControlOutput<T>& o) {
     ControllerOutput out;
     out.thrust = static_cast<double>(o.command.thrust);
     out.nozzle = static_cast<double>(o.command.nozzle);
@@ -49,17 +85,17 @@ class MpcController final : public Controller {
     out.predicted_next = o.telemetry.predicted_next.template cast<double>();
     out.cost = static_cast<double>(o.telemetry.cost);
     out.kkt = static_cast<double>(o.telemetry.kkt);
+    out.overrun = o.telemetry.overrun;
     return out;
   }
 
-  std::string name() const override { return name_; }
-
- private:
-  using Flight = app::FlightController<T, Dims>;
   std::string name_;
   app::SolverMode mode_;
   bool landing_;
   std::unique_ptr<Flight> fc_;  // large (the whole static solver state): kept off the stack
+  FaultsConfig faults_;
+  FaultClock fault_clock_{FaultsConfig{}};
+  double tick_t_ = -1.0;  // [s] time of the tick in progress (-1: before the flight)
 };
 
 

@@ -49,6 +49,8 @@ description = "the landing envelope with plant, actuator, wind and sensor disper
 runs = 1000
 [scenario]
 touchdown.t_max = 35.0
+plant.isp = 200.0
+plant.dry_mass = 20.0
 [initial]
 x = [0.0, 800.0]
 y = [700.0, 1000.0]
@@ -69,9 +71,36 @@ noise_scale = 1.0
 delay_ticks = [0, 2]
 )";
 
+constexpr const char* kFaults = R"(name = "faults"
+description = "the landing envelope through every fault class of [faults], one window each"
+runs = 200
+[scenario]
+touchdown.t_max = 35.0
+faults.measurement_nan = [3.0, 3.3]
+faults.measurement_inf = [4.0, 4.1]
+faults.measurement_frozen = [5.0, 5.5]
+faults.measurement_missing = [7.0, 7.4]
+faults.measurement_outlier = [9.0, 9.2]
+faults.outlier_offset = [0.0, 40.0, 0.0, 0.0, 0.0, 0.0]
+faults.qp_failure = [11.0, 11.3]
+faults.qp_iteration_cap = [13.0, 13.5]
+faults.qp_nonfinite = [15.0, 15.06]
+faults.overrun = [17.0, 17.2]
+faults.overrun_delay = 0.05
+faults.clock_jump_time = 19.0
+faults.clock_jump = -2.0
+[initial]
+x = [0.0, 800.0]
+y = [700.0, 1000.0]
+alpha = [-1.05, 1.05]
+vx = [-20.0, 20.0]
+vy = [-40.0, 10.0]
+alpha_rate = [-0.2, 0.2]
+)";
+
 const std::map<std::string, const char*>& builtins() {
   static const std::map<std::string, const char*> table = {
-      {"nominal", kNominal}, {"stretch", kStretch}, {"dispersed", kDispersed}};
+      {"nominal", kNominal}, {"stretch", kStretch}, {"dispersed", kDispersed}, {"faults", kFaults}};
   return table;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <stdexcept>
 
@@ -13,6 +14,21 @@ namespace {
 nlohmann::ordered_json stats(const std::vector<double>& v) {
   const SampleStats s = compute_stats(v);
   return {{"count", s.count}, {"median", s.median}, {"p99", s.p99}, {"max", s.max}};
+}
+
+// Adds a row's `name:count;...` statuses into totals.
+void add_status_counts(const std::string& statuses, std::map<std::string, std::int64_t>& totals) {
+  std::size_t begin = 0;
+  while (begin < statuses.size()) {
+    std::size_t end = statuses.find(';', begin);
+    if (end == std::string::npos) end = statuses.size();
+    const std::string item = statuses.substr(begin, end - begin);
+    const std::size_t colon = item.rfind(':');
+    char* rest = nullptr;
+    const long long count = colon == std::string::npos ? 0 : std::strtoll(item.c_str() + colon + 1, &rest, 10);
+    if (colon != std::string::npos && rest != nullptr && *rest == '\0') totals[item.substr(0, colon)] += count;
+    begin = end + 1;
+  }
 }
 
 }  // namespace
@@ -43,7 +59,8 @@ CampaignIdentity identity_from_json(const nlohmann::json& j) {
 nlohmann::ordered_json campaign_summary(const CampaignIdentity& id, const std::vector<RunRow>& rows) {
   std::map<std::string, std::int64_t> outcomes = {{"landed", 0}, {"hard_landing", 0}, {"timeout", 0}, {"diverged", 0}};
   std::int64_t nonfinite = 0, bounds = 0, clamps = 0, ticks = 0;
-  std::vector<double> ax, avx, avy, aal, aar, td_t, impulse_landed;
+  std::vector<double> ax, avx, avy, aal, aar, td_t, impulse_landed, fuel_landed;
+  std::map<std::string, std::int64_t> status_ticks;  // controller status -> ticks, over every run
   nlohmann::ordered_json failures = nlohmann::ordered_json::array();
   for (const RunRow& r : rows) {
     ++outcomes[r.outcome];
@@ -51,6 +68,7 @@ nlohmann::ordered_json campaign_summary(const CampaignIdentity& id, const std::v
     bounds += r.command_bounds_violated;
     clamps += r.plant_clamps;
     ticks += r.ticks;
+    add_status_counts(r.statuses, status_ticks);
     if (r.touchdown) {
       ax.push_back(std::abs(r.touchdown->x_err));
       avx.push_back(std::abs(r.touchdown->vx));
@@ -61,6 +79,7 @@ nlohmann::ordered_json campaign_summary(const CampaignIdentity& id, const std::v
     }
     if (r.outcome == "landed") {
       impulse_landed.push_back(r.fuel_impulse);
+      if (r.fuel_used) fuel_landed.push_back(*r.fuel_used);
     } else {
       failures.push_back({{"run", r.run}, {"seed", r.seed}, {"outcome", r.outcome}, {"failed_checks", r.failed_checks},
                           {"cause", r.detail}});
@@ -87,6 +106,8 @@ nlohmann::ordered_json campaign_summary(const CampaignIdentity& id, const std::v
                             {"alpha_rate", mx(aar)}};
   j["touchdown_t"] = stats(td_t);
   j["fuel_impulse_landed"] = stats(impulse_landed);
+  j["fuel_used_landed"] = stats(fuel_landed);
+  j["status_ticks"] = status_ticks;
   j["failures"] = failures;
   return j;
 }

@@ -77,6 +77,7 @@ RunRow make_row(const RunSpec& spec, std::uint64_t seed, const SimulationReport&
   row.touchdown = r.touchdown;
   row.min_height = r.min_height;
   row.fuel_impulse = r.thrust_impulse;
+  row.fuel_used = r.fuel_used;
   row.ticks = r.ticks;
   row.nonfinite_commands = r.nonfinite_commands;
   row.command_bounds_violated = r.command_bounds_violated;

@@ -46,6 +46,7 @@ struct ActuatorClampStats {
 // What one advance() did.
 struct PlantAdvance {
   Vec2 applied = Vec2::Zero();  // [N, rad] command actually held (after clamping)
+  double impulse = 0.0;         // [N s] integral of the thrust the engine gave (0 once the propellant is gone)
   bool clamped = false;         // the command was outside the actuator limits
   bool touched_down = false;    // ground contact happened (now or earlier); the plant has stopped
 };
@@ -67,6 +68,8 @@ class Plant {
   virtual double lowest_point_height() const = 0;      // [m] of state()
   virtual double min_lowest_point_height() const = 0;  // [m] minimum over every integrator point since reset
   virtual const ActuatorClampStats& clamp_stats() const = 0;
+  virtual double mass() const = 0;                    // [kg] at time()
+  virtual std::optional<double> fuel_used() const = 0;  // [kg] burnt since reset (empty: burns no propellant)
   // Additive disturbance (nullptr = none).
   virtual void set_disturbance(std::shared_ptr<const DisturbanceSource> disturbance) = 0;
 };

@@ -85,6 +85,38 @@ void check_vehicle_limits(const std::string& section, const VehicleConfig& v) {
   }
 }
 
+// Fuel burn needs both keys: a specific impulse and a dry mass below the wet mass.
+void check_fuel(const PlantConfig& p) {
+  const bool isp = p.isp > 0.0;
+  const bool dry = p.dry_mass > 0.0;
+  if (isp && !dry) {
+    fail(ScenarioErrorKind::OutOfRange, "plant.dry_mass",
+         "plant.dry_mass must be given (> 0) with plant.isp (" + format_double(p.isp) + " s)");
+  }
+  if (dry && !isp) {
+    fail(ScenarioErrorKind::OutOfRange, "plant.isp",
+         "plant.isp must be given (> 0) with plant.dry_mass (" + format_double(p.dry_mass) + " kg)");
+  }
+  if (dry && !(p.dry_mass < p.mass)) {
+    fail(ScenarioErrorKind::OutOfRange, "plant.dry_mass",
+         "plant.dry_mass (" + format_double(p.dry_mass) + " kg) must be below plant.mass (" + format_double(p.mass) +
+             " kg): the plant would carry no propellant");
+  }
+}
+
+// Every fault window runs forwards.
+void check_fault_windows(const FaultsConfig& f) {
+  visit_fields(f, [](const char* key, const auto& member, const Bounds&) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(member)>, Vec2>) {
+      if (!(member(1) >= member(0))) {
+        fail(ScenarioErrorKind::OutOfRange, std::string("faults.") + key,
+             std::string("faults.") + key + " must be a window [t_begin, t_end] with t_begin <= t_end (got [" +
+                 format_double(member(0)) + ", " + format_double(member(1)) + "])");
+      }
+    }
+  });
+}
+
 // The controller's vehicle must be able to hover: thrust_max above its weight. (A heavier [plant] is a
 // legitimate dispersion and stays allowed.)
 void check_can_lift(const VehicleConfig& v) {
@@ -183,6 +215,8 @@ void validate(const Scenario& s) {
   });
   check_vehicle_limits("vehicle", s.vehicle);
   check_vehicle_limits("plant", s.plant);
+  check_fuel(s.plant);
+  check_fault_windows(s.faults);
   check_can_lift(s.vehicle);
   check_initial_state(s);
   check_alpha_bound("formulation.paper", s.formulation.paper);

@@ -15,6 +15,16 @@ namespace rocket::sim {
 // N, N, rad]: used both for what the controller assumes ([vehicle]) and for the truth ([plant]).
 using VehicleConfig = model::VehicleParams<double>;
 
+// The simulated truth ([plant]): a vehicle that may also burn propellant, mdot = -F / (isp * g0), its inertia
+// following its mass (I = m L^2 / 12). mass is the mass at t = 0 (wet).
+struct PlantConfig : VehicleConfig {
+  double isp = 0.0;       // [s] specific impulse; 0 (no key): the plant burns no propellant
+  double dry_mass = 0.0;  // [kg] given with isp: 0 < dry_mass < mass; at dry_mass the engine gives no thrust
+};
+
+// The plant burns propellant iff isp > 0.
+inline bool burns_fuel(const PlantConfig& p) { return p.isp > 0.0; }
+
 struct InitialConfig {
   Vec6 state = Vec6::Zero();  // [x, y, alpha, vx, vy, alpha_rate] SI, world frame
 };
@@ -92,16 +102,37 @@ struct DisturbanceConfig {
   int delay_ticks = 0;             // commands reach the actuators this many control ticks late
 };
 
+// Injected faults (host only; docs/faults.md). A window [t_begin, t_end) [s] holds the controller ticks at
+// t_begin <= t < t_end; [0, 0] (the default) holds none. Solver and clock faults act on the firmware
+// controllers only (through their fault hook and their injected clock).
+struct FaultsConfig {
+  Vec2 measurement_nan = Vec2::Zero();      // measurement[component] is NaN
+  Vec2 measurement_inf = Vec2::Zero();      // measurement[component] is +Inf
+  int component = 1;                        // state component (0..5) of the NaN and Inf faults
+  Vec2 measurement_frozen = Vec2::Zero();   // the measurement of the window's first tick, repeated bit for bit
+  Vec2 measurement_missing = Vec2::Zero();  // no measurement reaches the controller
+  Vec2 measurement_outlier = Vec2::Zero();  // outlier_offset added to the measurement
+  Vec6 outlier_offset = Vec6::Zero();       // SI, per state component
+  Vec2 qp_failure = Vec2::Zero();           // every QP solve fails (QpFault::Failure)
+  Vec2 qp_iteration_cap = Vec2::Zero();     // every QP solve runs to its iteration cap
+  Vec2 qp_nonfinite = Vec2::Zero();         // a NaN enters every QP's data
+  Vec2 overrun = Vec2::Zero();              // the controller's clock advances overrun_delay inside each tick
+  double overrun_delay = 0.0;               // [s]
+  double clock_jump_time = 0.0;             // [s] the first tick at or after it sees its clock jump...
+  double clock_jump = 0.0;                  // [s] ...by this much, once (signed; 0: no jump)
+};
+
 struct Scenario {
   std::string name = "reference";
   VehicleConfig vehicle{};  // what the controller's model assumes
   InitialConfig initial;
   TargetConfig target;
   TouchdownConfig touchdown;
-  VehicleConfig plant{};  // the simulated truth; defaults equal [vehicle]
+  PlantConfig plant{};    // the simulated truth; its vehicle keys default to [vehicle]
   FormulationsConfig formulation;
   SimulationConfig simulation;
   DisturbanceConfig disturbance;
+  FaultsConfig faults;
 };
 
 // The built-in reference scenario, built from the generated mission defaults.

@@ -116,7 +116,7 @@ class Loader {
     visit_sections(s, [this, &s](const char* section, auto& cfg) {
       const std::string sec = section;
       if (sec == "plant") {
-        s.plant = s.vehicle;
+        static_cast<VehicleConfig&>(s.plant) = s.vehicle;
       } else if (sec == "simulation") {
         s.simulation.t_max = s.touchdown.t_max;
       }

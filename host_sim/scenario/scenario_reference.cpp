@@ -52,7 +52,7 @@ Scenario reference_scenario() {
   s.touchdown.alpha = gen::kTouchdown.alpha;
   s.touchdown.alpha_rate = gen::kTouchdown.alpha_rate;
   s.touchdown.t_max = gen::kTouchdown.t_max;
-  s.plant = s.vehicle;
+  static_cast<VehicleConfig&>(s.plant) = s.vehicle;
   s.plant.mass = gen::kPlant.mass;
   s.plant.length = gen::kPlant.length;
   s.formulation.paper = formulation_from(gen::kPaperFormulation, kCompiledPaperHorizon, kCompiledPaperSubsteps);

@@ -39,6 +39,8 @@ inline constexpr double kMaxPlantStep = 0.002;  // [s] largest allowed plant RK4
 template <class Self>
 using if_vehicle = std::enable_if_t<std::is_same_v<std::remove_const_t<Self>, VehicleConfig>, int>;
 template <class Self>
+using if_plant = std::enable_if_t<std::is_same_v<std::remove_const_t<Self>, PlantConfig>, int>;
+template <class Self>
 using if_initial = std::enable_if_t<std::is_same_v<std::remove_const_t<Self>, InitialConfig>, int>;
 template <class Self>
 using if_target = std::enable_if_t<std::is_same_v<std::remove_const_t<Self>, TargetConfig>, int>;
@@ -51,6 +53,8 @@ using if_simulation = std::enable_if_t<std::is_same_v<std::remove_const_t<Self>,
 template <class Self>
 using if_disturbance = std::enable_if_t<std::is_same_v<std::remove_const_t<Self>, DisturbanceConfig>, int>;
 template <class Self>
+using if_faults = std::enable_if_t<std::is_same_v<std::remove_const_t<Self>, FaultsConfig>, int>;
+template <class Self>
 using if_scenario = std::enable_if_t<std::is_same_v<std::remove_const_t<Self>, Scenario>, int>;
 
 template <class Self, class V, if_vehicle<Self> = 0>
@@ -62,6 +66,14 @@ void visit_fields(Self& c, V&& v) {
   v("thrust_min", c.thrust_min, at_least(0.0));
   v("thrust_max", c.thrust_max, greater(0.0));  // and > thrust_min (checked in validate)
   v("nozzle_max", c.nozzle_max, interval(0.0, true, 1.5707963267948966, true, "in (0, pi/2)"));
+}
+
+template <class Self, class V, if_plant<Self> = 0>
+void visit_fields(Self& c, V&& v) {
+  using Vehicle = std::conditional_t<std::is_const_v<Self>, const VehicleConfig, VehicleConfig>;
+  visit_fields(static_cast<Vehicle&>(c), v);
+  v("isp", c.isp, interval(0.0, false, 1.0e4, false));  // > 0 iff dry_mass > 0 (checked in validate)
+  v("dry_mass", c.dry_mass, at_least(0.0));            // and < mass (checked in validate)
 }
 
 template <class Self, class V, if_initial<Self> = 0>
@@ -145,6 +157,25 @@ void visit_fields(Self& c, V&& v) {
   v("delay_ticks", c.delay_ticks, interval(0.0, false, 1000.0, false));
 }
 
+// Windows: t_begin <= t_end (checked in validate).
+template <class Self, class V, if_faults<Self> = 0>
+void visit_fields(Self& c, V&& v) {
+  v("measurement_nan", c.measurement_nan, at_least(0.0));
+  v("measurement_inf", c.measurement_inf, at_least(0.0));
+  v("component", c.component, interval(0.0, false, 5.0, false));
+  v("measurement_frozen", c.measurement_frozen, at_least(0.0));
+  v("measurement_missing", c.measurement_missing, at_least(0.0));
+  v("measurement_outlier", c.measurement_outlier, at_least(0.0));
+  v("outlier_offset", c.outlier_offset, any_value());
+  v("qp_failure", c.qp_failure, at_least(0.0));
+  v("qp_iteration_cap", c.qp_iteration_cap, at_least(0.0));
+  v("qp_nonfinite", c.qp_nonfinite, at_least(0.0));
+  v("overrun", c.overrun, at_least(0.0));
+  v("overrun_delay", c.overrun_delay, interval(0.0, false, 10.0, false));
+  v("clock_jump_time", c.clock_jump_time, at_least(0.0));
+  v("clock_jump", c.clock_jump, interval(-1.0e3, false, 1.0e3, false));
+}
+
 // Sections in file order. The top-level `name` string is not a section (see scenario_loader.cpp).
 template <class Self, class F, if_scenario<Self> = 0>
 void visit_sections(Self& s, F&& f) {
@@ -157,6 +188,7 @@ void visit_sections(Self& s, F&& f) {
   f("formulation.landing", s.formulation.landing);
   f("simulation", s.simulation);
   f("disturbance", s.disturbance);
+  f("faults", s.faults);
 }
 
 }  // namespace rocket::sim

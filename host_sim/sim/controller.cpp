@@ -8,6 +8,8 @@ namespace rocket::sim {
 
 Controller::~Controller() = default;
 
+std::optional<ControllerOutput> Controller::step_without_measurement(double /*t*/) { return std::nullopt; }
+
 void ControllerRegistry::add(const std::string& name, const std::string& description, ControllerFactory factory) {
   for (Entry& e : entries_) {
     if (e.name == name) {

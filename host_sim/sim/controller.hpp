@@ -25,6 +25,7 @@ struct ControllerOutput {
   std::optional<Vec6> predicted_next;                      // predicted state one control period ahead (for the log)
   double cost = std::numeric_limits<double>::quiet_NaN();  // objective value (NaN = n/a)
   double kkt = std::numeric_limits<double>::quiet_NaN();   // KKT / optimality residual (NaN = n/a)
+  bool overrun = false;  // the controller's own clock says the tick took longer than its period
 };
 
 class Controller {
@@ -35,6 +36,9 @@ class Controller {
   virtual void reset(const Scenario& scenario) = 0;
   // Command for the control tick at time t [s] from the measured state (true state + measurement noise).
   virtual ControllerOutput step(double t, const Vec6& measurement) = 0;
+  // Command for the tick at t [s] when no measurement arrived. Empty: this controller has no such path, and
+  // the simulator holds the last command (status "measurement_missing").
+  virtual std::optional<ControllerOutput> step_without_measurement(double t);
   virtual std::string name() const = 0;
 };
 

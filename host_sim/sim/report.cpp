@@ -64,7 +64,9 @@ nlohmann::ordered_json to_json(const SimulationReport& r) {
   j["command_bounds_violated"] = r.command_bounds_violated;
   j["nonfinite_commands"] = r.nonfinite_commands;
   j["plant_clamps"] = r.plant_clamps;
+  j["overruns"] = r.overruns;
   j["thrust_impulse"] = r.thrust_impulse;
+  j["fuel_used"] = r.fuel_used ? nlohmann::ordered_json(*r.fuel_used) : nlohmann::ordered_json(nullptr);
   j["solve_us"] = stats_json(r.solve_us);
   j["iterations"] = stats_json(r.iterations);
   j["status_counts"] = nlohmann::ordered_json::object();

@@ -52,7 +52,9 @@ struct SimulationReport {
   std::int64_t command_bounds_violated = 0;  // finite commands outside the [vehicle] limits (beyond tolerance)
   std::int64_t nonfinite_commands = 0;       // commands with a NaN / inf component
   std::int64_t plant_clamps = 0;             // commands the plant clamped to its own ([plant]) actuator limits
+  std::int64_t overruns = 0;                 // ticks the controller's own clock reported late
   double thrust_impulse = 0.0;               // [N s] integral of the thrust the plant applied, until touchdown
+  std::optional<double> fuel_used;           // [kg] propellant burnt (empty: the plant burns none)
   SampleStats solve_us;                      // [us] wall time of Controller::step (steady_clock)
   SampleStats iterations;                    // solver iterations per tick
   std::map<std::string, std::int64_t> status_counts;

@@ -4,9 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <limits>
+#include <optional>
 #include <utility>
 
 #include "host_sim/common/portable_random.hpp"
+#include "host_sim/sim/fault_schedule.hpp"
 
 namespace rocket::sim {
 namespace {
@@ -54,6 +57,7 @@ SimulationResult simulate(const Scenario& scenario, Controller& controller, Plan
   controller.reset(scenario);
   plant.reset(0.0, scenario.initial.state);
   MeasurementNoise noise(dist);
+  MeasurementFaults faults(scenario.faults);
 
   SimulationResult result;
   SimulationReport& rep = result.report;
@@ -83,11 +87,21 @@ SimulationResult simulate(const Scenario& scenario, Controller& controller, Plan
     rec.t = t;
     rec.state = plant.state();
     rec.lowest_point = plant.lowest_point_height();
-    rec.measurement = noise.apply(rec.state);
+    const std::optional<Vec6> received = faults.apply(t, noise.apply(rec.state));
+    rec.measurement = received.value_or(Vec6::Constant(std::numeric_limits<double>::quiet_NaN()));
 
     const auto t0 = Clock::now();
-    const ControllerOutput out = controller.step(t, rec.measurement);
+    std::optional<ControllerOutput> maybe_out =
+        received ? std::optional<ControllerOutput>(controller.step(t, *received)) : controller.step_without_measurement(t);
     const auto t1 = Clock::now();
+    if (!maybe_out) {  // no measurement, and the controller has no path for that: hold the last command
+      maybe_out.emplace();
+      maybe_out->thrust = held(gen::kThrust);
+      maybe_out->nozzle = held(gen::kNozzle);
+      maybe_out->status = "measurement_missing";
+    }
+    const ControllerOutput& out = *maybe_out;
+    rep.overruns += out.overrun ? 1 : 0;
     rec.step_us = std::chrono::duration<double, std::micro>(t1 - t0).count();
 
     rec.command = Vec2(out.thrust, out.nozzle);
@@ -119,9 +133,8 @@ SimulationResult simulate(const Scenario& scenario, Controller& controller, Plan
     actuator(gen::kNozzle) += dist.nozzle_bias;
 
     const double t_next = static_cast<double>(k + 1) * period;
-    const double t_before = plant.time();
-    const PlantAdvance adv = plant.advance(actuator, t_next - t_before);
-    rep.thrust_impulse += adv.applied(gen::kThrust) * (plant.time() - t_before);
+    const PlantAdvance adv = plant.advance(actuator, t_next - plant.time());
+    rep.thrust_impulse += adv.impulse;
     rec.applied = adv.applied;
     rec.plant_clamped = adv.clamped;
     rep.plant_clamps += adv.clamped ? 1 : 0;
@@ -170,6 +183,7 @@ SimulationResult simulate(const Scenario& scenario, Controller& controller, Plan
   rep.solve_us = compute_stats(std::move(step_us));
   rep.iterations = compute_stats(std::move(iterations));
   rep.t_end = plant.time();
+  rep.fuel_used = plant.fuel_used();
   rep.final_state = plant.state();
   rep.final_x_err = rep.final_state(gen::kX) - scenario.target.x;
   rep.prediction_error_max = pred_err;

@@ -145,6 +145,22 @@ TEST_F(Faults, FrozenMeasurementIsRejectedUntilTheSensorMovesAgain) {
   EXPECT_EQ(ticks_to_recover(), 1);
 }
 
+TEST_F(Faults, RejectedTicksSolveAroundTheDeadReckonedState) {
+  // The stand-in plant is the model: dead reckoning tracks the truth, and the solves around it fly the landing
+  // as the measured ticks would (to the rounding of the one-step prediction).
+  fly_nominal(10);
+  const State stuck = x;
+  EXPECT_TRUE(on_own_solve(measured(stuck).status));
+  for (int i = 0; i < 30; ++i) {
+    const auto o = measured(stuck);
+    expect_rejected(o, MeasurementStatus::Frozen);
+    EXPECT_TRUE(mpc::usable(o.telemetry.sqp_status)) << to_string(o.telemetry.sqp_status);
+    EXPECT_GT(o.telemetry.qp_iterations, 0);
+    EXPECT_LT((o.telemetry.predicted_next - x).cwiseAbs().maxCoeff(), 1e-6);
+  }
+  EXPECT_EQ(ticks_to_recover(), 1);
+}
+
 TEST_F(Faults, MissingMeasurementsFlyThePlanAndTheLoopRecoversAtOnce) {
   fly_nominal(10);
   for (int i = 0; i < 8; ++i) {  // fewer than max_rejected_ticks: the gate still applies when data returns

@@ -1,4 +1,4 @@
-rocket_add_test(test_closed_loop_landing SOURCES test_closed_loop_landing.cpp LIBS rocket_sim_controllers COST 30)
+rocket_add_test(test_closed_loop_landing SOURCES test_closed_loop_landing.cpp LIBS rocket_sim_controllers COST 40)
 # Envelope spread and round-off perturbations (20 closed-loop landings; on their own: ctest -R "Envelope|RoundOff").
 # In a sanitizer build they fly the controller compiled without the sanitizers (host_sim/CMakeLists.txt):
 # 20 landings are 20 times the same code, which the sanitized closed-loop tests cover.

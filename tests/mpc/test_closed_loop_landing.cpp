@@ -1,7 +1,10 @@
-// Closed loop: the firmware controller (through its host adapter) against the RK4 plant, reference scenario.
+// Closed loop: the firmware controller (through its host adapter) against the RK4 plant, reference scenario;
+// with fuel burn, and through every fault class of a scenario's [faults] section (docs/faults.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
+#include <string>
 
 #include "host_sim/controllers/registry.hpp"
 #include "host_sim/plant/plant_factory.hpp"
@@ -46,6 +49,75 @@ TEST(ClosedLoopLanding, ReferenceScenarioRtiDouble) {
 TEST(ClosedLoopLanding, ReferenceScenarioRtiFloat) {
   const Scenario s = reference_scenario();
   expect_clean_landing(fly("rti-f32", s), s);
+}
+
+TEST(ClosedLoopLanding, ReferenceScenarioWithFuelBurn) {
+  // Isp 200 s, dry mass 20 kg: the controller's model keeps the wet 30 kg.
+  Scenario s = reference_scenario();
+  s.plant.isp = 200.0;
+  s.plant.dry_mass = 20.0;
+  validate(s);
+  const SimulationResult r = fly("rti", s);
+  expect_clean_landing(r, s);
+  ASSERT_TRUE(r.report.fuel_used.has_value());
+  // Every kilogram burnt is thrust impulse / (isp g0), to the plant's one-fine-step flame-out rounding.
+  EXPECT_NEAR(*r.report.fuel_used, r.report.thrust_impulse / (200.0 * 9.80665), 1e-9);
+  EXPECT_GT(*r.report.fuel_used, 3.0);
+  EXPECT_FALSE(fly("rti", reference_scenario()).report.fuel_used.has_value());
+}
+
+// Statuses of the ticks at t in [t0, t1) [s].
+std::set<std::string> statuses(const SimulationResult& r, double t0, double t1) {
+  std::set<std::string> out;
+  for (const TickRecord& tick : r.log) {
+    if (tick.t + 1e-9 >= t0 && tick.t + 1e-9 < t1) out.insert(tick.status);
+  }
+  return out;
+}
+
+bool own_solve(const std::set<std::string>& s) {
+  for (const std::string& status : s) {
+    if (status != "solved" && status != "suboptimal") return false;
+  }
+  return !s.empty();
+}
+
+TEST(ClosedLoopLanding, ReferenceScenarioThroughEveryFaultClass) {
+  Scenario s = reference_scenario();
+  FaultsConfig& f = s.faults;
+  f.measurement_nan = Vec2(3.0, 3.3);
+  f.measurement_inf = Vec2(4.0, 4.1);
+  f.component = 4;
+  f.measurement_frozen = Vec2(5.0, 5.5);
+  f.measurement_missing = Vec2(7.0, 7.4);
+  f.measurement_outlier = Vec2(9.0, 9.2);
+  f.outlier_offset << 0.0, 40.0, 0.0, 0.0, 0.0, 0.0;
+  f.qp_failure = Vec2(11.0, 11.3);  // 15 ticks: 5 on the previous plan, then the safe law
+  f.qp_iteration_cap = Vec2(13.0, 13.5);
+  f.qp_nonfinite = Vec2(15.0, 15.06);
+  f.overrun = Vec2(17.0, 17.2);
+  f.overrun_delay = 0.05;
+  f.clock_jump_time = 19.0;
+  f.clock_jump = -2.0;
+  validate(s);
+  const SimulationResult r = fly("rti", s);
+  expect_clean_landing(r, s);
+  const double tick = 1.0 / s.simulation.rate_hz;
+  const std::set<std::string> rejected{"invalid_measurement"};
+  EXPECT_EQ(statuses(r, 3.0, 3.3), rejected);
+  EXPECT_EQ(statuses(r, 4.0, 4.1), rejected);
+  EXPECT_EQ(statuses(r, 5.0 + tick, 5.5), rejected);  // the window's first reading is new, its repeats are not
+  EXPECT_EQ(statuses(r, 7.0, 7.4), rejected);
+  EXPECT_EQ(statuses(r, 9.0, 9.2), rejected);
+  EXPECT_EQ(statuses(r, 11.0, 11.0 + 5 * tick), std::set<std::string>{"previous_plan"});
+  EXPECT_EQ(statuses(r, 11.0 + 5 * tick, 11.3), std::set<std::string>{"safe_law"});
+  EXPECT_EQ(statuses(r, 13.0, 13.5), std::set<std::string>{"suboptimal"});
+  EXPECT_EQ(statuses(r, 15.0, 15.06), std::set<std::string>{"previous_plan"});
+  // Recovery: the first tick after each window flies the controller's own solve.
+  for (const double end : {3.3, 4.1, 5.5, 7.4, 9.2, 11.3, 13.5, 15.06}) {
+    EXPECT_TRUE(own_solve(statuses(r, end, end + tick))) << "after the window ending at " << end << " s";
+  }
+  EXPECT_EQ(r.report.overruns, 10);  // the 10 ticks of the overrun window, and not the backward jump
 }
 
 }  // namespace

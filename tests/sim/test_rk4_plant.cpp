@@ -124,21 +124,21 @@ TEST(SimPlant, ZeroOrderHoldOverOnePeriod) {
   const Vec2 u(400.0, -0.1);
   plant.advance(u, kPeriod);
   // Same as 20 explicit RK4 steps of 1 ms with u held.
-  Vec6 s = s0;
+  Rk4Plant::Point s{s0, vehicle().mass};
   for (int k = 0; k < 20; ++k) {
     s = plant.rk4_step(1.0 + k * (kPeriod / 20), s, u, kPeriod / 20);
   }
-  EXPECT_EQ(plant.state(), s);
+  EXPECT_EQ(plant.state(), s.s);
   EXPECT_DOUBLE_EQ(plant.time(), 1.0 + kPeriod);
   // A period that is not a multiple of the step uses equal shorter steps.
   Rk4Plant odd(vehicle(), 0.001);
   odd.reset(0.0, s0);
   odd.advance(u, 0.0105);  // 11 steps of 0.0105 / 11 s
-  Vec6 q = s0;
+  Rk4Plant::Point q{s0, vehicle().mass};
   for (int k = 0; k < 11; ++k) {
     q = odd.rk4_step(k * (0.0105 / 11), q, u, 0.0105 / 11);
   }
-  EXPECT_EQ(odd.state(), q);
+  EXPECT_EQ(odd.state(), q.s);
 }
 
 TEST(SimPlant, CommandsAreClampedAndCounted) {
@@ -213,10 +213,75 @@ TEST(SimPlant, ThrustDrivesThePlantThroughTheGeneratedModel) {
   EXPECT_NEAR(plant.state()(gen::kY), 100.0, 1e-9);
   EXPECT_NEAR(plant.state()(gen::kVy), 0.0, 1e-9);
   // A positive nozzle angle gives a negative angular acceleration: -(r/I) F sin(theta).
-  const Vec6 f = plant.derivative(0.0, state(0, 100, 0, 0, 0, 0), Vec2(300.0, 0.2));
+  const Vec6 f = plant.derivative(0.0, {state(0, 100, 0, 0, 0, 0), v.mass}, Vec2(300.0, 0.2)).s;
   const double r = 0.5 * v.length;
   const double inertia = v.mass * v.length * v.length / 12.0;
   EXPECT_NEAR(f(gen::kAlphaRate), -(r / inertia) * 300.0 * std::sin(0.2), 1e-12);
+}
+
+PlantConfig burning(double isp, double dry_mass) {
+  PlantConfig p;
+  static_cast<VehicleConfig&>(p) = vehicle();
+  p.isp = isp;
+  p.dry_mass = dry_mass;
+  return p;
+}
+
+TEST(SimPlant, FuelBurnFollowsTheRocketEquation) {
+  // Upright, constant thrust F: m(t) = m0 - F t / (isp g0) and vy(t) = isp g0 ln(m0 / m(t)) - g t.
+  const PlantConfig p = burning(200.0, 20.0);
+  const double F = 500.0;
+  const double ve = p.isp * Rk4Plant::kStandardGravity;  // [m/s] exhaust velocity
+  Rk4Plant plant(p, 0.001);
+  plant.reset(0.0, state(400.0, 500.0, 0.0, 0.0, 0.0, 0.0));
+  double impulse = 0.0;
+  for (int k = 0; k < 250; ++k) {
+    impulse += plant.advance(Vec2(F, 0.0), kPeriod).impulse;
+  }
+  const double t = 250 * kPeriod;
+  const double m = p.mass - F * t / ve;
+  EXPECT_NEAR(plant.mass(), m, 1e-12 * p.mass);
+  ASSERT_TRUE(plant.fuel_used().has_value());
+  EXPECT_NEAR(*plant.fuel_used(), F * t / ve, 1e-12 * p.mass);
+  EXPECT_NEAR(impulse, F * t, 1e-9 * F * t);
+  EXPECT_NEAR(plant.state()(gen::kVy), ve * std::log(p.mass / m) - p.gravity * t, 1e-9);
+  // The same thrust on a plant that burns nothing: constant mass, no fuel_used.
+  Rk4Plant fixed(vehicle(), 0.001);
+  fixed.reset(0.0, state(400.0, 500.0, 0.0, 0.0, 0.0, 0.0));
+  for (int k = 0; k < 250; ++k) {
+    fixed.advance(Vec2(F, 0.0), kPeriod);
+  }
+  EXPECT_EQ(fixed.mass(), vehicle().mass);
+  EXPECT_FALSE(fixed.fuel_used().has_value());
+  EXPECT_NEAR(fixed.state()(gen::kVy), (F / vehicle().mass - vehicle().gravity) * t, 1e-9);
+}
+
+TEST(SimPlant, EngineGivesNoThrustAtTheDryMassAndTheInertiaFollowsTheMass) {
+  // isp 5 s, 1 kg of propellant at 600 N: burnt out after 1 * 5 * g0 / 600 = 0.0817 s, then free fall.
+  const PlantConfig p = burning(5.0, vehicle().mass - 1.0);
+  const double F = 600.0;
+  const double t_burn = 1.0 * p.isp * Rk4Plant::kStandardGravity / F;
+  Rk4Plant plant(p, 0.001);
+  plant.reset(0.0, state(400.0, 500.0, 0.0, 0.0, 0.0, 0.0));
+  double impulse = 0.0;
+  for (int k = 0; k < 50; ++k) {
+    impulse += plant.advance(Vec2(F, 0.0), kPeriod).impulse;
+  }
+  EXPECT_EQ(plant.mass(), p.dry_mass);
+  EXPECT_EQ(*plant.fuel_used(), 1.0);
+  EXPECT_NEAR(impulse, F * t_burn, F * 0.001);  // within one fine step of burn
+  EXPECT_EQ(plant.engine_thrust(F, p.dry_mass), 0.0);
+  const Rk4Plant::Point dry = plant.derivative(0.0, {plant.state(), plant.mass()}, Vec2(F, 0.2));
+  EXPECT_EQ(dry.m, 0.0);
+  EXPECT_EQ(dry.s(gen::kVy), -p.gravity);  // no thrust left
+  EXPECT_EQ(dry.s(gen::kAlphaRate), 0.0);
+  // With propellant, the angular acceleration is that of the current mass: I = m L^2 / 12.
+  const double m = 25.0;
+  const Rk4Plant::Point wet = Rk4Plant(burning(200.0, 20.0), 0.001).derivative(0.0, {state(0, 100, 0, 0, 0, 0), m},
+                                                                              Vec2(300.0, 0.2));
+  EXPECT_NEAR(wet.s(gen::kAlphaRate), -(0.5 * p.length / (m * p.length * p.length / 12.0)) * 300.0 * std::sin(0.2),
+              1e-12);
+  EXPECT_NEAR(wet.m, -300.0 / (200.0 * Rk4Plant::kStandardGravity), 1e-15);
 }
 
 TEST(SimPlant, DisturbanceForcesAndTorque) {
@@ -255,6 +320,9 @@ TEST(SimPlant, RejectsBadArguments) {
   VehicleConfig bad = vehicle();
   bad.mass = -1.0;
   EXPECT_THROW(Rk4Plant(bad, 0.001), std::invalid_argument);
+  EXPECT_THROW(Rk4Plant(burning(200.0, 0.0), 0.001), std::invalid_argument);
+  EXPECT_THROW(Rk4Plant(burning(200.0, vehicle().mass), 0.001), std::invalid_argument);
+  EXPECT_THROW(Rk4Plant(burning(0.0, 20.0), 0.001), std::invalid_argument);
   Rk4Plant plant(vehicle(), 0.001);
   plant.reset(0.0, state(0, 10, 0, 0, 0, 0));
   EXPECT_THROW(plant.advance(Vec2(std::nan(""), 0.0), kPeriod), std::invalid_argument);

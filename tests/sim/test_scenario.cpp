@@ -236,6 +236,27 @@ TEST(SimScenario, PhysicallyImpossibleScenariosAreRejected) {
   EXPECT_NE(std::string(far.what()).find("simulation.max_speed"), std::string::npos) << far.what();
 }
 
+TEST(SimScenario, FuelBurnNeedsAnIspAndADryMassBelowTheWetMass) {
+  const Scenario burn = parse_scenario("[plant]\nisp = 200.0\ndry_mass = 20.0\n", "scen.toml");
+  EXPECT_EQ(burn.plant.isp, 200.0);
+  EXPECT_EQ(burn.plant.dry_mass, 20.0);
+  EXPECT_TRUE(burns_fuel(burn.plant));
+  EXPECT_EQ(burn.plant.mass, burn.vehicle.mass);  // the vehicle keys still default to [vehicle]
+  EXPECT_FALSE(burns_fuel(parse_scenario("", "scen.toml").plant));
+  const ScenarioError no_dry = parse_error("[plant]\nisp = 200.0\n");
+  EXPECT_EQ(no_dry.key(), "plant.dry_mass");
+  EXPECT_NE(std::string(no_dry.what()).find("must be given (> 0) with plant.isp"), std::string::npos) << no_dry.what();
+  const ScenarioError no_isp = parse_error("[plant]\ndry_mass = 20.0\n");
+  EXPECT_EQ(no_isp.key(), "plant.isp");
+  EXPECT_EQ(no_isp.line(), 0);  // a cross-key rule: reported at the key it names, which the file lacks
+  const ScenarioError no_propellant = parse_error("[plant]\nisp = 200.0\ndry_mass = 30.0\n");
+  EXPECT_EQ(no_propellant.key(), "plant.dry_mass");
+  EXPECT_EQ(no_propellant.line(), 3);
+  EXPECT_NE(std::string(no_propellant.what()).find("no propellant"), std::string::npos) << no_propellant.what();
+  EXPECT_EQ(parse_error("[plant]\nisp = -1.0\ndry_mass = 20.0\n").key(), "plant.isp");
+  EXPECT_THROW(parse_scenario("[vehicle]\nisp = 200.0\n", "scen.toml"), ScenarioError);  // not a vehicle key
+}
+
 TEST(SimScenario, NonFiniteValues) {
   const ScenarioError e = parse_error("[vehicle]\nmass = inf\n");
   EXPECT_EQ(e.kind(), ScenarioErrorKind::NonFinite);
