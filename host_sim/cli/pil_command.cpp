@@ -174,6 +174,7 @@ int run_pil(const PilOptions& opt) {
                                 {"bad_length", target.host_errors().bad_length},
                                 {"bad_type", target.host_errors().bad_type},
                                 {"bad_sequence", target.host_errors().bad_sequence}}}};
+  j["target_replies"] = {{"missed", target.missed_replies()}, {"link_lost", target.link_lost()}};
   if (opt.json) {
     std::cout << j.dump(2) << std::endl;
   } else {
@@ -181,6 +182,10 @@ int run_pil(const PilOptions& opt) {
     std::cout << "target " << opt.target << ": instructions per tick median " << instr_median << ", max " << instr_max
               << " (after the first tick " << instr_max_after_first << "); pre-flight solve " << pre.cost_total
               << " instructions; max state difference vs native " << max_diff << "\n";
+  }
+  if (target.link_lost()) {
+    throw CommandError(kExitRuntimeError, "the target stopped answering (" + std::to_string(target.missed_replies()) +
+                                              " ticks without a reply; the report above flew the held command)");
   }
   return kExitOk;
 }

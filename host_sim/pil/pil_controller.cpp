@@ -8,7 +8,7 @@
 
 namespace rocket::sim::pil {
 
-PilController::PilController(TcpLink& link, std::string target, int reply_timeout_ms)
+PilController::PilController(ByteLink& link, std::string target, int reply_timeout_ms)
     : link_(link), target_(std::move(target)), reply_timeout_ms_(reply_timeout_ms) {}
 
 template <typename Msg>
@@ -23,22 +23,25 @@ void PilController::reset(const Scenario& scenario) {
   send_message(comm::MessageType::Config, config_from_scenario(scenario));
   tick_ = 0;
   telemetry_.clear();
+  last_ = ControllerOutput{};
+  last_.thrust = scenario.vehicle.thrust_min;
+  consecutive_missed_ = 0;
+  missed_replies_ = 0;
+  link_lost_ = false;
   send_message(comm::MessageType::Initialize, initialize_from_scenario(scenario));
-  await_reply(comm::kPreflightTick, nullptr, preflight_, 20 * reply_timeout_ms_);
+  if (!await_reply(comm::kPreflightTick, nullptr, preflight_, 20 * reply_timeout_ms_)) {
+    throw std::runtime_error("pil: no reply from the target to the pre-flight initialization");
+  }
 }
 
-void PilController::await_reply(std::uint32_t tick, comm::CommandMsg* cmd, comm::TelemetryMsg& tel, int timeout_ms) {
+bool PilController::await_reply(std::uint32_t tick, comm::CommandMsg* cmd, comm::TelemetryMsg& tel, int timeout_ms) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
   bool have_cmd = cmd == nullptr;
   bool have_tel = false;
   std::uint8_t buf[256];
   while (!(have_cmd && have_tel)) {
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-    if (left.count() <= 0) {
-      throw std::runtime_error(tick == comm::kPreflightTick
-                                   ? std::string("pil: no reply from the target to the pre-flight initialization")
-                                   : "pil: no reply from the target for tick " + std::to_string(tick));
-    }
+    if (left.count() <= 0) return false;
     const std::size_t n = link_.read_some(buf, sizeof buf, static_cast<int>(left.count()));
     for (std::size_t i = 0; i < n; ++i) {
       comm::DecodeResult r = decoder_.push(buf[i]);
@@ -59,19 +62,31 @@ void PilController::await_reply(std::uint32_t tick, comm::CommandMsg* cmd, comm:
       }
     }
   }
+  return true;
 }
 
 ControllerOutput PilController::step(double /*t*/, const Vec6& measurement) {
+  const std::uint32_t tick = tick_++;
+  if (link_lost_) return held("link_lost");
   comm::MeasurementMsg m;
-  m.tick = tick_;
+  m.tick = tick;
   for (std::size_t i = 0; i < 6; ++i) m.state[i] = measurement[static_cast<Eigen::Index>(i)];
-  send_message(comm::MessageType::Measurement, m);
-
   comm::CommandMsg cmd;
   comm::TelemetryMsg tel;
-  await_reply(tick_, &cmd, tel, reply_timeout_ms_);
+  bool answered = false;
+  try {
+    send_message(comm::MessageType::Measurement, m);
+    answered = await_reply(tick, &cmd, tel, reply_timeout_ms_);
+  } catch (const std::runtime_error&) {  // the peer closed the link
+    link_lost_ = true;
+    return held("link_lost");
+  }
+  if (!answered) {
+    if (++consecutive_missed_ >= kMaxMissedReplies) link_lost_ = true;
+    return held("no_reply");
+  }
+  consecutive_missed_ = 0;
   telemetry_.push_back(tel);
-  ++tick_;
   ControllerOutput out;
   out.thrust = cmd.thrust;
   out.nozzle = cmd.nozzle;
@@ -81,6 +96,16 @@ ControllerOutput PilController::step(double /*t*/, const Vec6& measurement) {
   out.iterations = tel.qp_iterations;
   out.cost = tel.cost;
   out.kkt = tel.kkt;
+  last_ = out;
+  return out;
+}
+
+ControllerOutput PilController::held(const char* status) {
+  ++missed_replies_;
+  ControllerOutput out;
+  out.thrust = last_.thrust;
+  out.nozzle = last_.nozzle;
+  out.status = status;
   return out;
 }
 

@@ -5,12 +5,14 @@
 #include <cstdint>
 #include <string>
 
+#include "host_sim/pil/byte_link.hpp"
+
 namespace rocket::sim::pil {
 
-class TcpLink {
+class TcpLink final : public ByteLink {
  public:
   TcpLink() = default;
-  ~TcpLink();
+  ~TcpLink() override;
   TcpLink(const TcpLink&) = delete;
   TcpLink& operator=(const TcpLink&) = delete;
 
@@ -18,9 +20,8 @@ class TcpLink {
   int listen_loopback();
   // Waits up to timeout_ms for the emulator to connect. Throws std::runtime_error on timeout.
   void accept_one(int timeout_ms);
-  void write_all(const std::uint8_t* data, std::size_t n);
-  // Up to cap bytes; 0 on timeout. Throws std::runtime_error when the peer closed.
-  std::size_t read_some(std::uint8_t* buf, std::size_t cap, int timeout_ms);
+  void write_all(const std::uint8_t* data, std::size_t n) override;
+  std::size_t read_some(std::uint8_t* buf, std::size_t cap, int timeout_ms) override;
 
  private:
   int listen_fd_ = -1;
