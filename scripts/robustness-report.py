@@ -51,6 +51,14 @@ def main(dirs, fuzz=None):
                     "|alpha_rate| %s rad/s; median touchdown time %s s." % (
                         s["touchdowns"], fmt(p["x_err"]), fmt(p["vx"]), fmt(p["vy"]), fmt(p["alpha"]),
                         fmt(p["alpha_rate"]), fmt(s["touchdown_t"]["median"]))]
+        fuel = s.get("fuel_used_landed", {})
+        if fuel.get("count", 0) > 0:
+            details += ["", "Propellant burnt by the landed runs: median %s kg, max %s kg." % (
+                fmt(fuel["median"]), fmt(fuel["max"]))]
+        ticks = s.get("status_ticks", {})
+        if ticks:
+            details += ["", "Controller statuses over all %d ticks: %s." % (
+                s["ticks"], ", ".join("`%s` %d" % (k, v) for k, v in sorted(ticks.items())))]
         fails = s["failures"]
         if fails:
             details += ["", "Failures (replay one with `rocketsim montecarlo --campaign %s --seed %d --replay RUN "

@@ -1,17 +1,17 @@
 #!/usr/bin/env bash
 # Runs the built-in campaigns with the host release build and writes docs/robustness.md from their outputs.
-# Usage: [FUZZ_SECONDS=S] scripts/robustness.sh [NOMINAL_RUNS [STRETCH_RUNS [DISPERSED_RUNS]]]
-#   (default: each campaign's own run count, 1000; with FUZZ_SECONDS, scripts/fuzz.sh runs each harness that
+# Usage: [FUZZ_SECONDS=S] scripts/robustness.sh [NOMINAL_RUNS [STRETCH_RUNS [DISPERSED_RUNS [FAULTS_RUNS]]]]
+#   (default: each campaign's own run count; with FUZZ_SECONDS, scripts/fuzz.sh runs each harness that
 #   long, two at a time, and the page gets its table)
 # Outputs stay in build/robustness/<campaign>/ (rows.csv, summary.json, figures).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-counts=("${1:-}" "${2:-}" "${3:-}")
+counts=("${1:-}" "${2:-}" "${3:-}" "${4:-}")
 cmake --preset host-release >&2
 cmake --build --preset host-release --target rocketsim >&2
 dirs=()
 i=0
-for c in nominal stretch dispersed; do
+for c in nominal stretch dispersed faults; do
   runs=()
   if [ -n "${counts[$i]}" ]; then runs=(--runs "${counts[$i]}"); fi
   i=$((i + 1))

@@ -14,6 +14,7 @@
 #include "host_sim/scenario/scenario_error.hpp"
 #include "host_sim/scenario/scenario_loader.hpp"
 #include "host_sim/scenario/scenario_toml.hpp"
+#include "host_sim/sim/fault_schedule.hpp"
 
 namespace rocket::sim::mc {
 namespace {
@@ -68,12 +69,20 @@ TEST(Campaign, BuiltinsLoad) {
     const Campaign c = load_campaign(name);
     EXPECT_EQ(c.name, name);
     EXPECT_EQ(c.source, "built-in");
-    EXPECT_GE(c.runs, 1000);
+    EXPECT_EQ(c.runs, name == "faults" ? 200 : 1000);
     EXPECT_EQ(c.base.touchdown.t_max, 35.0);  // the landing envelope's touchdown time (docs/cli.md)
   }
   EXPECT_EQ(load_campaign("stretch").initial.state[1].lo, 300.0);
   EXPECT_TRUE(load_campaign("dispersed").dispersion.plant_mass_scale.dispersed());
   EXPECT_FALSE(load_campaign("nominal").dispersion.plant_mass_scale.dispersed());
+  // The base scenario carries every scenario section: fuel burn, faults.
+  EXPECT_TRUE(burns_fuel(load_campaign("dispersed").base.plant));
+  EXPECT_FALSE(burns_fuel(load_campaign("nominal").base.plant));
+  const FaultsConfig& f = load_campaign("faults").base.faults;
+  EXPECT_EQ(f.qp_failure, Vec2(11.0, 11.3));
+  EXPECT_EQ(f.clock_jump, -2.0);
+  EXPECT_TRUE(no_faults(load_campaign("nominal").base.faults));
+  EXPECT_FALSE(no_faults(f));
 }
 
 // The error names the key, and the line of the value.
