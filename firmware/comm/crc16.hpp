@@ -11,7 +11,8 @@ inline constexpr std::uint16_t kCrcInit = 0xFFFFU;
 constexpr std::uint16_t crc16_update(std::uint16_t crc, std::uint8_t byte) {
   crc = static_cast<std::uint16_t>(crc ^ static_cast<std::uint16_t>(byte << 8));
   for (int i = 0; i < 8; ++i) {
-    crc = (crc & 0x8000U) != 0U ? static_cast<std::uint16_t>((crc << 1) ^ 0x1021U) : static_cast<std::uint16_t>(crc << 1);
+    const std::uint32_t shifted = static_cast<std::uint32_t>(crc) << 1U;
+    crc = static_cast<std::uint16_t>((crc & 0x8000U) != 0U ? shifted ^ 0x1021U : shifted);
   }
   return crc;
 }

@@ -58,7 +58,7 @@ void FaultClock::begin_tick(double t) {
   if (in_window(f_.overrun, t)) {
     pending_ns_ += static_cast<std::int64_t>(std::llround(f_.overrun_delay * 1e9));
   }
-  if (!jumped_ && f_.clock_jump != 0.0 && t >= f_.clock_jump_time) {
+  if (!jumped_ && f_.clock_jump != 0.0 && t + 1e-9 >= f_.clock_jump_time) {  // as in_window
     jumped_ = true;
     pending_ns_ += static_cast<std::int64_t>(std::llround(f_.clock_jump * 1e9));
   }

@@ -102,6 +102,7 @@ SimulationResult simulate(const Scenario& scenario, Controller& controller, Plan
     }
     const ControllerOutput& out = *maybe_out;
     rep.overruns += out.overrun ? 1 : 0;
+    rec.overrun = out.overrun;
     rec.step_us = std::chrono::duration<double, std::micro>(t1 - t0).count();
 
     rec.command = Vec2(out.thrust, out.nozzle);

@@ -42,6 +42,7 @@ struct TickRecord {
   double cost = 0.0;
   double kkt = 0.0;
   double lowest_point = 0.0;  // [m] lowest-point height at t
+  bool overrun = false;       // the controller's own clock reported this tick late
 };
 
 struct SimulationOptions {

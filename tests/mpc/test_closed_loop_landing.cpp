@@ -9,6 +9,7 @@
 #include "host_sim/controllers/registry.hpp"
 #include "host_sim/plant/plant_factory.hpp"
 #include "host_sim/scenario/scenario.hpp"
+#include "host_sim/sim/fault_schedule.hpp"
 #include "host_sim/sim/simulator.hpp"
 
 namespace rocket::sim {
@@ -63,7 +64,9 @@ TEST(ClosedLoopLanding, ReferenceScenarioWithFuelBurn) {
   // Every kilogram burnt is thrust impulse / (isp g0), to the plant's one-fine-step flame-out rounding.
   EXPECT_NEAR(*r.report.fuel_used, r.report.thrust_impulse / (200.0 * 9.80665), 1e-9);
   EXPECT_GT(*r.report.fuel_used, 3.0);
-  EXPECT_FALSE(fly("rti", reference_scenario()).report.fuel_used.has_value());
+  Scenario no_burn = reference_scenario();
+  no_burn.simulation.t_max = 1.0;
+  EXPECT_FALSE(fly("rti", no_burn).report.fuel_used.has_value());
 }
 
 // Statuses of the ticks at t in [t0, t1) [s].
@@ -117,7 +120,15 @@ TEST(ClosedLoopLanding, ReferenceScenarioThroughEveryFaultClass) {
   for (const double end : {3.3, 4.1, 5.5, 7.4, 9.2, 11.3, 13.5, 15.06}) {
     EXPECT_TRUE(own_solve(statuses(r, end, end + tick))) << "after the window ending at " << end << " s";
   }
-  EXPECT_EQ(r.report.overruns, 10);  // the 10 ticks of the overrun window, and not the backward jump
+  // Every tick of the overrun window reads as late on the controller's clock; the tick whose clock jumps back
+  // reads as taking no time. (Other ticks may overrun too on a slow build: the clock is the host's.)
+  int late = 0;
+  for (const TickRecord& t : r.log) {
+    if (in_window(f.overrun, t.t)) late += t.overrun ? 1 : 0;
+    if (std::fabs(t.t - f.clock_jump_time) < 1e-9) EXPECT_FALSE(t.overrun);
+  }
+  EXPECT_EQ(late, 10);
+  EXPECT_GE(r.report.overruns, 10);
 }
 
 }  // namespace
