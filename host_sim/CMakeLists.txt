@@ -5,6 +5,8 @@
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+find_package(Chipmunk REQUIRED)  # the rigid-body plant (libchipmunk-dev, scripts/install-deps.sh)
 
 add_library(rocket_sim STATIC
   common/format.cpp
@@ -14,6 +16,7 @@ add_library(rocket_sim STATIC
   scenario/scenario_loader.cpp
   scenario/scenario_reference.cpp
   scenario/scenario_toml.cpp
+  plant/chipmunk_plant.cpp
   plant/disturbance.cpp
   plant/plant.cpp
   plant/plant_factory.cpp
@@ -30,7 +33,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/sim/run_plots.cmake)  # ROCKET_PLOT_PYTHON /
 target_include_directories(rocket_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rocket_sim
   PUBLIC rocket_firmware Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE rocket_warnings tomlplusplus::tomlplusplus)
+  PRIVATE rocket_warnings tomlplusplus::tomlplusplus Chipmunk::Chipmunk)
 target_compile_features(rocket_sim PUBLIC cxx_std_17)
 
 # The double landing controller compiled once (host_sim/instances/landing_f64.hpp), linked by every library

@@ -41,8 +41,9 @@ def main(dirs, fuzz=None):
         t = json.load(open(os.path.join(d, "timing.json"))) if os.path.exists(os.path.join(d, "timing.json")) else {}
         o = s["outcomes"]
         rate = "%s (%s)" % (fmt(t["flights_per_s"], 3), t["jobs"]) if t else "-"
+        name = s["campaign"] if s["plant"] == "rk4" else "%s` on `%s" % (s["campaign"], s["plant"])
         out.append("| `%s` | %d | %d | %.1f %% | %d | %d | %d | %d | %d | %s |" % (
-            s["campaign"], s["runs"], s["landed"], 100.0 * s["success_rate"], o["hard_landing"], o["timeout"],
+            name, s["runs"], s["landed"], 100.0 * s["success_rate"], o["hard_landing"], o["timeout"],
             o["diverged"], s["nonfinite_commands"], s["command_bounds_violated"], rate))
         p = s["touchdown_abs_p99"]
         details += ["", "## `%s` (seed %d, controller %s, plant %s)" % (s["campaign"], s["seed"], s["controller"],

@@ -41,6 +41,11 @@ void print_human_summary(std::ostream& out, const SimulationReport& r) {
     tolerance_line(out, "vy", td.vy, r.tolerances.vy, "m/s");
     tolerance_line(out, "alpha", td.alpha, r.tolerances.alpha, "rad");
     tolerance_line(out, "alpha_rate", td.alpha_rate, r.tolerances.alpha_rate, "rad/s");
+    if (r.upright_after_contact) {
+      out << "  upright          " << (*r.upright_after_contact ? "yes" : "no ") << " for "
+          << fmt("%g", r.tolerances.upright_time) << " s after contact   " << (*r.upright_after_contact ? "ok" : "FAIL")
+          << '\n';
+    }
   } else {
     out << "touchdown   none; final t = " << fmt("%.3f", r.t_end) << " s, x_err = " << fmt("%+.3f", r.final_x_err)
         << " m, y = " << fmt("%.3f", r.final_state(1)) << " m\n";

@@ -195,6 +195,10 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"cortex-m7"}));
   pil->add_option("--scenario", pil_scenario, "scenario file (TOML)")->type_name("FILE");
   pil->add_flag("--json", pil_json, "print the result as one JSON object on stdout");
+  std::string pil_plant = "rk4";
+  pil->add_option("--plant", pil_plant, "simulated truth (default rk4)")
+      ->type_name("NAME")
+      ->check(CLI::IsMember(rocket::sim::plant_names()));
   std::string pil_firmware;
   pil->add_option("--firmware", pil_firmware, "target image (default: build/cortex-m7/firmware/targets/rocket_pil_mps2)")
       ->type_name("FILE");
@@ -235,7 +239,7 @@ int main(int argc, char** argv) {
       return rocket::sim::cli::run_montecarlo(mc);
     }
     if (pil->parsed()) {
-      return rocket::sim::cli::run_pil({pil_target, pil_scenario, pil_firmware, pil_json});
+      return rocket::sim::cli::run_pil({pil_target, pil_scenario, pil_firmware, pil_json, pil_plant});
     }
     return report_error(json_requested, ExitCode::kExitBadInput, "a subcommand is required");
   } catch (const CommandError& e) {

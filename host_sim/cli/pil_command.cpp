@@ -106,10 +106,10 @@ int run_pil(const PilOptions& opt) {
   pil::PilController target(link, opt.target, kReplyTimeoutMs);
   std::unique_ptr<Controller> shadow = pil::make_native_twin();
   ShadowedTarget shadowed(target, *shadow);
-  std::unique_ptr<Plant> plant = make_plant("rk4", scenario);
+  std::unique_ptr<Plant> plant = make_plant(opt.plant, scenario);
   SimulationOptions sim_opt;
   sim_opt.controller_name = "rti";
-  sim_opt.plant_name = "rk4";
+  sim_opt.plant_name = opt.plant;
   sim_opt.scenario_file = opt.scenario_file;
   SimulationResult pil_run;
   try {
@@ -121,7 +121,7 @@ int run_pil(const PilOptions& opt) {
 
   // The native twin: same formulation and configuration path, host libm and compiler.
   std::unique_ptr<Controller> twin = pil::make_native_twin();
-  std::unique_ptr<Plant> plant2 = make_plant("rk4", scenario);
+  std::unique_ptr<Plant> plant2 = make_plant(opt.plant, scenario);
   const SimulationResult native = simulate(scenario, *twin, *plant2, sim_opt);
 
   const std::size_t n = std::min(pil_run.log.size(), native.log.size());

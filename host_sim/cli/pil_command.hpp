@@ -10,6 +10,7 @@ struct PilOptions {
   std::string scenario_file;  // empty: built-in reference scenario
   std::string firmware;       // target image; empty: $ROCKET_PIL_FIRMWARE, else build/cortex-m7/.../rocket_pil_mps2
   bool json = false;
+  std::string plant = "rk4";  // simulated truth of the PIL landing and of its native twin
 };
 
 // Runs the PIL landing and its native twin; returns the exit code. Throws CommandError on bad input or

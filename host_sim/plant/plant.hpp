@@ -1,6 +1,6 @@
 // The simulated truth: an abstract plant that integrates the vehicle under a zero-order-held command over one
 // control period and detects the first ground contact. Implementations: Rk4Plant (rk4_plant.hpp); a rigid-body
-// physics plant can implement the same interface.
+// physics plant implements the same interface (ChipmunkPlant, chipmunk_plant.hpp).
 #pragma once
 
 #include <cstdint>
@@ -32,6 +32,10 @@ struct TouchdownEvent {
   double t = 0.0;             // [s] contact time
   Vec6 state = Vec6::Zero();  // state at contact
   double lowest_point = 0.0;  // [m] lowest-point height at the located contact (~0)
+  // Plants that simulate the contact itself: whether the body stayed upright for touchdown.upright_time after
+  // it, with the engine cut (empty: the plant stops at contact), and its largest |alpha| [rad] meanwhile.
+  std::optional<bool> upright;
+  double max_tilt_after = 0.0;
 };
 
 // Commands that exceeded the plant's actuator limits and were clamped.

@@ -41,6 +41,7 @@ struct TouchdownConfig {
   double alpha = 0.0;       // [rad]
   double alpha_rate = 0.0;  // [rad/s]
   double t_max = 0.0;       // [s]     touchdown must happen by then
+  double upright_time = 2.0;  // [s]   the body must stay upright this long after contact (plants that simulate it)
 };
 
 // One MPC formulation (weights are diagonals). horizon and substeps are compile-time sizes of the firmware.

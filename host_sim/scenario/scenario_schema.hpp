@@ -94,6 +94,7 @@ void visit_fields(Self& c, V&& v) {
   v("alpha", c.alpha, greater(0.0));
   v("alpha_rate", c.alpha_rate, greater(0.0));
   v("t_max", c.t_max, greater(0.0));
+  v("upright_time", c.upright_time, interval(0.0, false, 1.0e3, false));
 }
 
 template <class Self, class V, if_formulation<Self> = 0>

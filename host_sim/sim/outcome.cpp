@@ -33,6 +33,11 @@ std::vector<std::pair<std::string, std::string>> failed_touchdown_checks(const T
   check("vy", "|vy|", s(gen::kVy), tol.vy, "m/s");
   check("alpha", "|alpha|", s(gen::kAlpha), tol.alpha, "rad");
   check("alpha_rate", "|alpha_rate|", s(gen::kAlphaRate), tol.alpha_rate, "rad/s");
+  if (touchdown.upright.has_value() && !*touchdown.upright) {
+    failed.emplace_back("upright", "tipped over within upright_time " + format_short(tol.upright_time) +
+                                       " s of contact (max |alpha| " + format_short(touchdown.max_tilt_after) +
+                                       " rad)");
+  }
   if (!(touchdown.t <= tol.t_max)) {
     failed.emplace_back("t_max",
                         "touchdown at t = " + format_short(touchdown.t) + " s > t_max " + format_short(tol.t_max));

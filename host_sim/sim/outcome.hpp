@@ -22,12 +22,13 @@ const char* to_string(Outcome outcome);
 
 struct OutcomeDecision {
   Outcome outcome = Outcome::kTimeout;
-  std::vector<std::string> failed_checks;  // keys of [touchdown] that failed: x_err, vx, vy, alpha, alpha_rate, t_max
+  std::vector<std::string> failed_checks;  // keys of [touchdown] that failed: x_err, vx, vy, alpha, alpha_rate,
+                                           // upright (upright_time), t_max
   std::string detail;                      // one line, e.g. "|vx| = 0.31 m/s > 0.1"
 };
 
 // Tolerance checks of a touchdown state against scenario.touchdown (|x - target.x|, |vx|, |vy|, |alpha|,
-// |alpha_rate|, t <= t_max); returns the failed keys in that order with their one-line descriptions.
+// |alpha_rate|, upright after contact when the plant says, t <= t_max); returns the failed keys in that order with their one-line descriptions.
 std::vector<std::pair<std::string, std::string>> failed_touchdown_checks(const TouchdownEvent& touchdown,
                                                                          const Scenario& scenario);
 

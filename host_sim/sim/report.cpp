@@ -65,6 +65,8 @@ nlohmann::ordered_json to_json(const SimulationReport& r) {
   j["nonfinite_commands"] = r.nonfinite_commands;
   j["plant_clamps"] = r.plant_clamps;
   j["overruns"] = r.overruns;
+  j["upright_after_contact"] =
+      r.upright_after_contact ? nlohmann::ordered_json(*r.upright_after_contact) : nlohmann::ordered_json(nullptr);
   j["thrust_impulse"] = r.thrust_impulse;
   j["fuel_used"] = r.fuel_used ? nlohmann::ordered_json(*r.fuel_used) : nlohmann::ordered_json(nullptr);
   j["solve_us"] = stats_json(r.solve_us);
@@ -81,7 +83,8 @@ nlohmann::ordered_json to_json(const SimulationReport& r) {
                                            {"vy", r.tolerances.vy},
                                            {"alpha", r.tolerances.alpha},
                                            {"alpha_rate", r.tolerances.alpha_rate},
-                                           {"t_max", r.tolerances.t_max}};
+                                           {"t_max", r.tolerances.t_max},
+                                           {"upright_time", r.tolerances.upright_time}};
   j["target_x"] = r.target_x;
   j["rate_hz"] = r.rate_hz;
   j["plant_step"] = r.plant_step;

@@ -55,6 +55,7 @@ struct SimulationReport {
   std::int64_t overruns = 0;                 // ticks the controller's own clock reported late
   double thrust_impulse = 0.0;               // [N s] integral of the thrust the plant applied, until touchdown
   std::optional<double> fuel_used;           // [kg] propellant burnt (empty: the plant burns none)
+  std::optional<bool> upright_after_contact;  // stayed upright touchdown.upright_time after contact (chipmunk)
   SampleStats solve_us;                      // [us] wall time of Controller::step (steady_clock)
   SampleStats iterations;                    // solver iterations per tick
   std::map<std::string, std::int64_t> status_counts;

@@ -185,6 +185,7 @@ SimulationResult simulate(const Scenario& scenario, Controller& controller, Plan
   rep.iterations = compute_stats(std::move(iterations));
   rep.t_end = plant.time();
   rep.fuel_used = plant.fuel_used();
+  if (plant.touchdown()) rep.upright_after_contact = plant.touchdown()->upright;
   rep.final_state = plant.state();
   rep.final_x_err = rep.final_state(gen::kX) - scenario.target.x;
   rep.prediction_error_max = pred_err;

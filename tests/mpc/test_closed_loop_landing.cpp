@@ -15,9 +15,10 @@
 namespace rocket::sim {
 namespace {
 
-SimulationResult fly(const std::string& controller_name, const Scenario& scenario) {
+SimulationResult fly(const std::string& controller_name, const Scenario& scenario,
+                     const std::string& plant_name = "rk4") {
   auto controller = make_controller(controller_name, scenario);
-  auto plant = make_plant("rk4", scenario);
+  auto plant = make_plant(plant_name, scenario);
   return simulate(scenario, *controller, *plant);
 }
 
@@ -50,6 +51,14 @@ TEST(ClosedLoopLanding, ReferenceScenarioRtiDouble) {
 TEST(ClosedLoopLanding, ReferenceScenarioRtiFloat) {
   const Scenario s = reference_scenario();
   expect_clean_landing(fly("rti-f32", s), s);
+}
+
+TEST(ClosedLoopLanding, ReferenceScenarioRtiDoubleOnTheRigidBodyPlant) {
+  const Scenario s = reference_scenario();
+  const SimulationResult r = fly("rti", s, "chipmunk");
+  expect_clean_landing(r, s);
+  ASSERT_TRUE(r.report.upright_after_contact.has_value());
+  EXPECT_TRUE(*r.report.upright_after_contact);
 }
 
 TEST(ClosedLoopLanding, ReferenceScenarioWithFuelBurn) {
@@ -125,7 +134,9 @@ TEST(ClosedLoopLanding, ReferenceScenarioThroughEveryFaultClass) {
   int late = 0;
   for (const TickRecord& t : r.log) {
     if (in_window(f.overrun, t.t)) late += t.overrun ? 1 : 0;
-    if (std::fabs(t.t - f.clock_jump_time) < 1e-9) EXPECT_FALSE(t.overrun);
+    if (std::fabs(t.t - f.clock_jump_time) < 1e-9) {
+      EXPECT_FALSE(t.overrun);
+    }
   }
   EXPECT_EQ(late, 10);
   EXPECT_GE(r.report.overruns, 10);

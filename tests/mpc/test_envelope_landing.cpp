@@ -1,6 +1,7 @@
 // Closed loop from a spread of start states across the landing envelope of the external contract
 // (docs/cli.md, "The landing envelope"): corners, the centre and fixed-seed random points. Every one must
-// land inside the default tolerances by 35 s with the RTI controller against the RK4 plant.
+// land inside the default tolerances by 35 s with the RTI controller against the RK4 plant, and against the
+// rigid-body (Chipmunk2D) plant, where it must also stay upright after contact.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -40,16 +41,29 @@ std::vector<Start> roundoff_starts() {
   return v;
 }
 
-class EnvelopeLanding : public ::testing::TestWithParam<Start> {};
+struct Flight {
+  Start start;
+  std::string plant;
+};
+
+std::vector<Flight> on(const std::vector<Start>& starts, const std::string& plant) {
+  std::vector<Flight> v;
+  for (const Start& s : starts) v.push_back({s, plant});
+  return v;
+}
+
+std::string flight_name(const ::testing::TestParamInfo<Flight>& f) { return f.param.start.name; }
+
+class EnvelopeLanding : public ::testing::TestWithParam<Flight> {};
 
 TEST_P(EnvelopeLanding, RtiLandsInsideTolerancesBy35s) {
   Scenario s = reference_scenario();
-  s.name = GetParam().name;
-  s.initial.state = GetParam().state;
+  s.name = GetParam().start.name;
+  s.initial.state = GetParam().start.state;
   s.touchdown.t_max = kEnvelopeTouchdownBy;
   s.simulation.t_max = kEnvelopeTouchdownBy;
   auto controller = make_controller("rti", s);
-  auto plant = make_plant("rk4", s);
+  auto plant = make_plant(GetParam().plant, s);
   const SimulationResult r = simulate(s, *controller, *plant);
   const SimulationReport& rep = r.report;
   EXPECT_EQ(rep.outcome, Outcome::kLanded) << rep.outcome_detail;
@@ -63,12 +77,16 @@ TEST_P(EnvelopeLanding, RtiLandsInsideTolerancesBy35s) {
   EXPECT_EQ(rep.nonfinite_commands, 0);
   EXPECT_EQ(rep.command_bounds_violated, 0);
   for (const TickRecord& tick : r.log) EXPECT_GT(tick.lowest_point, -1e-9) << "below ground at t = " << tick.t;
+  if (GetParam().plant == "chipmunk") {
+    ASSERT_TRUE(rep.upright_after_contact.has_value());
+    EXPECT_TRUE(*rep.upright_after_contact);
+  }
 }
 
-INSTANTIATE_TEST_SUITE_P(Envelope, EnvelopeLanding, ::testing::ValuesIn(envelope_starts()),
-                         [](const ::testing::TestParamInfo<Start>& start) { return start.param.name; });
-INSTANTIATE_TEST_SUITE_P(RoundOff, EnvelopeLanding, ::testing::ValuesIn(roundoff_starts()),
-                         [](const ::testing::TestParamInfo<Start>& start) { return start.param.name; });
+INSTANTIATE_TEST_SUITE_P(Envelope, EnvelopeLanding, ::testing::ValuesIn(on(envelope_starts(), "rk4")), flight_name);
+INSTANTIATE_TEST_SUITE_P(RoundOff, EnvelopeLanding, ::testing::ValuesIn(on(roundoff_starts(), "rk4")), flight_name);
+INSTANTIATE_TEST_SUITE_P(Chipmunk, EnvelopeLanding, ::testing::ValuesIn(on(envelope_starts(), "chipmunk")),
+                         flight_name);
 
 }  // namespace
 }  // namespace rocket::sim

@@ -202,14 +202,13 @@ TEST(SimCli, MissingScenarioFileIsNamed) {
   EXPECT_NE(r.err.find("/nonexistent/none.toml"), std::string::npos) << r.err;
 }
 
-TEST(SimCli, UnimplementedSubcommandsFailClearly) {
-  for (const char* args : {"simulate --controller pd --plant chipmunk --json"}) {
-    const CliRun r = rocketsim(args);
-    EXPECT_EQ(r.exit_code, 4) << args;
-    EXPECT_TRUE(one_line(r.err)) << args << ": " << r.err;
-    EXPECT_NE(r.err.find("not implemented yet"), std::string::npos) << args << ": " << r.err;
-    EXPECT_TRUE(nlohmann::json::parse(r.out).contains("error")) << args;
-  }
+TEST(SimCli, ChipmunkPlantKeepsStdoutToTheReport) {
+  // Debian's Chipmunk prints a banner on stdout whenever a space is made: --json must still be one object.
+  const CliRun r = rocketsim("simulate --controller pd --plant chipmunk --json --t-max 0.5");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("plant"), "chipmunk");
+  EXPECT_EQ(r.out.find("Chipmunk"), std::string::npos);
 }
 
 TEST(SimCli, SubcommandOptionsAreChecked) {

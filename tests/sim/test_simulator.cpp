@@ -307,7 +307,9 @@ TEST(SimLoop, PlantFactory) {
   auto plant = make_plant("rk4", s);
   EXPECT_EQ(plant->name(), "rk4");
   EXPECT_EQ(plant->state(), s.initial.state);
-  EXPECT_THROW(make_plant("chipmunk", s), NotImplementedError);
+  auto chipmunk = make_plant("chipmunk", s);
+  EXPECT_EQ(chipmunk->name(), "chipmunk");
+  EXPECT_NEAR((chipmunk->state() - s.initial.state).cwiseAbs().maxCoeff(), 0.0, 1e-12);
   EXPECT_THROW(make_plant("ode45", s), UnknownChoiceError);
 }
 
