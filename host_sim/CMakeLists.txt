@@ -21,6 +21,7 @@ add_library(rocket_sim STATIC
   plant/plant.cpp
   plant/plant_factory.cpp
   plant/rk4_plant.cpp
+  sim/actuator_model.cpp
   sim/controller.cpp
   sim/csv_log.cpp
   sim/fault_schedule.cpp

@@ -101,6 +101,11 @@ struct DisturbanceConfig {
   double thrust_bias = 0.0;        // [N]
   double nozzle_bias = 0.0;        // [rad] actual nozzle angle = theta + nozzle_bias
   int delay_ticks = 0;             // commands reach the actuators this many control ticks late
+  Vec6 sensor_bias = Vec6::Zero();  // constant measurement error per state component (SI), after the noise
+  int sensor_delay_ticks = 0;       // the controller receives the measurement taken this many ticks earlier
+  double thrust_lag = 0.0;          // [s] first-order time constant of the thrust actuator (0: none)
+  double nozzle_lag = 0.0;          // [s] first-order time constant of the nozzle actuator (0: none)
+  double nozzle_rate_max = 0.0;     // [rad/s] nozzle slew-rate limit (0: none)
 };
 
 // Injected faults (host only; docs/faults.md). A window [t_begin, t_end) [s] holds the controller ticks at

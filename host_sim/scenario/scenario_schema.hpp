@@ -156,6 +156,11 @@ void visit_fields(Self& c, V&& v) {
   v("thrust_bias", c.thrust_bias, any_value());
   v("nozzle_bias", c.nozzle_bias, interval(-1.5707963267948966, true, 1.5707963267948966, true, "in (-pi/2, pi/2)"));
   v("delay_ticks", c.delay_ticks, interval(0.0, false, 1000.0, false));
+  v("sensor_bias", c.sensor_bias, any_value());
+  v("sensor_delay_ticks", c.sensor_delay_ticks, interval(0.0, false, 1000.0, false));
+  v("thrust_lag", c.thrust_lag, interval(0.0, false, 10.0, false));
+  v("nozzle_lag", c.nozzle_lag, interval(0.0, false, 10.0, false));
+  v("nozzle_rate_max", c.nozzle_rate_max, at_least(0.0));
 }
 
 // Windows: t_begin <= t_end (checked in validate).

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "host_sim/common/portable_random.hpp"
+#include "host_sim/sim/actuator_model.hpp"
 #include "host_sim/sim/fault_schedule.hpp"
 
 namespace rocket::sim {
@@ -58,6 +59,9 @@ SimulationResult simulate(const Scenario& scenario, Controller& controller, Plan
   plant.reset(0.0, scenario.initial.state);
   MeasurementNoise noise(dist);
   MeasurementFaults faults(scenario.faults);
+  // Sensor delay: the measurement of sensor_delay_ticks ticks ago (before the first ones exist, the biased
+  // initial state).
+  std::deque<Vec6> sensor(static_cast<std::size_t>(dist.sensor_delay_ticks), scenario.initial.state + dist.sensor_bias);
 
   SimulationResult result;
   SimulationReport& rep = result.report;
@@ -72,6 +76,7 @@ SimulationResult simulate(const Scenario& scenario, Controller& controller, Plan
 
   Vec2 held(veh.thrust_min, 0.0);  // last sane command (fallback for non-finite output)
   std::deque<Vec2> pipeline(static_cast<std::size_t>(dist.delay_ticks), held);
+  ActuatorModel actuators(dist, held);
   std::vector<double> step_us;
   std::vector<double> iterations;
   std::optional<Vec6> pred_err;
@@ -87,7 +92,10 @@ SimulationResult simulate(const Scenario& scenario, Controller& controller, Plan
     rec.t = t;
     rec.state = plant.state();
     rec.lowest_point = plant.lowest_point_height();
-    const std::optional<Vec6> received = faults.apply(t, noise.apply(rec.state));
+    sensor.push_back(noise.apply(rec.state) + dist.sensor_bias);
+    const Vec6 measured = sensor.front();
+    sensor.pop_front();
+    const std::optional<Vec6> received = faults.apply(t, measured);
     rec.measurement = received.value_or(Vec6::Constant(std::numeric_limits<double>::quiet_NaN()));
 
     const auto t0 = Clock::now();
@@ -134,7 +142,7 @@ SimulationResult simulate(const Scenario& scenario, Controller& controller, Plan
     actuator(gen::kNozzle) += dist.nozzle_bias;
 
     const double t_next = static_cast<double>(k + 1) * period;
-    const PlantAdvance adv = plant.advance(actuator, t_next - plant.time());
+    const PlantAdvance adv = actuators.advance(plant, actuator, t_next - plant.time());
     rep.thrust_impulse += adv.impulse;
     rec.applied = adv.applied;
     rec.plant_clamped = adv.clamped;

@@ -194,6 +194,47 @@ TEST(SimLoop, DelayAndActuatorErrors) {
   EXPECT_EQ(r.log[3].applied, Vec2(0.5 * 200.0 + 10.0, 0.01));
 }
 
+TEST(SimLoop, SensorBiasAndDelay) {
+  Scenario s = drop_scenario(100.0);
+  s.simulation.t_max = 0.2;
+  s.disturbance.sensor_bias << 1.0, 2.0, 0.0, 0.0, -0.5, 0.0;
+  s.disturbance.sensor_delay_ticks = 3;
+  std::vector<Vec6> seen;
+  ScriptedController c([&seen](int, double, const Vec6& m) {
+    seen.push_back(m);
+    return command(0.0, 0.0);
+  });
+  const SimulationResult r = run(s, c);
+  ASSERT_EQ(seen.size(), r.log.size());
+  for (std::size_t k = 0; k < seen.size(); ++k) {
+    const Vec6 truth = k < 3 ? s.initial.state : r.log[k - 3].state;
+    EXPECT_EQ(seen[k], truth + s.disturbance.sensor_bias) << "tick " << k;
+    EXPECT_EQ(r.log[k].measurement, seen[k]);
+  }
+}
+
+TEST(SimLoop, ActuatorLagsAndNozzleRateLimit) {
+  Scenario s = drop_scenario(100.0);
+  s.simulation.t_max = 0.7;
+  s.disturbance.thrust_lag = 0.1;
+  s.disturbance.nozzle_rate_max = 0.5;
+  ScriptedController c([](int, double, const Vec6&) { return command(300.0, 0.3); });
+  const SimulationResult r = run(s, c);
+  const double idle = s.vehicle.thrust_min;
+  // The output after k ticks of 20 ms: a first-order step response in thrust, a 0.5 rad/s ramp in nozzle.
+  for (const int k : {1, 5, 20}) {
+    const double t = 0.02 * k;
+    EXPECT_NEAR(r.log[static_cast<std::size_t>(k - 1)].applied(0), 300.0 + (idle - 300.0) * std::exp(-t / 0.1), 1e-9);
+    EXPECT_NEAR(r.log[static_cast<std::size_t>(k - 1)].applied(1), std::min(0.3, 0.5 * t), 1e-12);
+  }
+  EXPECT_NEAR(r.log.back().applied(1), 0.3, 1e-12);
+  // A lag-free run is the plain zero-order hold.
+  Scenario plain = drop_scenario(100.0);
+  plain.simulation.t_max = 0.1;
+  ScriptedController p([](int, double, const Vec6&) { return command(300.0, 0.3); });
+  EXPECT_EQ(run(plain, p).log[0].applied, Vec2(300.0, 0.3));
+}
+
 TEST(SimLoop, MeasurementNoiseIsSeededAndOnlyOnTheMeasurement) {
   Scenario s = drop_scenario(100.0);
   s.simulation.t_max = 0.2;
