@@ -16,6 +16,7 @@ add_library(rocket_sim STATIC
   scenario/scenario_loader.cpp
   scenario/scenario_reference.cpp
   scenario/scenario_toml.cpp
+  plant/aerodynamics.cpp
   plant/chipmunk_plant.cpp
   plant/disturbance.cpp
   plant/plant.cpp

@@ -4,9 +4,11 @@
 
 namespace rocket::sim {
 
-ScenarioDisturbance::ScenarioDisturbance(const DisturbanceConfig& config) : config_(config) {}
+ScenarioDisturbance::ScenarioDisturbance(const DisturbanceConfig& config) : config_(config) {
+  if (has_aerodynamics(config)) aero_.emplace(config);
+}
 
-Wrench ScenarioDisturbance::wrench(double t, const Vec6& /*s*/) const {
+Wrench ScenarioDisturbance::wrench(double t, const Vec6& s) const {
   Wrench w;
   w.fx = config_.wind_force(0);
   w.fy = config_.wind_force(1);
@@ -18,12 +20,18 @@ Wrench ScenarioDisturbance::wrench(double t, const Vec6& /*s*/) const {
     w.fx += config_.gust_force(0) * shape;
     w.fy += config_.gust_force(1) * shape;
   }
+  if (aero_) {
+    const Wrench a = aero_->wrench(t, s);
+    w.fx += a.fx;
+    w.fy += a.fy;
+    w.torque += a.torque;
+  }
   return w;
 }
 
 bool has_forces(const DisturbanceConfig& config) {
   const bool gust = config.gust_duration > 0.0 && !config.gust_force.isZero(0.0);
-  return !config.wind_force.isZero(0.0) || config.torque != 0.0 || gust;
+  return !config.wind_force.isZero(0.0) || config.torque != 0.0 || gust || has_aerodynamics(config);
 }
 
 }  // namespace rocket::sim

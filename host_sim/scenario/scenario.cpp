@@ -104,6 +104,19 @@ void check_fuel(const PlantConfig& p) {
   }
 }
 
+// Wind only acts through a drag area: wind keys without one would silently do nothing.
+void check_wind_needs_drag(const DisturbanceConfig& d) {
+  if (d.drag_area_axial > 0.0 || d.drag_area_normal > 0.0) return;
+  const char* key = !d.wind_speed.isZero(0.0)   ? "disturbance.wind_speed"
+                    : !d.gust_speed.isZero(0.0) ? "disturbance.gust_speed"
+                    : d.turbulence_std > 0.0    ? "disturbance.turbulence_std"
+                                                : nullptr;
+  if (key != nullptr) {
+    fail(ScenarioErrorKind::OutOfRange, key,
+         std::string(key) + " has no effect without disturbance.drag_area_normal or disturbance.drag_area_axial");
+  }
+}
+
 // Every fault window runs forwards.
 void check_fault_windows(const FaultsConfig& f) {
   visit_fields(f, [](const char* key, const auto& member, const Bounds&) {
@@ -217,6 +230,7 @@ void validate(const Scenario& s) {
   check_vehicle_limits("plant", s.plant);
   check_fuel(s.plant);
   check_fault_windows(s.faults);
+  check_wind_needs_drag(s.disturbance);
   check_can_lift(s.vehicle);
   check_initial_state(s);
   check_alpha_bound("formulation.paper", s.formulation.paper);

@@ -106,6 +106,15 @@ struct DisturbanceConfig {
   double thrust_lag = 0.0;          // [s] first-order time constant of the thrust actuator (0: none)
   double nozzle_lag = 0.0;          // [s] first-order time constant of the nozzle actuator (0: none)
   double nozzle_rate_max = 0.0;     // [rad/s] nozzle slew-rate limit (0: none)
+  // Wind and drag (host_sim/plant/aerodynamics.hpp): none unless a drag area is set.
+  Vec2 wind_speed = Vec2::Zero();  // [m/s] steady air velocity, world frame
+  Vec2 gust_speed = Vec2::Zero();  // [m/s] peak of a 1-cos gust of air velocity (gust_start, gust_duration)
+  double turbulence_std = 0.0;     // [m/s] standard deviation of the turbulence per axis (0: none)
+  double turbulence_time = 1.0;    // [s] its correlation time
+  double drag_area_axial = 0.0;    // [m^2] C_D * area along the body axis
+  double drag_area_normal = 0.0;   // [m^2] C_D * area across the body axis
+  double cp_offset = 0.0;          // [m] centre of pressure from the centre of mass along the axis (+: nose)
+  double air_density = 1.225;      // [kg/m^3]
 };
 
 // Injected faults (host only; docs/faults.md). A window [t_begin, t_end) [s] holds the controller ticks at

@@ -161,6 +161,14 @@ void visit_fields(Self& c, V&& v) {
   v("thrust_lag", c.thrust_lag, interval(0.0, false, 10.0, false));
   v("nozzle_lag", c.nozzle_lag, interval(0.0, false, 10.0, false));
   v("nozzle_rate_max", c.nozzle_rate_max, at_least(0.0));
+  v("wind_speed", c.wind_speed, any_value());
+  v("gust_speed", c.gust_speed, any_value());
+  v("turbulence_std", c.turbulence_std, at_least(0.0));
+  v("turbulence_time", c.turbulence_time, interval(0.0, true, 1.0e3, false));
+  v("drag_area_axial", c.drag_area_axial, at_least(0.0));
+  v("drag_area_normal", c.drag_area_normal, at_least(0.0));
+  v("cp_offset", c.cp_offset, any_value());
+  v("air_density", c.air_density, interval(0.0, true, 100.0, false));
 }
 
 // Windows: t_begin <= t_end (checked in validate).

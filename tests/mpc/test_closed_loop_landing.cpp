@@ -1,5 +1,6 @@
-// Closed loop: the firmware controller (through its host adapter) against the RK4 plant, reference scenario;
-// with fuel burn, and through every fault class of a scenario's [faults] section (docs/faults.md).
+// Closed loop: the firmware controller (through its host adapter, under the sanitizers) against the RK4 plant,
+// reference scenario; and through every fault class of a scenario's [faults] section (docs/faults.md). The
+// landings on other plants fly in test_envelope_landing.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,10 +16,9 @@
 namespace rocket::sim {
 namespace {
 
-SimulationResult fly(const std::string& controller_name, const Scenario& scenario,
-                     const std::string& plant_name = "rk4") {
+SimulationResult fly(const std::string& controller_name, const Scenario& scenario) {
   auto controller = make_controller(controller_name, scenario);
-  auto plant = make_plant(plant_name, scenario);
+  auto plant = make_plant("rk4", scenario);
   return simulate(scenario, *controller, *plant);
 }
 
@@ -51,31 +51,6 @@ TEST(ClosedLoopLanding, ReferenceScenarioRtiDouble) {
 TEST(ClosedLoopLanding, ReferenceScenarioRtiFloat) {
   const Scenario s = reference_scenario();
   expect_clean_landing(fly("rti-f32", s), s);
-}
-
-TEST(ClosedLoopLanding, ReferenceScenarioRtiDoubleOnTheRigidBodyPlant) {
-  const Scenario s = reference_scenario();
-  const SimulationResult r = fly("rti", s, "chipmunk");
-  expect_clean_landing(r, s);
-  ASSERT_TRUE(r.report.upright_after_contact.has_value());
-  EXPECT_TRUE(*r.report.upright_after_contact);
-}
-
-TEST(ClosedLoopLanding, ReferenceScenarioWithFuelBurn) {
-  // Isp 200 s, dry mass 20 kg: the controller's model keeps the wet 30 kg.
-  Scenario s = reference_scenario();
-  s.plant.isp = 200.0;
-  s.plant.dry_mass = 20.0;
-  validate(s);
-  const SimulationResult r = fly("rti", s);
-  expect_clean_landing(r, s);
-  ASSERT_TRUE(r.report.fuel_used.has_value());
-  // Every kilogram burnt is thrust impulse / (isp g0), to the plant's one-fine-step flame-out rounding.
-  EXPECT_NEAR(*r.report.fuel_used, r.report.thrust_impulse / (200.0 * 9.80665), 1e-9);
-  EXPECT_GT(*r.report.fuel_used, 3.0);
-  Scenario no_burn = reference_scenario();
-  no_burn.simulation.t_max = 1.0;
-  EXPECT_FALSE(fly("rti", no_burn).report.fuel_used.has_value());
 }
 
 // Statuses of the ticks at t in [t0, t1) [s].

@@ -1,7 +1,8 @@
 // Closed loop from a spread of start states across the landing envelope of the external contract
 // (docs/cli.md, "The landing envelope"): corners, the centre and fixed-seed random points. Every one must
 // land inside the default tolerances by 35 s with the RTI controller against the RK4 plant, and against the
-// rigid-body (Chipmunk2D) plant, where it must also stay upright after contact.
+// rigid-body (Chipmunk2D) plant, where it must also stay upright after contact. The reference landing flies on
+// each plant, and with fuel burn. (The controller here is the unsanitized instance: CMake links it in.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -54,17 +55,15 @@ std::vector<Flight> on(const std::vector<Start>& starts, const std::string& plan
 
 std::string flight_name(const ::testing::TestParamInfo<Flight>& f) { return f.param.start.name; }
 
-class EnvelopeLanding : public ::testing::TestWithParam<Flight> {};
-
-TEST_P(EnvelopeLanding, RtiLandsInsideTolerancesBy35s) {
-  Scenario s = reference_scenario();
-  s.name = GetParam().start.name;
-  s.initial.state = GetParam().start.state;
-  s.touchdown.t_max = kEnvelopeTouchdownBy;
-  s.simulation.t_max = kEnvelopeTouchdownBy;
+SimulationResult fly(const Scenario& s, const std::string& plant_name) {
   auto controller = make_controller("rti", s);
-  auto plant = make_plant(GetParam().plant, s);
-  const SimulationResult r = simulate(s, *controller, *plant);
+  auto plant = make_plant(plant_name, s);
+  return simulate(s, *controller, *plant);
+}
+
+// Landed inside the scenario's tolerances, every command finite and in bounds, never below the ground; on the
+// rigid-body plant also upright after contact.
+void expect_landed(const SimulationResult& r, const Scenario& s, const std::string& plant_name) {
   const SimulationReport& rep = r.report;
   EXPECT_EQ(rep.outcome, Outcome::kLanded) << rep.outcome_detail;
   ASSERT_TRUE(rep.touchdown.has_value());
@@ -73,14 +72,49 @@ TEST_P(EnvelopeLanding, RtiLandsInsideTolerancesBy35s) {
   EXPECT_LE(std::fabs(rep.touchdown->vy), s.touchdown.vy);
   EXPECT_LE(std::fabs(rep.touchdown->alpha), s.touchdown.alpha);
   EXPECT_LE(std::fabs(rep.touchdown->alpha_rate), s.touchdown.alpha_rate);
-  EXPECT_LE(rep.touchdown->t, kEnvelopeTouchdownBy);
+  EXPECT_LE(rep.touchdown->t, s.touchdown.t_max);
   EXPECT_EQ(rep.nonfinite_commands, 0);
   EXPECT_EQ(rep.command_bounds_violated, 0);
   for (const TickRecord& tick : r.log) EXPECT_GT(tick.lowest_point, -1e-9) << "below ground at t = " << tick.t;
-  if (GetParam().plant == "chipmunk") {
+  if (plant_name == "chipmunk") {
     ASSERT_TRUE(rep.upright_after_contact.has_value());
     EXPECT_TRUE(*rep.upright_after_contact);
   }
+}
+
+class EnvelopeLanding : public ::testing::TestWithParam<Flight> {};
+
+TEST_P(EnvelopeLanding, RtiLandsInsideTolerancesBy35s) {
+  Scenario s = reference_scenario();
+  s.name = GetParam().start.name;
+  s.initial.state = GetParam().start.state;
+  s.touchdown.t_max = kEnvelopeTouchdownBy;
+  s.simulation.t_max = kEnvelopeTouchdownBy;
+  expect_landed(fly(s, GetParam().plant), s, GetParam().plant);
+}
+
+TEST(PlantLanding, ReferenceScenarioOnTheRigidBodyPlant) {
+  const Scenario s = reference_scenario();
+  expect_landed(fly(s, "chipmunk"), s, "chipmunk");
+}
+
+TEST(PlantLanding, ReferenceScenarioWithFuelBurn) {
+  // Isp 200 s, dry mass 20 kg: the controller's model keeps the wet 30 kg.
+  Scenario s = reference_scenario();
+  s.plant.isp = 200.0;
+  s.plant.dry_mass = 20.0;
+  validate(s);
+  for (const char* plant : {"rk4", "chipmunk"}) {
+    const SimulationResult r = fly(s, plant);
+    expect_landed(r, s, plant);
+    ASSERT_TRUE(r.report.fuel_used.has_value());
+    // Every kilogram burnt is thrust impulse / (isp g0), to the plants' one-step flame-out rounding.
+    EXPECT_NEAR(*r.report.fuel_used, r.report.thrust_impulse / (200.0 * 9.80665), 1e-9) << plant;
+    EXPECT_GT(*r.report.fuel_used, 3.0) << plant;
+  }
+  Scenario no_burn = reference_scenario();
+  no_burn.simulation.t_max = 1.0;
+  EXPECT_FALSE(fly(no_burn, "rk4").report.fuel_used.has_value());
 }
 
 INSTANTIATE_TEST_SUITE_P(Envelope, EnvelopeLanding, ::testing::ValuesIn(on(envelope_starts(), "rk4")), flight_name);
