@@ -285,6 +285,15 @@ class CampaignReader {
   }
 
   void read_dispersions(Campaign& c) {
+    Dispersions& d = c.dispersion;
+    const DisturbanceConfig& b = c.base.disturbance;  // the later dispersions default to the base's values
+    const auto fixed = [](double v) { return Range{v, v}; };
+    d.wind_speed_x = fixed(b.wind_speed(0));
+    d.wind_speed_y = fixed(b.wind_speed(1));
+    d.turbulence_std = fixed(b.turbulence_std);
+    d.sensor_delay_ticks = fixed(static_cast<double>(b.sensor_delay_ticks));
+    d.thrust_lag = fixed(b.thrust_lag);
+    d.nozzle_lag = fixed(b.nozzle_lag);
     const toml::table* t = section("dispersion");
     if (t == nullptr) {
       return;
@@ -292,8 +301,8 @@ class CampaignReader {
     check_keys(*t, "dispersion",
                {"plant_mass_scale", "plant_length_scale", "thrust_scale", "thrust_bias", "nozzle_bias", "wind_x",
                 "wind_y", "torque", "gust_x", "gust_y", "gust_start", "gust_duration", "noise_scale", "noise_std",
-                "delay_ticks"});
-    Dispersions& d = c.dispersion;
+                "delay_ticks", "wind_speed_x", "wind_speed_y", "turbulence_std", "sensor_delay_ticks", "thrust_lag",
+                "nozzle_lag"});
     const auto positive = [](double v) { return v > 0.0; };
     const auto non_negative = [](double v) { return v >= 0.0; };
     const auto any = [](double) { return true; };
@@ -313,6 +322,14 @@ class CampaignReader {
     d.gust_duration = read_range(*t, "dispersion", "gust_duration", d.gust_duration, non_negative, ">= 0");
     d.noise_scale = read_range(*t, "dispersion", "noise_scale", d.noise_scale, non_negative, ">= 0");
     d.delay_ticks = read_range(*t, "dispersion", "delay_ticks", d.delay_ticks, delay, "an integer in [0, 1000]", true);
+    const auto lag = [](double v) { return v >= 0.0 && v <= 10.0; };
+    d.wind_speed_x = read_range(*t, "dispersion", "wind_speed_x", d.wind_speed_x, any, "finite");
+    d.wind_speed_y = read_range(*t, "dispersion", "wind_speed_y", d.wind_speed_y, any, "finite");
+    d.turbulence_std = read_range(*t, "dispersion", "turbulence_std", d.turbulence_std, non_negative, ">= 0");
+    d.sensor_delay_ticks = read_range(*t, "dispersion", "sensor_delay_ticks", d.sensor_delay_ticks, delay,
+                                      "an integer in [0, 1000]", true);
+    d.thrust_lag = read_range(*t, "dispersion", "thrust_lag", d.thrust_lag, lag, "in [0, 10]");
+    d.nozzle_lag = read_range(*t, "dispersion", "nozzle_lag", d.nozzle_lag, lag, "in [0, 10]");
     if (const toml::node* n = t->get("noise_std")) {
       const toml::array* a = n->as_array();
       if (a == nullptr || a->size() != static_cast<std::size_t>(kStateSize)) {

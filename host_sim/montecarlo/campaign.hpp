@@ -46,6 +46,14 @@ struct Dispersions {
   Range noise_scale{};                 // [-] disturbance.noise_std = scale * noise_std below
   Vec6 noise_std = Vec6::Zero();       // [SI] per state component, at noise_scale = 1
   Range delay_ticks{};                 // [ticks] integer, uniform over [lo, hi]
+  // Drawn after the noise seed (so campaigns without them keep their streams); each defaults to the base
+  // scenario's value.
+  Range wind_speed_x{};        // [m/s] disturbance.wind_speed[0] (needs a drag area in the base)
+  Range wind_speed_y{};        // [m/s] disturbance.wind_speed[1]
+  Range turbulence_std{};      // [m/s] disturbance.turbulence_std
+  Range sensor_delay_ticks{};  // [ticks] integer, disturbance.sensor_delay_ticks
+  Range thrust_lag{};          // [s] disturbance.thrust_lag
+  Range nozzle_lag{};          // [s] disturbance.nozzle_lag
 };
 
 struct Campaign {

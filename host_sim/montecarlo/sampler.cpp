@@ -22,6 +22,11 @@ void apply(const RunDispersion& d, const Dispersions& spec, Scenario& s) {
   s.disturbance.gust_duration = d.gust_duration;
   s.disturbance.noise_std = d.noise_scale * spec.noise_std;
   s.disturbance.delay_ticks = d.delay_ticks;
+  s.disturbance.wind_speed = Vec2(d.wind_speed_x, d.wind_speed_y);
+  s.disturbance.turbulence_std = d.turbulence_std;
+  s.disturbance.sensor_delay_ticks = d.sensor_delay_ticks;
+  s.disturbance.thrust_lag = d.thrust_lag;
+  s.disturbance.nozzle_lag = d.nozzle_lag;
 }
 
 // The run's dispersions, each range resolved by pick(range) in this fixed order (a random draw uses one value
@@ -46,6 +51,18 @@ RunDispersion resolve(const Campaign& c, Pick&& pick, PickTicks&& pick_ticks) {
   d.noise_scale = pick(s.noise_scale);
   d.delay_ticks = pick_ticks(s.delay_ticks);
   return d;
+}
+
+// The dispersions drawn after the run's noise seed, in this fixed order, into d.
+template <class Pick, class PickTicks>
+void resolve_later(const Campaign& c, Pick&& pick, PickTicks&& pick_ticks, RunDispersion& d) {
+  const Dispersions& s = c.dispersion;
+  d.wind_speed_x = pick(s.wind_speed_x);
+  d.wind_speed_y = pick(s.wind_speed_y);
+  d.turbulence_std = pick(s.turbulence_std);
+  d.sensor_delay_ticks = pick_ticks(s.sensor_delay_ticks);
+  d.thrust_lag = pick(s.thrust_lag);
+  d.nozzle_lag = pick(s.nozzle_lag);
 }
 
 std::int64_t tick_count(double v) { return static_cast<std::int64_t>(std::lround(v)); }
@@ -92,17 +109,23 @@ RunSpec sample_run(const Campaign& c, std::uint64_t seed, std::int64_t index) {
       run.scenario.initial.state = drawn;
     }
   }
-  run.dispersion = resolve(
-      c, [&rng](const Range& r) { return r.lo + (r.hi - r.lo) * rng.uniform01(); },
-      [&rng](const Range& r) { return static_cast<int>(rng.uniform_int(tick_count(r.lo), tick_count(r.hi))); });
+  const auto pick = [&rng](const Range& r) { return r.lo + (r.hi - r.lo) * rng.uniform01(); };
+  const auto pick_ticks = [&rng](const Range& r) {
+    return static_cast<int>(rng.uniform_int(tick_count(r.lo), tick_count(r.hi)));
+  };
+  run.dispersion = resolve(c, pick, pick_ticks);
+  const std::int64_t noise_seed = static_cast<std::int64_t>(rng.next() >> 1U);  // noise stream of this run
+  resolve_later(c, pick, pick_ticks, run.dispersion);
   apply(run.dispersion, c.dispersion, run.scenario);
-  run.scenario.disturbance.seed = static_cast<std::int64_t>(rng.next() >> 1U);  // noise stream of this run
+  run.scenario.disturbance.seed = noise_seed;
   return run;
 }
 
 Scenario apply_dispersion_extreme(const Campaign& c, bool high) {
   const auto pick = [high](const Range& r) { return high ? r.hi : r.lo; };
-  const RunDispersion d = resolve(c, pick, [&pick](const Range& r) { return static_cast<int>(tick_count(pick(r))); });
+  const auto pick_ticks = [&pick](const Range& r) { return static_cast<int>(tick_count(pick(r))); };
+  RunDispersion d = resolve(c, pick, pick_ticks);
+  resolve_later(c, pick, pick_ticks, d);
   const Dispersions& s = c.dispersion;
   Scenario sc = c.base;
   apply(d, s, sc);

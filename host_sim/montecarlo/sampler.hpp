@@ -26,6 +26,12 @@ struct RunDispersion {
   double gust_duration = 0.0;  // [s]
   double noise_scale = 0.0;    // [-]
   int delay_ticks = 0;         // [ticks]
+  double wind_speed_x = 0.0;   // [m/s]
+  double wind_speed_y = 0.0;   // [m/s]
+  double turbulence_std = 0.0;  // [m/s]
+  int sensor_delay_ticks = 0;  // [ticks]
+  double thrust_lag = 0.0;     // [s]
+  double nozzle_lag = 0.0;     // [s]
 };
 
 enum class StartKind : std::uint8_t { kReference, kCorner, kRandom };

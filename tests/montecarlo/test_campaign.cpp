@@ -181,6 +181,55 @@ TEST(Sampler, DispersionsStayInTheirRangesAndReachTheScenario) {
   EXPECT_EQ(delays, (std::set<int>{0, 1, 2}));
 }
 
+TEST(Sampler, LaterDispersionsReachTheScenarioAndLeaveTheEarlierDrawsAlone) {
+  Campaign more = parse_campaign(R"(name = "more"
+runs = 10
+[scenario]
+disturbance.drag_area_normal = 0.1
+disturbance.thrust_lag = 0.02
+[initial]
+x = [0.0, 800.0]
+y = [700.0, 1000.0]
+[dispersion]
+wind_speed_x = [-12.0, 12.0]
+turbulence_std = [0.0, 2.0]
+sensor_delay_ticks = [0, 3]
+nozzle_lag = [0.0, 0.05]
+)",
+                                 "more.toml");
+  // Without the new keys the defaults are the base's values.
+  EXPECT_EQ(more.dispersion.thrust_lag.lo, 0.02);
+  EXPECT_EQ(more.dispersion.thrust_lag.hi, 0.02);
+  std::set<int> delays;
+  for (std::int64_t i = 0; i < 200; ++i) {
+    const RunSpec r = sample_run(more, 5, i);
+    const RunDispersion& d = r.dispersion;
+    EXPECT_GE(d.wind_speed_x, -12.0);
+    EXPECT_LE(d.wind_speed_x, 12.0);
+    EXPECT_EQ(r.scenario.disturbance.wind_speed(0), d.wind_speed_x);
+    EXPECT_EQ(r.scenario.disturbance.turbulence_std, d.turbulence_std);
+    EXPECT_EQ(r.scenario.disturbance.sensor_delay_ticks, d.sensor_delay_ticks);
+    EXPECT_EQ(r.scenario.disturbance.thrust_lag, 0.02);
+    EXPECT_EQ(r.scenario.disturbance.nozzle_lag, d.nozzle_lag);
+    delays.insert(d.sensor_delay_ticks);
+    EXPECT_NO_THROW(validate(r.scenario));
+  }
+  EXPECT_EQ(delays, (std::set<int>{0, 1, 2, 3}));
+  // The draws before the noise seed, and the seed itself, do not depend on the later dispersions.
+  Campaign same = more;
+  same.dispersion.wind_speed_x = Range{};
+  same.dispersion.turbulence_std = Range{};
+  same.dispersion.sensor_delay_ticks = Range{};
+  same.dispersion.nozzle_lag = Range{};
+  for (std::int64_t i = 0; i < 20; ++i) {
+    const RunSpec a = sample_run(more, 9, i);
+    const RunSpec b = sample_run(same, 9, i);
+    EXPECT_EQ(a.scenario.initial.state, b.scenario.initial.state);
+    EXPECT_EQ(a.scenario.disturbance.seed, b.scenario.disturbance.seed);
+    EXPECT_EQ(a.dispersion.plant_mass, b.dispersion.plant_mass);
+  }
+}
+
 TEST(Sampler, ReplayedScenarioFileIsTheSameScenario) {
   const RunSpec r = sample_run(tiny(), 3, 5);
   const Scenario back = parse_scenario(scenario_to_toml(r.scenario), "replay.toml");
