@@ -12,6 +12,7 @@
 
 #include "firmware/model/vehicle_params.hpp"
 #include "host_sim/common/format.hpp"
+#include "host_sim/plant/plant_actuators.hpp"
 
 namespace rocket::sim {
 namespace {
@@ -67,7 +68,7 @@ ChipmunkPlant::ChipmunkPlant(const PlantConfig& truth, double upright_time)
   if (!(truth.width > 0.0)) {
     throw std::invalid_argument("ChipmunkPlant: the body needs a width > 0 (a box, not a rod)");
   }
-  if (burns_fuel(truth) ? !(truth.dry_mass > 0.0 && truth.dry_mass < truth.mass) : truth.dry_mass != 0.0) {
+  if (!valid_fuel_burn(truth)) {
     throw std::invalid_argument("ChipmunkPlant: fuel burn needs isp > 0 and 0 < dry_mass < mass");
   }
   if (!(upright_time >= 0.0) || !std::isfinite(upright_time)) {
@@ -137,10 +138,7 @@ void ChipmunkPlant::reset(double t0, const Vec6& s0) {
 
 double ChipmunkPlant::lowest_point_height() const { return model::lowest_point_height(s_, truth_); }
 
-std::optional<double> ChipmunkPlant::fuel_used() const {
-  if (!burns_fuel(truth_)) return std::nullopt;
-  return truth_.mass - m_;
-}
+std::optional<double> ChipmunkPlant::fuel_used() const { return fuel_burnt(truth_, m_); }
 
 void ChipmunkPlant::set_disturbance(std::shared_ptr<const DisturbanceSource> disturbance) {
   disturbance_ = std::move(disturbance);
@@ -155,10 +153,8 @@ Vec6 ChipmunkPlant::body_state() const {
   return s;
 }
 
-bool ChipmunkPlant::step(double F, double theta) {
+bool ChipmunkPlant::step(double thrust, double theta) {
   cpBody* b = space_->body;
-  const bool burning = !burns_fuel(truth_) || m_ > truth_.dry_mass;
-  const double thrust = burning ? F : 0.0;
   const Vec6 s = body_state();
   const double alpha = s(gen::kAlpha);
   if (thrust > 0.0) {
@@ -176,7 +172,7 @@ bool ChipmunkPlant::step(double F, double theta) {
   contact_state_ = s;  // a contact found in this step is judged at the velocities before its impulse
   cpSpaceStep(space_->space, kStep);
   if (burns_fuel(truth_) && thrust > 0.0) {
-    set_mass(std::max(truth_.dry_mass, m_ - thrust * kStep / (truth_.isp * kStandardGravity)));
+    set_mass(std::max(truth_.dry_mass, m_ + mass_rate(truth_, thrust) * kStep));
   }
   return contact_;
 }
@@ -209,30 +205,21 @@ PlantAdvance ChipmunkPlant::advance(const Vec2& command, double duration) {
     throw std::invalid_argument("ChipmunkPlant::advance: duration must be > 0 (got " + format_double(duration) + ")");
   }
   PlantAdvance out;
-  out.applied(gen::kThrust) = std::clamp(command(gen::kThrust), truth_.thrust_min, truth_.thrust_max);
-  out.applied(gen::kNozzle) = std::clamp(command(gen::kNozzle), -truth_.nozzle_max, truth_.nozzle_max);
+  out.applied = clamp_to_limits(truth_, command);
   if (touchdown_) {
     out.touched_down = true;
     return out;
   }
-  const bool low = command(gen::kThrust) < truth_.thrust_min;
-  const bool high = command(gen::kThrust) > truth_.thrust_max;
-  const bool nozzle_limited = std::abs(command(gen::kNozzle)) > truth_.nozzle_max;
-  out.clamped = low || high || nozzle_limited;
-  ++clamps_.commands;
-  clamps_.clamped += out.clamped ? 1 : 0;
-  clamps_.thrust_low += low ? 1 : 0;
-  clamps_.thrust_high += high ? 1 : 0;
-  clamps_.nozzle_limit += nozzle_limited ? 1 : 0;
+  out.clamped = count_clamps(truth_, command, clamps_);
 
   // Whole Chipmunk steps, the nearest count to duration (time() then says where the plant is: the
   // simulator's next duration makes up any remainder).
   const int steps = std::max(1, static_cast<int>(std::lround(duration / kStep)));
   const double t_begin = t_;
   for (int k = 0; k < steps; ++k) {
-    const bool burning = !burns_fuel(truth_) || m_ > truth_.dry_mass;
-    const bool touched = step(out.applied(gen::kThrust), out.applied(gen::kNozzle));
-    out.impulse += (burning ? out.applied(gen::kThrust) : 0.0) * kStep;
+    const double thrust = engine_thrust(truth_, out.applied(gen::kThrust), m_);
+    const bool touched = step(thrust, out.applied(gen::kNozzle));
+    out.impulse += thrust * kStep;
     t_ = t_begin + (k + 1) * kStep;
     if (touched) {
       record_touchdown();

@@ -34,7 +34,6 @@ class ChipmunkPlant final : public Plant {
   // Contact solver iterations per step: Chipmunk's default 10 tilt a box dropped flat at 14 m/s by 0.2 rad
   // (sequential impulses on its two corners); 100 keep it at 5e-4 rad.
   static constexpr int kSolverIterations = 100;
-  static constexpr double kStandardGravity = 9.80665;
 
   // truth: the simulated vehicle; upright_time [s] >= 0: how long the body must stay upright after contact.
   // Throws std::invalid_argument on bad arguments.
@@ -60,8 +59,8 @@ class ChipmunkPlant final : public Plant {
  private:
   struct Space;  // the Chipmunk objects
 
-  // One Chipmunk step under thrust F [N] and nozzle theta [rad]; true when the body touched the ground.
-  bool step(double F, double theta);
+  // One Chipmunk step under engine thrust [N] and nozzle theta [rad]; true when the body touched the ground.
+  bool step(double thrust, double theta);
   Vec6 body_state() const;     // our state of the Chipmunk body
   void record_touchdown();     // the contact state, then the engine-cut roll-out of upright_time
   void set_mass(double m);

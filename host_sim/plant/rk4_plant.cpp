@@ -8,6 +8,7 @@
 
 #include "firmware/model/continuous_model.hpp"
 #include "host_sim/common/format.hpp"
+#include "host_sim/plant/plant_actuators.hpp"
 
 namespace rocket::sim {
 
@@ -33,10 +34,7 @@ Rk4Plant::Rk4Plant(const PlantConfig& truth, double max_step)
   if (!(max_step > 0.0) || !std::isfinite(max_step)) {
     throw std::invalid_argument("Rk4Plant: max_step must be > 0 (got " + format_double(max_step) + ")");
   }
-  const bool burn_ok = truth.isp == 0.0 ? truth.dry_mass == 0.0
-                                        : truth.isp > 0.0 && std::isfinite(truth.isp) && truth.dry_mass > 0.0 &&
-                                              truth.dry_mass < truth.mass;
-  if (!burn_ok) {
+  if (!valid_fuel_burn(truth)) {
     throw std::invalid_argument("Rk4Plant: fuel burn needs isp > 0 and 0 < dry_mass < mass (got isp " +
                                 format_double(truth.isp) + ", dry_mass " + format_double(truth.dry_mass) + ")");
   }
@@ -57,12 +55,7 @@ void Rk4Plant::reset(double t0, const Vec6& s0) {
   }
 }
 
-std::optional<double> Rk4Plant::fuel_used() const {
-  if (!burns_fuel(truth_)) {
-    return std::nullopt;
-  }
-  return truth_.mass - m_;
-}
+std::optional<double> Rk4Plant::fuel_used() const { return fuel_burnt(truth_, m_); }
 
 double Rk4Plant::lowest_point_height() const { return contact_height(s_); }
 
@@ -72,16 +65,9 @@ void Rk4Plant::set_disturbance(std::shared_ptr<const DisturbanceSource> disturba
 
 double Rk4Plant::contact_height(const Vec6& s) const { return model::lowest_point_height(s, truth_); }
 
-Vec2 Rk4Plant::clamp(const Vec2& command) const {
-  Vec2 u;
-  u(gen::kThrust) = std::clamp(command(gen::kThrust), truth_.thrust_min, truth_.thrust_max);
-  u(gen::kNozzle) = std::clamp(command(gen::kNozzle), -truth_.nozzle_max, truth_.nozzle_max);
-  return u;
-}
+Vec2 Rk4Plant::clamp(const Vec2& command) const { return clamp_to_limits(truth_, command); }
 
-double Rk4Plant::engine_thrust(double F, double m) const {
-  return burns_fuel(truth_) && m <= truth_.dry_mass ? 0.0 : F;
-}
+double Rk4Plant::engine_thrust(double F, double m) const { return sim::engine_thrust(truth_, F, m); }
 
 Rk4Plant::Point Rk4Plant::derivative(double t, const Point& p, const Vec2& u) const {
   model::ModelParams<double> params = params_;
@@ -90,7 +76,7 @@ Rk4Plant::Point Rk4Plant::derivative(double t, const Point& p, const Vec2& u) co
   u_engine(gen::kThrust) = engine_thrust(u(gen::kThrust), p.m);
   Point d;
   d.s = model::continuous_dynamics(p.s, u_engine, params);
-  d.m = burns_fuel(truth_) ? -u_engine(gen::kThrust) / (truth_.isp * kStandardGravity) : 0.0;
+  d.m = mass_rate(truth_, u_engine(gen::kThrust));
   if (disturbance_) {
     const Wrench w = disturbance_->wrench(t, p.s);
     d.s(gen::kVx) += w.fx / p.m;
@@ -129,17 +115,7 @@ PlantAdvance Rk4Plant::advance(const Vec2& command, double duration) {
     out.touched_down = true;
     return out;
   }
-  const double thrust = command(gen::kThrust);
-  const double nozzle = command(gen::kNozzle);
-  const bool low = thrust < truth_.thrust_min;
-  const bool high = thrust > truth_.thrust_max;
-  const bool nozzle_limited = std::abs(nozzle) > truth_.nozzle_max;
-  out.clamped = low || high || nozzle_limited;
-  ++clamps_.commands;
-  clamps_.clamped += out.clamped ? 1 : 0;
-  clamps_.thrust_low += low ? 1 : 0;
-  clamps_.thrust_high += high ? 1 : 0;
-  clamps_.nozzle_limit += nozzle_limited ? 1 : 0;
+  out.clamped = count_clamps(truth_, command, clamps_);
 
   const double ratio = duration / max_step_;
   // Equal steps no longer than max_step (a ratio within 1e-9 of an integer counts as that integer).

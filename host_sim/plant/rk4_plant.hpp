@@ -14,6 +14,7 @@
 #include <string>
 
 #include "host_sim/plant/plant.hpp"
+#include "host_sim/plant/plant_actuators.hpp"
 #include "host_sim/scenario/scenario.hpp"
 
 namespace rocket::sim {
@@ -22,8 +23,7 @@ class Rk4Plant final : public Plant {
  public:
   // Contact-time tolerance [s] of the touchdown root-find.
   static constexpr double kContactTimeTolerance = 1.0e-12;
-  // [m/s^2] standard gravity of the specific impulse (not the scenario's gravity).
-  static constexpr double kStandardGravity = 9.80665;
+  static constexpr double kStandardGravity = sim::kStandardGravity;  // [m/s^2] of the specific impulse
 
   // The body's state and mass at one integration point.
   struct Point {
