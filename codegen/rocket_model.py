@@ -9,11 +9,16 @@ Frames and signs (docs/conventions.md):
   vehicle stands upright on the pad.
   s = [x, y, alpha, vx, vy, alpha_rate]   alpha [rad] positive clockwise from vertical
   u = [F, theta]                          F [N] thrust, theta [rad] nozzle angle, positive clockwise
-  p = [mass, length, gravity]             [kg], [m], [m/s^2]
+  p = [mass, length, gravity, d_x, d_y, d_alpha]
+                                          [kg], [m], [m/s^2], disturbance [m/s^2, m/s^2, rad/s^2]
 
-  x''     =  F/m sin(alpha + theta)
-  y''     =  F/m cos(alpha + theta) - g
-  alpha'' = -(r/I) F sin(theta)           r = L/2 (nozzle below the centre of mass), I = m L^2/12
+  x''     =  F/m sin(alpha + theta) + d_x
+  y''     =  F/m cos(alpha + theta) - g + d_y
+  alpha'' = -(r/I) F sin(theta) + d_alpha  r = L/2 (nozzle below the centre of mass), I = m L^2/12
+
+d = [d_x, d_y, d_alpha] is the unmodelled acceleration (wind, drag, thrust misalignment) that the
+navigation filter estimates and the MPC's prediction model carries (offset-free MPC,
+docs/estimation.md); 0 for the nominal model.
 
 The seed paper prints +(r/I) F sin(theta); its text and rigid-body mechanics give the negative
 sign used here (the thrust acts below the centre of mass, so deflecting it clockwise pushes the
@@ -28,9 +33,9 @@ STATE_UNITS = ("m", "m", "rad", "m/s", "m/s", "rad/s")
 INPUT_NAMES = ("thrust", "nozzle")
 INPUT_ENUM = ("kThrust", "kNozzle")
 INPUT_UNITS = ("N", "rad")
-PARAM_NAMES = ("mass", "length", "gravity")
-PARAM_ENUM = ("kMass", "kLength", "kGravity")
-PARAM_UNITS = ("kg", "m", "m/s^2")
+PARAM_NAMES = ("mass", "length", "gravity", "disturbance_x", "disturbance_y", "disturbance_alpha")
+PARAM_ENUM = ("kMass", "kLength", "kGravity", "kDisturbanceX", "kDisturbanceY", "kDisturbanceAlpha")
+PARAM_UNITS = ("kg", "m", "m/s^2", "m/s^2", "m/s^2", "rad/s^2")
 
 NX = len(STATE_NAMES)
 NU = len(INPUT_NAMES)
@@ -44,10 +49,12 @@ class RocketModel:
     def __init__(self):
         self.s = sp.Matrix(sp.symbols("x y alpha vx vy alpha_rate", real=True))
         self.u = sp.Matrix(sp.symbols("F theta", real=True))
-        self.p = sp.Matrix(sp.symbols("m L g", positive=True))
+        self.p = sp.Matrix(
+            list(sp.symbols("m L g", positive=True)) + list(sp.symbols("d_x d_y d_alpha", real=True))
+        )
         x, y, alpha, vx, vy, alpha_rate = self.s
         thrust, theta = self.u
-        mass, length, gravity = self.p
+        mass, length, gravity, d_x, d_y, d_alpha = self.p
 
         # Derived quantities.
         self.arm = length / 2  # [m] r: nozzle distance below the centre of mass
@@ -58,9 +65,9 @@ class RocketModel:
                 vx,
                 vy,
                 alpha_rate,
-                thrust / mass * sp.sin(alpha + theta),
-                thrust / mass * sp.cos(alpha + theta) - gravity,
-                -(self.arm / self.inertia) * thrust * sp.sin(theta),
+                thrust / mass * sp.sin(alpha + theta) + d_x,
+                thrust / mass * sp.cos(alpha + theta) - gravity + d_y,
+                -(self.arm / self.inertia) * thrust * sp.sin(theta) + d_alpha,
             ]
         )
         self.z = sp.Matrix.vstack(self.s, self.u)
@@ -68,6 +75,10 @@ class RocketModel:
     def jacobians(self):
         """A = df/ds (6x6), B = df/du (6x2)."""
         return self.f.jacobian(self.s), self.f.jacobian(self.u)
+
+    def parameter_jacobian(self):
+        """P = df/dp (6 x np): the navigation filter's derivative with respect to mass and disturbance."""
+        return self.f.jacobian(self.p)
 
     def lagrangian_hessian(self):
         """lambda symbols and H = d^2(lambda^T f)/dz^2 (8x8), z = [s; u]."""

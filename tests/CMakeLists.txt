@@ -26,7 +26,7 @@ if(ROCKET_FUZZ)  # the fuzz preset builds the harnesses only (scripts/fuzz.sh)
   return()
 endif()
 
-foreach(area model qp mpc app sim montecarlo codegen ipopt comm scripts)
+foreach(area model qp mpc nav app sim montecarlo codegen ipopt comm scripts)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

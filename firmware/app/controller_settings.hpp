@@ -4,6 +4,8 @@
 #include <array>
 #include <cstdint>
 
+#include "firmware/nav/estimator_settings.hpp"
+
 namespace rocket::app {
 
 enum class SolverMode : std::uint8_t {
@@ -24,12 +26,15 @@ struct ControllerSettings {
   T max_abs_attitude = T(3.2);        // [rad]
   T max_abs_velocity = T(1e3);        // [m/s]
   T max_abs_rate = T(50);             // [rad/s]
-  // Innovation gate: |measurement - prediction| per component [m, m, rad, m/s, m/s, rad/s] beyond which a
-  // plausible measurement is rejected as an outlier (0: that component unchecked). Wide against sensor noise
+  // Innovation gate (without the navigation filter): |measurement - prediction| per component
+  // [m, m, rad, m/s, m/s, rad/s] beyond which a plausible measurement is rejected as an outlier (0: that component unchecked). Wide against sensor noise
   // and one tick of model error; after max_rejected_ticks ticks in a row without an accepted measurement the
   // next plausible one is accepted whatever the gate says.
   std::array<T, 6> innovation_gate = {T(10), T(10), T(0.3), T(5), T(5), T(1)};
   int max_rejected_ticks = 10;
+  // Navigation filter run before the solver (off: the measurement is the state). When on, its own innovation
+  // gate replaces innovation_gate, and its disturbance and mass estimates enter the MPC's prediction model.
+  nav::EstimatorSettings<T> estimator{};
 };
 
 }  // namespace rocket::app

@@ -14,6 +14,8 @@
 #include "firmware/model/rk4_integrator.hpp"
 #include "firmware/mpc/safe_law.hpp"
 #include "firmware/mpc/sqp_solver.hpp"
+#include "firmware/mpc/steady_state.hpp"
+#include "firmware/nav/navigation_filter.hpp"
 
 namespace rocket::app {
 
@@ -39,6 +41,11 @@ struct Telemetry {
   bool overrun = false;             // total_ns exceeded the tick period: the tick returned late
   int consecutive_failures = 0;     // ticks in a row without a usable solve
   int consecutive_rejected = 0;     // ticks in a row without an accepted measurement
+  // Navigation filter (settings.estimator.enabled; zero otherwise).
+  nav::NavEstimate<T> estimate{};   // after this tick's command: the state expected at the next tick, d, mass
+  T nis = T(0);                     // normalized innovation squared of this tick's measurement (0: none used)
+  int nis_rows = 0;                 // its degrees of freedom (0: no measurement corrected the filter this tick)
+  bool mass_excited = false;        // the thrust varied enough for the mass to be estimated
 };
 
 template <typename T>
@@ -62,6 +69,7 @@ class FlightController {
     clock_ = clock;
     solver_.configure(ocp, sqp);
     params_ = model::model_parameters(ocp.vehicle);
+    nav_.configure(settings.estimator, ocp.vehicle, settings.tick);
     reset();
   }
 
@@ -72,6 +80,7 @@ class FlightController {
   ROCKET_NOINLINE mpc::SqpStatus initialize(const State& x_expected, int sqp_iterations) {
     reset();
     if (check_measurement(x_expected, settings_) != MeasurementStatus::Valid) return mpc::SqpStatus::InvalidInput;
+    if (estimating()) nav_.initialize(x_expected);  // the prior of the first fix
     solver_.cold_start(x_expected);
     const mpc::SqpStatus st = solver_.solve(x_expected, sqp_iterations);
     initialized_ = mpc::usable(st) && command_finite();
@@ -89,6 +98,8 @@ class FlightController {
     have_prediction_ = false;
     have_last_valid_ = false;
     rejected_ = 0;
+    nav_.reset();
+    first_fix_ = true;
   }
 
   // Test-only (firmware/common/fault_hook.hpp; an empty type in flight images): faults injected into the QPs.
@@ -97,6 +108,7 @@ class FlightController {
   // One tick with a measurement.
   ROCKET_NOINLINE ControlOutput<T> step(const State& measurement) {
     const std::uint64_t t_start = clock_.now();
+    if (estimating()) return step_estimated(measurement, t_start);
     MeasurementStatus m = check_measurement(measurement, settings_);
     if (m == MeasurementStatus::Valid && have_last_valid_ && measurement == last_valid_) m = MeasurementStatus::Frozen;
     if (m == MeasurementStatus::Valid && !consistent_with_prediction(measurement)) m = MeasurementStatus::Inconsistent;
@@ -109,7 +121,34 @@ class FlightController {
     return step_unmeasured(MeasurementStatus::Missing, clock_.now());
   }
 
+  // Ticks that passed without this controller running (a lost frame the loop noticed from the tick count):
+  // the filter (or the model's prediction) and the plan move forward under the last command, which the
+  // actuators held. More than kMaxCoastTicks: the estimate is forgotten and re-initialized from the next fix.
+  static constexpr int kMaxCoastTicks = 50;
+  ROCKET_NOINLINE void coast(int ticks) {
+    if (ticks <= 0) return;
+    if (ticks > kMaxCoastTicks) {
+      nav_.reset();
+      first_fix_ = true;
+      have_prediction_ = false;
+      initialized_ = false;
+      return;
+    }
+    for (int i = 0; i < ticks; ++i) {
+      if (estimating() && nav_.initialized()) {
+        nav_.predict(last_command_);
+        prediction_ = nav_.estimate().state;
+      } else if (have_prediction_) {
+        prediction_ = model::rk4_step<1>(prediction_, last_command_, params_, settings_.tick);
+      }
+      advance_plan();
+    }
+    if (estimating() && nav_.initialized()) apply_estimate();
+    have_prediction_ = have_prediction_ && prediction_.allFinite();
+  }
+
   const Solver& solver() const { return solver_; }
+  const nav::NavigationFilter<T>& navigation() const { return nav_; }
   const ControllerSettings<T>& settings() const { return settings_; }
   const mpc::OcpConfig<T>& ocp() const { return ocp_; }
 
@@ -157,6 +196,57 @@ class FlightController {
     have_last_valid_ = true;
     control(measurement, t_start, out);
     return out;
+  }
+
+  bool estimating() const { return settings_.estimator.enabled; }
+
+  // With the navigation filter: the measurement (its rows only) is checked, then corrects the filter unless
+  // its innovation gate rejects it; the solver works from the filter's current estimate.
+  ControlOutput<T> step_estimated(const State& z, std::uint64_t t_start) {
+    const int rows = nav_.rows();
+    MeasurementStatus m = check_measurement(z, settings_, rows);
+    if (m == MeasurementStatus::Valid && have_last_valid_ && same_rows(z, last_valid_, rows)) {
+      m = MeasurementStatus::Frozen;
+    }
+    T nis = T(0);
+    if (m == MeasurementStatus::Valid) {
+      if (!nav_.initialized()) nav_.initialize(prior_from(z));
+      const bool accept_any = first_fix_ || rejected_ >= settings_.max_rejected_ticks;
+      if (nav_.correct(z, accept_any) == nav::NavUpdate::Accepted) {
+        first_fix_ = false;
+        nis = nav_.nis();
+      } else {
+        m = MeasurementStatus::Inconsistent;
+      }
+    }
+    ControlOutput<T> out;
+    if (m != MeasurementStatus::Valid) {
+      out = step_unmeasured(m, t_start);
+    } else {
+      rejected_ = 0;
+      last_valid_ = z;
+      have_last_valid_ = true;
+      out.telemetry.measurement = MeasurementStatus::Valid;
+      const State x = nav_.estimate().state;
+      control(x, t_start, out);
+    }
+    out.telemetry.nis = nis;
+    out.telemetry.nis_rows = m == MeasurementStatus::Valid ? rows : 0;
+    return out;
+  }
+
+  // The filter's prior from a first measurement: its rows, the rest zero (their initial_std covers that).
+  State prior_from(const State& z) const {
+    State x = State::Zero();
+    for (int i = 0; i < nav_.rows(); ++i) x[i] = z[i];
+    return x;
+  }
+
+  static bool same_rows(const State& a, const State& b, int rows) {
+    for (int i = 0; i < rows; ++i) {
+      if (!(a[i] == b[i])) return false;
+    }
+    return true;
   }
 
   // The tick's work from state x (a measurement, or the dead-reckoned state): the solve, the fallbacks of a
@@ -259,6 +349,7 @@ class FlightController {
     u[gen::kNozzle] = mpc::clamp_to(u[gen::kNozzle], -v.nozzle_max, v.nozzle_max);
     out.command.thrust = u[gen::kThrust];
     out.command.nozzle = u[gen::kNozzle];
+    last_command_ = u;
     const auto& stats = solver_.stats();
     out.telemetry.sqp_iterations = stats.sqp_iterations;
     out.telemetry.qp_iterations = stats.qp_iterations;
@@ -267,17 +358,46 @@ class FlightController {
     out.telemetry.cost = stats.objective;
     out.telemetry.consecutive_failures = failures_;
     out.telemetry.consecutive_rejected = rejected_;
-    out.telemetry.predicted_next = model::rk4_step<1>(x, u, params_, settings_.tick);
+    if (estimating() && nav_.initialized()) {
+      // The filter flies the command one tick forward; the MPC's model takes its new estimates.
+      nav_.predict(u);
+      apply_estimate();
+      out.telemetry.predicted_next = nav_.estimate().state;
+      out.telemetry.estimate = nav_.estimate();
+      out.telemetry.mass_excited = nav_.mass_excited();
+    } else {
+      out.telemetry.predicted_next = model::rk4_step<1>(x, u, params_, settings_.tick);
+    }
     out.telemetry.feedback_ns = elapsed(t_start, t_feedback);
     prediction_ = out.telemetry.predicted_next;
     have_prediction_ = prediction_.allFinite();
+  }
+
+  // Offset-free MPC: the prediction model carries the estimated mass and disturbance; a formulation that
+  // tracks the hover input (landing) tracks the steady hover against that disturbance instead.
+  void apply_estimate() {
+    const nav::NavEstimate<T>& e = nav_.estimate();
+    model::VehicleParams<T> v = ocp_.vehicle;
+    v.mass = e.mass;
+    State x_ref = ocp_.state_reference;
+    Input u_ref = ocp_.input_reference;
+    if (ocp_.input_reference[gen::kThrust] > T(0)) {
+      const mpc::SteadyState<T> hover = mpc::steady_hover(v, e.disturbance);
+      x_ref[gen::kAlpha] = hover.alpha;
+      u_ref << hover.thrust, hover.nozzle;
+    }
+    solver_.set_model(e.mass, e.disturbance, x_ref, u_ref);
+    params_ = model::model_parameters(v, e.disturbance);
   }
 
   Solver solver_{};
   mpc::OcpConfig<T> ocp_{};
   ControllerSettings<T> settings_{};
   MonotonicClock clock_{};
-  model::ModelParams<T> params_ = model::ModelParams<T>::Zero();
+  model::ModelParams<T> params_ = model::ModelParams<T>::Zero();  // the model of predicted_next
+  nav::NavigationFilter<T> nav_{};
+  bool first_fix_ = true;             // the filter has not yet taken a measurement (its gate is not applied)
+  Input last_command_ = Input::Zero();  // [N, rad] the last command returned (held by the actuators)
   State last_valid_ = State::Zero();
   State prediction_ = State::Zero();  // model prediction of this tick's state, from the last tick and its command
   bool have_prediction_ = false;

@@ -31,14 +31,19 @@ constexpr const char* to_string(MeasurementStatus s) {
   return "unknown";
 }
 
+// Checks the first `rows` state components (the rows of the measurement model; the others are not read).
 template <typename T>
-MeasurementStatus check_measurement(const model::State<T>& s, const ControllerSettings<T>& c) {
+MeasurementStatus check_measurement(const model::State<T>& s, const ControllerSettings<T>& c, int rows = model::kNx) {
   using std::fabs;
-  if (!s.allFinite()) return MeasurementStatus::NonFinite;
-  const bool in_range = fabs(s[gen::kX]) <= c.max_abs_position && fabs(s[gen::kY]) <= c.max_abs_position &&
-                        fabs(s[gen::kAlpha]) <= c.max_abs_attitude && fabs(s[gen::kVx]) <= c.max_abs_velocity &&
-                        fabs(s[gen::kVy]) <= c.max_abs_velocity && fabs(s[gen::kAlphaRate]) <= c.max_abs_rate;
-  return in_range ? MeasurementStatus::Valid : MeasurementStatus::OutOfRange;
+  const T limit[model::kNx] = {c.max_abs_position, c.max_abs_position, c.max_abs_attitude,
+                               c.max_abs_velocity, c.max_abs_velocity, c.max_abs_rate};
+  for (int i = 0; i < rows; ++i) {
+    if (!std::isfinite(s[i])) return MeasurementStatus::NonFinite;
+  }
+  for (int i = 0; i < rows; ++i) {
+    if (!(fabs(s[i]) <= limit[i])) return MeasurementStatus::OutOfRange;
+  }
+  return MeasurementStatus::Valid;
 }
 
 }  // namespace rocket::app

@@ -2,7 +2,7 @@
 // Generated from codegen/missions/reference.toml by codegen/generate.py. DO NOT EDIT.
 // To change it, edit the mission file or codegen/*.py and run
 // `cmake --build <build> --target regenerate` (docs/adding-a-vehicle.md).
-// inputs-sha256: ba591d97ff2a43f5f69c618e89d4dcfbaa341ed74f7e87a982423899d422431c
+// inputs-sha256: f56ee70588a6f7b24de34ac75ac994dff76b7fa3999d47c420d9c5ae189b707b
 // (SHA-256 over the mission file bytes and the generator sources codegen/*.py)
 #pragma once
 
@@ -12,7 +12,7 @@ namespace rocket::gen {
 struct ModelDims {
   static constexpr int nx = 6;  // states s = [x, y, alpha, vx, vy, alpha_rate]
   static constexpr int nu = 2;  // inputs u = [thrust, nozzle]
-  static constexpr int np = 3;  // runtime model parameters p = [mass, length, gravity]
+  static constexpr int np = 6;  // runtime model parameters p = [mass, length, gravity, d]
   static constexpr int nz = 8;  // z = [s; u], the variables of the Hessians
 };
 
@@ -34,9 +34,12 @@ enum InputIndex : int {
 
 // Index into the model parameters p.
 enum ParamIndex : int {
-  kMass = 0,     // mass [kg]
-  kLength = 1,   // length [m]
-  kGravity = 2,  // gravity [m/s^2]
+  kMass = 0,              // mass [kg]
+  kLength = 1,            // length [m]
+  kGravity = 2,           // gravity [m/s^2]
+  kDisturbanceX = 3,      // disturbance_x [m/s^2]
+  kDisturbanceY = 4,      // disturbance_y [m/s^2]
+  kDisturbanceAlpha = 5,  // disturbance_alpha [rad/s^2]
 };
 
 // Compile-time sizes of the 'paper' formulation.
@@ -53,6 +56,6 @@ struct LandingFormulationDims {
 
 // SHA-256 of the generator inputs (mission file bytes + codegen/*.py).
 inline constexpr char kInputHash[] =
-    "ba591d97ff2a43f5f69c618e89d4dcfbaa341ed74f7e87a982423899d422431c";
+    "f56ee70588a6f7b24de34ac75ac994dff76b7fa3999d47c420d9c5ae189b707b";
 
 }  // namespace rocket::gen

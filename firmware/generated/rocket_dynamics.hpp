@@ -2,17 +2,18 @@
 // Generated from codegen/missions/reference.toml by codegen/generate.py. DO NOT EDIT.
 // To change it, edit the mission file or codegen/*.py and run
 // `cmake --build <build> --target regenerate` (docs/adding-a-vehicle.md).
-// inputs-sha256: ba591d97ff2a43f5f69c618e89d4dcfbaa341ed74f7e87a982423899d422431c
+// inputs-sha256: f56ee70588a6f7b24de34ac75ac994dff76b7fa3999d47c420d9c5ae189b707b
 // (SHA-256 over the mission file bytes and the generator sources codegen/*.py)
 #pragma once
 
 // Raw-array templates over the scalar type T (float, double); all matrices column-major.
 // s = [x, y, alpha, vx, vy, alpha_rate] [m, m, rad, m/s, m/s, rad/s], world x right, y up,
 // alpha positive clockwise from vertical; u = [thrust F [N], nozzle theta [rad], positive
-// clockwise]; p = [mass [kg], length [m], gravity [m/s^2]].
-//   x''     =  F/m sin(alpha + theta)
-//   y''     =  F/m cos(alpha + theta) - g
-//   alpha'' = -(r/I) F sin(theta),  r = L/2, I = m L^2 / 12
+// clockwise]; p = [mass [kg], length [m], gravity [m/s^2], disturbance d = [d_x, d_y,
+// d_alpha] [m/s^2, m/s^2, rad/s^2]].
+//   x''     =  F/m sin(alpha + theta) + d_x
+//   y''     =  F/m cos(alpha + theta) - g + d_y
+//   alpha'' = -(r/I) F sin(theta) + d_alpha,  r = L/2, I = m L^2 / 12
 
 #include <cmath>
 
@@ -31,7 +32,7 @@ inline T moment_of_inertia(const T* p) {
 }
 
 // Continuous dynamics f = sdot(s, u; p).
-// s[6] state, u[2] input, p[3] parameters -> f[6] [m/s, m/s, rad/s, m/s^2, m/s^2, rad/s^2].
+// s[6] state, u[2] input, p[6] parameters -> f[6] [m/s, m/s, rad/s, m/s^2, m/s^2, rad/s^2].
 template <typename T>
 inline void dynamics(const T* s, const T* u, const T* p, T* f) {
   using std::cos;
@@ -41,9 +42,9 @@ inline void dynamics(const T* s, const T* u, const T* p, T* f) {
   f[0] = s[3];
   f[1] = s[4];
   f[2] = s[5];
-  f[3] = c1 * sin(c0);
-  f[4] = c1 * cos(c0) - p[2];
-  f[5] = -T(6) * c1 * sin(u[1]) / p[1];
+  f[3] = c1 * sin(c0) + p[3];
+  f[4] = c1 * cos(c0) + p[4] - p[2];
+  f[5] = p[5] - T(6) * c1 * sin(u[1]) / p[1];
 }
 
 // f (as in dynamics) and its Jacobians A = df/ds (6 x 6) and B = df/du (6 x 2),
@@ -73,9 +74,9 @@ inline void dynamics_jacobian(const T* s, const T* u, const T* p, T* f, T* A, T*
   f[0] = s[3];
   f[1] = s[4];
   f[2] = s[5];
-  f[3] = c1 * c2;
-  f[4] = c1 * c4 - p[2];
-  f[5] = -T(6) * c1 * c3 / p[1];
+  f[3] = c1 * c2 + p[3];
+  f[4] = c1 * c4 + p[4] - p[2];
+  f[5] = p[5] - T(6) * c1 * c3 / p[1];
   A[15] = c5;
   A[16] = c6;
   A[18] = T(1);
@@ -87,6 +88,28 @@ inline void dynamics_jacobian(const T* s, const T* u, const T* p, T* f, T* A, T*
   B[9] = c5;
   B[10] = c6;
   B[11] = -c1 * c8 * cos(u[1]);
+}
+
+// P = df/dp (6 x 6, column-major: P[j * 6 + i] = df_i / dp_j), the derivative the
+// navigation filter needs for the mass and the disturbance accelerations.
+template <typename T>
+inline void dynamics_parameter_jacobian(const T* s, const T* u, const T* p, T* P) {
+  using std::cos;
+  using std::sin;
+  const T c0 = s[2] + u[1];
+  const T c1 = u[0] / (p[0] * p[0]);
+  const T c2 = T(6) * sin(u[1]);
+  for (int i = 0; i < 36; ++i) {
+    P[i] = T(0);
+  }
+  P[3] = -c1 * sin(c0);
+  P[4] = -c1 * cos(c0);
+  P[5] = c1 * c2 / p[1];
+  P[11] = u[0] * c2 / ((p[1] * p[1]) * p[0]);
+  P[16] = T(-1);
+  P[21] = T(1);
+  P[28] = T(1);
+  P[35] = T(1);
 }
 
 // H = d^2(lambda^T f) / dz^2 (8 x 8, symmetric, column-major), z = [s; u].
@@ -153,9 +176,9 @@ inline void dynamics_forward_sensitivity(
   f[0] = s[3];
   f[1] = s[4];
   f[2] = s[5];
-  f[3] = c1 * c2;
-  f[4] = c1 * c4 - p[2];
-  f[5] = -T(6) * c1 * c3 / p[1];
+  f[3] = c1 * c2 + p[3];
+  f[4] = c1 * c4 + p[4] - p[2];
+  f[5] = p[5] - T(6) * c1 * c3 / p[1];
   dS[0] = S[3];
   dS[1] = S[4];
   dS[2] = S[5];
@@ -227,9 +250,9 @@ inline void dynamics_held(const T* s, const T* u, const T* p, const T* w, T* f) 
   f[0] = s[3];
   f[1] = s[4];
   f[2] = s[5];
-  f[3] = w[0] * c2;
-  f[4] = w[0] * c4 - p[2];
-  f[5] = -T(6) * w[0] * w[1] / p[1];
+  f[3] = w[0] * c2 + p[3];
+  f[4] = w[0] * c4 + p[4] - p[2];
+  f[5] = p[5] - T(6) * w[0] * w[1] / p[1];
 }
 
 // Number of held-input terms of dynamics_forward_sensitivity_held.
@@ -275,9 +298,9 @@ inline void dynamics_forward_sensitivity_held(
   f[0] = s[3];
   f[1] = s[4];
   f[2] = s[5];
-  f[3] = w[0] * c2;
-  f[4] = w[0] * c4 - p[2];
-  f[5] = -T(6) * w[0] * w[1] / p[1];
+  f[3] = w[0] * c2 + p[3];
+  f[4] = w[0] * c4 + p[4] - p[2];
+  f[5] = p[5] - T(6) * w[0] * w[1] / p[1];
   dS[0] = S[3];
   dS[1] = S[4];
   dS[2] = S[5];

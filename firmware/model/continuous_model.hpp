@@ -22,6 +22,14 @@ void continuous_jacobians(const State<T>& s, const Input<T>& u, const ModelParam
   gen::dynamics_jacobian(s.data(), u.data(), p.data(), f.data(), A.data(), B.data());
 }
 
+// P = df/dp (nx x np): derivative with respect to the model parameters (mass, length, gravity, d).
+template <typename T>
+ParameterJacobian<T> continuous_parameter_jacobian(const State<T>& s, const Input<T>& u, const ModelParams<T>& p) {
+  ParameterJacobian<T> P;
+  gen::dynamics_parameter_jacobian(s.data(), u.data(), p.data(), P.data());
+  return P;
+}
+
 // H = d^2(lambda^T f)/dz^2 (nz x nz, symmetric), z = [s; u]; lambda (nx) weights f.
 template <typename T>
 void continuous_lagrangian_hessian(const State<T>& s, const Input<T>& u, const ModelParams<T>& p,

@@ -11,10 +11,14 @@ namespace rocket::model {
 
 inline constexpr int kNx = gen::ModelDims::nx;  // 6 states
 inline constexpr int kNu = gen::ModelDims::nu;  // 2 inputs
-inline constexpr int kNp = gen::ModelDims::np;  // 3 runtime model parameters
+inline constexpr int kNp = gen::ModelDims::np;  // 6 runtime model parameters
 inline constexpr int kNz = gen::ModelDims::nz;  // 8 = nx + nu, z = [s; u]
-static_assert(kNx == 6 && kNu == 2 && kNp == 3 && kNz == kNx + kNu,
+inline constexpr int kNd = 3;                   // disturbance accelerations d = [d_x, d_y, d_alpha]
+static_assert(kNx == 6 && kNu == 2 && kNp == 6 && kNz == kNx + kNu,
               "model_types.hpp assumes the generated 6-state, 2-input model");
+static_assert(gen::kDisturbanceX + 1 == gen::kDisturbanceY && gen::kDisturbanceY + 1 == gen::kDisturbanceAlpha &&
+                  gen::kDisturbanceAlpha + 1 == kNp,
+              "the disturbance accelerations are the last kNd model parameters");
 
 // [m, m, rad, m/s, m/s, rad/s] world frame: x right, y up, alpha clockwise from vertical.
 template <typename T>
@@ -24,9 +28,13 @@ using State = Eigen::Matrix<T, kNx, 1>;
 template <typename T>
 using Input = Eigen::Matrix<T, kNu, 1>;
 
-// [kg, m, m/s^2] model parameters p = [mass, length, gravity] (gen::ParamIndex order).
+// [kg, m, m/s^2, m/s^2, m/s^2, rad/s^2] model parameters p = [mass, length, gravity, d] (gen::ParamIndex order).
 template <typename T>
 using ModelParams = Eigen::Matrix<T, kNp, 1>;
+
+// [m/s^2, m/s^2, rad/s^2] world frame: unmodelled accelerations added to x'', y'', alpha'' (0: the nominal model).
+template <typename T>
+using Disturbance = Eigen::Matrix<T, kNd, 1>;
 
 // nx x nx, d(sdot or s_next)/ds.
 template <typename T>
@@ -35,6 +43,10 @@ using StateJacobian = Eigen::Matrix<T, kNx, kNx>;
 // nx x nu, d(sdot or s_next)/du.
 template <typename T>
 using InputJacobian = Eigen::Matrix<T, kNx, kNu>;
+
+// nx x np, d(sdot)/dp.
+template <typename T>
+using ParameterJacobian = Eigen::Matrix<T, kNx, kNp>;
 
 // nx x nz, [A B]: derivative with respect to z = [s; u].
 template <typename T>

@@ -14,7 +14,7 @@ namespace rocket::model {
 
 template <typename T>
 struct VehicleParams {
-  T mass;        // [kg] constant (no propellant depletion)
+  T mass;        // [kg] the model's mass (the navigation filter may update it in flight)
   T length;      // [m] body length; nozzle at length/2 below the centre of mass
   T width;       // [m] base width; the two base corners are the ground-contact points
   T gravity;     // [m/s^2] downward (-y)
@@ -32,13 +32,22 @@ constexpr VehicleParams<T> reference_vehicle() {
                           static_cast<T>(gen::kVehicle.nozzle_max)};
 }
 
-// p = [mass, length, gravity] in gen::ParamIndex order, the parameter vector of the model.
+// p = [mass, length, gravity, d] in gen::ParamIndex order, the parameter vector of the model; d = 0 (nominal).
 template <typename T>
 ModelParams<T> model_parameters(const VehicleParams<T>& v) {
   ModelParams<T> p;
   p[gen::kMass] = v.mass;
   p[gen::kLength] = v.length;
   p[gen::kGravity] = v.gravity;
+  p.template tail<kNd>().setZero();
+  return p;
+}
+
+// p with the disturbance accelerations d [m/s^2, m/s^2, rad/s^2] (an estimate, or a known load).
+template <typename T>
+ModelParams<T> model_parameters(const VehicleParams<T>& v, const Disturbance<T>& d) {
+  ModelParams<T> p = model_parameters(v);
+  p.template tail<kNd>() = d;
   return p;
 }
 

@@ -7,6 +7,7 @@
 #include "firmware/mpc/ocp_dims.hpp"
 #include "host_sim/controllers/ocp_from_scenario.hpp"
 #include "host_sim/instances/landing_f64.hpp"
+#include "host_sim/scenario/estimator_mapping.hpp"
 
 namespace rocket::sim::bench {
 
@@ -36,6 +37,7 @@ bool BenchController::reset(const Scenario& scenario, double tick_s) {
   app::ControllerSettings<double> settings;
   settings.mode = app::SolverMode::RealTimeIteration;
   settings.tick = tick_s;
+  settings.estimator = estimator_settings_from_scenario<double>(scenario.estimator);
   MonotonicClock clock;
   if (impl_->with_clock) clock.now_ns = &monotonic_now_ns;
   impl_->fc.configure(ocp, mpc::SqpSettings<double>{}, settings, clock);

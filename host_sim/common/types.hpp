@@ -12,6 +12,8 @@ namespace rocket::sim {
 using Vec6 = model::State<double>;
 // Input [F, theta]: thrust [N], nozzle angle [rad] (positive clockwise, relative to the body axis).
 using Vec2 = model::Input<double>;
+// Disturbance accelerations [d_x, d_y, d_alpha]: [m/s^2, m/s^2, rad/s^2], world frame.
+using Vec3 = model::Disturbance<double>;
 
 inline constexpr int kStateSize = model::kNx;  // 6
 inline constexpr int kInputSize = model::kNu;  // 2

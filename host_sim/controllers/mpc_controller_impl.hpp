@@ -9,6 +9,7 @@
 
 #include "firmware/app/flight_controller.hpp"
 #include "host_sim/controllers/ocp_from_scenario.hpp"
+#include "host_sim/scenario/estimator_mapping.hpp"
 #include "host_sim/sim/controller.hpp"
 #include "host_sim/sim/fault_schedule.hpp"
 
@@ -31,6 +32,7 @@ class MpcController final : public Controller {
     app::ControllerSettings<T> settings;
     settings.mode = mode_;
     settings.tick = static_cast<T>(1.0 / scenario.simulation.rate_hz);
+    settings.estimator = estimator_settings_from_scenario<T>(scenario.estimator);
     // The scenario's [faults] reach the controller through its clock and its fault hook only.
     faults_ = scenario.faults;
     fault_clock_ = FaultClock(faults_);
@@ -75,7 +77,7 @@ class MpcController final : public Controller {
     fault_clock_.begin_tick(t);
   }
 
-  static ControllerOutput output(const app::ControlOutput<T>& o) {
+  ControllerOutput output(const app::ControlOutput<T>& o) const {
     ControllerOutput out;
     out.thrust = static_cast<double>(o.command.thrust);
     out.nozzle = static_cast<double>(o.command.nozzle);
@@ -86,6 +88,15 @@ class MpcController final : public Controller {
     out.cost = static_cast<double>(o.telemetry.cost);
     out.kkt = static_cast<double>(o.telemetry.kkt);
     out.overrun = o.telemetry.overrun;
+    if (fc_->settings().estimator.enabled) {
+      EstimatorTelemetry e;
+      e.disturbance = o.telemetry.estimate.disturbance.template cast<double>();
+      e.mass = static_cast<double>(o.telemetry.estimate.mass);
+      e.nis = static_cast<double>(o.telemetry.nis);
+      e.nis_rows = o.telemetry.nis_rows;
+      e.mass_excited = o.telemetry.mass_excited;
+      out.estimator = e;
+    }
     return out;
   }
 

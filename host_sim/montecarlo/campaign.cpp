@@ -294,6 +294,8 @@ class CampaignReader {
     d.sensor_delay_ticks = fixed(static_cast<double>(b.sensor_delay_ticks));
     d.thrust_lag = fixed(b.thrust_lag);
     d.nozzle_lag = fixed(b.nozzle_lag);
+    d.gust_speed_x = fixed(b.gust_speed(0));
+    d.gust_speed_y = fixed(b.gust_speed(1));
     const toml::table* t = section("dispersion");
     if (t == nullptr) {
       return;
@@ -302,7 +304,7 @@ class CampaignReader {
                {"plant_mass_scale", "plant_length_scale", "thrust_scale", "thrust_bias", "nozzle_bias", "wind_x",
                 "wind_y", "torque", "gust_x", "gust_y", "gust_start", "gust_duration", "noise_scale", "noise_std",
                 "delay_ticks", "wind_speed_x", "wind_speed_y", "turbulence_std", "sensor_delay_ticks", "thrust_lag",
-                "nozzle_lag"});
+                "nozzle_lag", "gust_speed_x", "gust_speed_y"});
     const auto positive = [](double v) { return v > 0.0; };
     const auto non_negative = [](double v) { return v >= 0.0; };
     const auto any = [](double) { return true; };
@@ -330,6 +332,8 @@ class CampaignReader {
                                       "an integer in [0, 1000]", true);
     d.thrust_lag = read_range(*t, "dispersion", "thrust_lag", d.thrust_lag, lag, "in [0, 10]");
     d.nozzle_lag = read_range(*t, "dispersion", "nozzle_lag", d.nozzle_lag, lag, "in [0, 10]");
+    d.gust_speed_x = read_range(*t, "dispersion", "gust_speed_x", d.gust_speed_x, any, "finite");
+    d.gust_speed_y = read_range(*t, "dispersion", "gust_speed_y", d.gust_speed_y, any, "finite");
     if (const toml::node* n = t->get("noise_std")) {
       const toml::array* a = n->as_array();
       if (a == nullptr || a->size() != static_cast<std::size_t>(kStateSize)) {

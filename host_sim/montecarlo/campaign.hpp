@@ -54,6 +54,8 @@ struct Dispersions {
   Range sensor_delay_ticks{};  // [ticks] integer, disturbance.sensor_delay_ticks
   Range thrust_lag{};          // [s] disturbance.thrust_lag
   Range nozzle_lag{};          // [s] disturbance.nozzle_lag
+  Range gust_speed_x{};        // [m/s] disturbance.gust_speed[0] (needs a drag area in the base)
+  Range gust_speed_y{};        // [m/s] disturbance.gust_speed[1]
 };
 
 struct Campaign {

@@ -33,7 +33,8 @@ const std::vector<std::string>& columns() {
       "vx0",         "vy0",           "alpha_rate0", "plant_mass",  "plant_length", "thrust_scale",
       "thrust_bias", "nozzle_bias",   "wind_x",      "wind_y",      "torque",       "gust_x",
       "gust_y",      "gust_start",    "gust_duration", "noise_scale", "delay_ticks", "wind_speed_x",
-      "wind_speed_y", "turbulence_std", "sensor_delay_ticks", "thrust_lag", "nozzle_lag", "td_t",
+      "wind_speed_y", "turbulence_std", "sensor_delay_ticks", "thrust_lag", "nozzle_lag", "gust_speed_x",
+      "gust_speed_y", "td_t",
       "td_x_err",    "td_vx",         "td_vy",       "td_alpha",    "td_alpha_rate", "min_height",
       "fuel_impulse", "fuel_used",    "ticks",       "nonfinite_commands", "command_bounds_violated",
       "plant_clamps", "statuses",     "failed_checks", "detail"};
@@ -120,7 +121,8 @@ void write_csv_row(std::ostream& out, const RunRow& r) {
   for (const double v : {d.wind_speed_x, d.wind_speed_y, d.turbulence_std}) {
     out << ',' << exact(v);
   }
-  out << ',' << d.sensor_delay_ticks << ',' << exact(d.thrust_lag) << ',' << exact(d.nozzle_lag);
+  out << ',' << d.sensor_delay_ticks << ',' << exact(d.thrust_lag) << ',' << exact(d.nozzle_lag) << ','
+      << exact(d.gust_speed_x) << ',' << exact(d.gust_speed_y);
   for (const double v : {t.t, t.x_err, t.vx, t.vy, t.alpha, t.alpha_rate}) {
     out << ',' << opt(td, v);
   }
@@ -193,6 +195,8 @@ std::vector<RunRow> read_csv_rows(std::istream& in, const std::string& source) {
     d.sensor_delay_ticks = static_cast<int>(integer());
     d.thrust_lag = num();
     d.nozzle_lag = num();
+    d.gust_speed_x = num();
+    d.gust_speed_y = num();
     if (!f[i].empty()) {
       TouchdownReport t;
       for (double* v : {&t.t, &t.x_err, &t.vx, &t.vy, &t.alpha, &t.alpha_rate}) {

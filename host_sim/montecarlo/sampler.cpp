@@ -27,6 +27,7 @@ void apply(const RunDispersion& d, const Dispersions& spec, Scenario& s) {
   s.disturbance.sensor_delay_ticks = d.sensor_delay_ticks;
   s.disturbance.thrust_lag = d.thrust_lag;
   s.disturbance.nozzle_lag = d.nozzle_lag;
+  s.disturbance.gust_speed = Vec2(d.gust_speed_x, d.gust_speed_y);
 }
 
 // The run's dispersions, each range resolved by pick(range) in this fixed order (a random draw uses one value
@@ -63,6 +64,8 @@ void resolve_later(const Campaign& c, Pick&& pick, PickTicks&& pick_ticks, RunDi
   d.sensor_delay_ticks = pick_ticks(s.sensor_delay_ticks);
   d.thrust_lag = pick(s.thrust_lag);
   d.nozzle_lag = pick(s.nozzle_lag);
+  d.gust_speed_x = pick(s.gust_speed_x);
+  d.gust_speed_y = pick(s.gust_speed_y);
 }
 
 std::int64_t tick_count(double v) { return static_cast<std::int64_t>(std::lround(v)); }

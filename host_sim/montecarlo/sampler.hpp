@@ -32,6 +32,8 @@ struct RunDispersion {
   int sensor_delay_ticks = 0;  // [ticks]
   double thrust_lag = 0.0;     // [s]
   double nozzle_lag = 0.0;     // [s]
+  double gust_speed_x = 0.0;   // [m/s]
+  double gust_speed_y = 0.0;   // [m/s]
 };
 
 enum class StartKind : std::uint8_t { kReference, kCorner, kRandom };

@@ -137,6 +137,31 @@ struct FaultsConfig {
   double clock_jump = 0.0;                  // [s] ...by this much, once (signed; 0: no jump)
 };
 
+// The flight controller's navigation filter ([estimator]; firmware/nav/estimator_settings.hpp holds the meaning
+// and the defaults of every field, docs/estimation.md the method). Host mirror with TOML-friendly types.
+struct EstimatorConfig {
+  bool enabled;
+  bool measure_velocity;          // true: full-state measurement; false: [x, y, alpha] only
+  int delay_ticks;                // sensor delay the filter compensates [ticks]
+  Vec6 measurement_std;           // SI per state component
+  Vec6 process_std;               // [unit / sqrt(s)]
+  Vec6 initial_std;               // SI
+  bool estimate_disturbance;
+  Vec3 disturbance_std;           // [m/s^2, m/s^2, rad/s^2 per sqrt(s)]
+  Vec3 disturbance_initial_std;   // [m/s^2, m/s^2, rad/s^2]
+  Vec3 disturbance_max;           // [m/s^2, m/s^2, rad/s^2]
+  bool estimate_mass;
+  double mass_std;                // [kg / sqrt(s)]
+  double mass_initial_std;        // [kg]
+  double mass_excitation;         // [N]
+  double mass_bound;              // [-]
+  double isp;                     // [s] 0: the filter assumes a constant mass
+  double gate_sigma;              // [-]
+};
+
+// The firmware's defaults (nav::EstimatorSettings), the filter on.
+EstimatorConfig default_estimator();
+
 struct Scenario {
   std::string name = "reference";
   VehicleConfig vehicle{};  // what the controller's model assumes
@@ -147,6 +172,7 @@ struct Scenario {
   FormulationsConfig formulation;
   SimulationConfig simulation;
   DisturbanceConfig disturbance;
+  EstimatorConfig estimator = default_estimator();
   FaultsConfig faults;
 };
 

@@ -2,10 +2,14 @@
 // host-only defaults of [simulation] and [disturbance].
 #include "firmware/generated/mission_constants.hpp"
 #include "host_sim/scenario/compiled_dims.hpp"
+#include "host_sim/scenario/estimator_mapping.hpp"
 #include "host_sim/scenario/scenario.hpp"
 
 namespace rocket::sim {
 namespace {
+
+// The flight configuration flies with the navigation filter (docs/estimation.md).
+constexpr bool kEstimatorOnByDefault = true;
 
 FormulationConfig formulation_from(const gen::FormulationDefaults& f, int horizon, int substeps) {
   FormulationConfig c;
@@ -37,6 +41,12 @@ FormulationConfig formulation_from(const gen::FormulationDefaults& f, int horizo
 }
 
 }  // namespace
+
+EstimatorConfig default_estimator() {
+  nav::EstimatorSettings<double> s;
+  s.enabled = kEstimatorOnByDefault;
+  return estimator_config_from_settings(s);
+}
 
 Scenario reference_scenario() {
   Scenario s;

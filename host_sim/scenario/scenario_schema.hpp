@@ -13,6 +13,7 @@
 #include <string>
 #include <type_traits>
 
+#include "firmware/nav/estimator_settings.hpp"
 #include "host_sim/scenario/scenario.hpp"
 
 namespace rocket::sim {
@@ -54,6 +55,8 @@ template <class Self>
 using if_disturbance = std::enable_if_t<std::is_same_v<std::remove_const_t<Self>, DisturbanceConfig>, int>;
 template <class Self>
 using if_faults = std::enable_if_t<std::is_same_v<std::remove_const_t<Self>, FaultsConfig>, int>;
+template <class Self>
+using if_estimator = std::enable_if_t<std::is_same_v<std::remove_const_t<Self>, EstimatorConfig>, int>;
 template <class Self>
 using if_scenario = std::enable_if_t<std::is_same_v<std::remove_const_t<Self>, Scenario>, int>;
 
@@ -171,6 +174,27 @@ void visit_fields(Self& c, V&& v) {
   v("air_density", c.air_density, interval(0.0, true, 100.0, false));
 }
 
+template <class Self, class V, if_estimator<Self> = 0>
+void visit_fields(Self& c, V&& v) {
+  v("enabled", c.enabled, any_value());
+  v("measure_velocity", c.measure_velocity, any_value());
+  v("delay_ticks", c.delay_ticks, interval(0.0, false, static_cast<double>(nav::kMaxSensorDelayTicks), false));
+  v("measurement_std", c.measurement_std, greater(0.0));
+  v("process_std", c.process_std, at_least(0.0));
+  v("initial_std", c.initial_std, greater(0.0));
+  v("estimate_disturbance", c.estimate_disturbance, any_value());
+  v("disturbance_std", c.disturbance_std, at_least(0.0));
+  v("disturbance_initial_std", c.disturbance_initial_std, at_least(0.0));
+  v("disturbance_max", c.disturbance_max, at_least(0.0));
+  v("estimate_mass", c.estimate_mass, any_value());
+  v("mass_std", c.mass_std, at_least(0.0));
+  v("mass_initial_std", c.mass_initial_std, at_least(0.0));
+  v("mass_excitation", c.mass_excitation, at_least(0.0));
+  v("mass_bound", c.mass_bound, interval(0.0, false, 1.0, true));
+  v("isp", c.isp, interval(0.0, false, 1.0e4, false));
+  v("gate_sigma", c.gate_sigma, greater(0.0));
+}
+
 // Windows: t_begin <= t_end (checked in validate).
 template <class Self, class V, if_faults<Self> = 0>
 void visit_fields(Self& c, V&& v) {
@@ -202,6 +226,7 @@ void visit_sections(Self& s, F&& f) {
   f("formulation.landing", s.formulation.landing);
   f("simulation", s.simulation);
   f("disturbance", s.disturbance);
+  f("estimator", s.estimator);
   f("faults", s.faults);
 }
 

@@ -13,6 +13,15 @@
 
 namespace rocket::sim {
 
+// The navigation filter's view after one tick (controllers that run one).
+struct EstimatorTelemetry {
+  Vec3 disturbance = Vec3::Zero();  // [m/s^2, m/s^2, rad/s^2] estimated disturbance accelerations
+  double mass = 0.0;                // [kg] estimated mass
+  double nis = 0.0;                 // normalized innovation squared of this tick's measurement
+  int nis_rows = 0;                 // its degrees of freedom (0: no measurement corrected the filter)
+  bool mass_excited = false;        // the mass was observable (the thrust varied enough)
+};
+
 // One control decision.
 struct ControllerOutput {
   double thrust = 0.0;        // [N] commanded thrust F
@@ -26,6 +35,7 @@ struct ControllerOutput {
   double cost = std::numeric_limits<double>::quiet_NaN();  // objective value (NaN = n/a)
   double kkt = std::numeric_limits<double>::quiet_NaN();   // KKT / optimality residual (NaN = n/a)
   bool overrun = false;  // the controller's own clock says the tick took longer than its period
+  std::optional<EstimatorTelemetry> estimator;  // empty: no navigation filter
 };
 
 class Controller {

@@ -90,8 +90,37 @@ nlohmann::ordered_json to_json(const SimulationReport& r) {
   j["plant_step"] = r.plant_step;
   j["prediction_error_max"] =
       r.prediction_error_max ? vec_json(*r.prediction_error_max) : nlohmann::ordered_json(nullptr);
+  if (r.estimator) {
+    const EstimatorReport& e = *r.estimator;
+    j["estimator"] = nlohmann::ordered_json{{"disturbance", {e.disturbance(0), e.disturbance(1), e.disturbance(2)}},
+                                            {"mass", e.mass},
+                                            {"plant_mass", e.plant_mass},
+                                            {"corrections", e.corrections},
+                                            {"nis_dof", e.nis_dof},
+                                            {"nis_mean", e.nis_mean},
+                                            {"nis_bounds", {e.nis_bound_lo, e.nis_bound_hi}},
+                                            {"mass_excited_ticks", e.mass_excited_ticks},
+                                            {"prediction_error_rms", vec_json(e.prediction_error_rms)}};
+  } else {
+    j["estimator"] = nullptr;
+  }
   j["wall_time_s"] = r.wall_time_s;
   return j;
+}
+
+void nis_bounds(std::int64_t samples, int dof, double& lo, double& hi) {
+  lo = 0.0;
+  hi = 0.0;
+  if (samples <= 0 || dof <= 0) return;
+  const double k = static_cast<double>(samples) * dof;  // the sum is chi-square with k dof
+  const double z = 1.959963984540054;                    // standard normal 97.5 % quantile
+  const double a = 2.0 / (9.0 * k);
+  auto quantile = [&](double zp) {
+    const double c = 1.0 - a + zp * std::sqrt(a);
+    return k * c * c * c;
+  };
+  lo = quantile(-z) / static_cast<double>(samples);
+  hi = quantile(z) / static_cast<double>(samples);
 }
 
 }  // namespace rocket::sim

@@ -38,6 +38,24 @@ struct TouchdownReport {
   double x_err = 0.0;       // [m] signed, x - target.x
 };
 
+// The navigation filter over one run (docs/estimation.md).
+struct EstimatorReport {
+  Vec3 disturbance = Vec3::Zero();  // [m/s^2, m/s^2, rad/s^2] final estimate
+  double mass = 0.0;                // [kg] final mass estimate
+  double plant_mass = 0.0;          // [kg] the plant's mass at the end, for comparison
+  std::int64_t corrections = 0;     // ticks whose measurement corrected the filter
+  int nis_dof = 0;                  // degrees of freedom of one NIS sample (measurement rows)
+  double nis_mean = 0.0;            // mean NIS over the corrections
+  double nis_bound_lo = 0.0;        // two-sided 95 % chi-square interval of that mean for a consistent filter
+  double nis_bound_hi = 0.0;
+  std::int64_t mass_excited_ticks = 0;  // ticks the mass was observable
+  Vec6 prediction_error_rms = Vec6::Zero();  // rms |estimate of the next state - true next state| per component
+};
+
+// 95 % two-sided bounds of the mean of `samples` NIS values with `dof` degrees of freedom each (a consistent
+// filter's mean lies inside with probability 0.95); Wilson-Hilferty approximation of the chi-square quantiles.
+void nis_bounds(std::int64_t samples, int dof, double& lo, double& hi);
+
 struct SimulationReport {
   std::string scenario;       // scenario name
   std::string scenario_file;  // path given with --scenario, empty for the built-in reference
@@ -67,6 +85,7 @@ struct SimulationReport {
   double rate_hz = 0.0;                      // [Hz]
   double plant_step = 0.0;                   // [s] largest plant step
   std::optional<Vec6> prediction_error_max;  // max |predicted_next - true next state| per component
+  std::optional<EstimatorReport> estimator;  // empty: the controller runs no navigation filter
   double wall_time_s = 0.0;                  // [s] wall-clock duration of the whole run
 };
 

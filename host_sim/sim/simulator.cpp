@@ -80,6 +80,10 @@ SimulationResult simulate(const Scenario& scenario, Controller& controller, Plan
   std::vector<double> step_us;
   std::vector<double> iterations;
   std::optional<Vec6> pred_err;
+  Vec6 pred_err_sq = Vec6::Zero();  // sum of squared one-tick prediction errors
+  std::int64_t pred_count = 0;
+  std::optional<EstimatorReport> est;
+  double nis_sum = 0.0;
   bool diverged = false;
   std::string why_diverged;
 
@@ -156,6 +160,19 @@ SimulationResult simulate(const Scenario& scenario, Controller& controller, Plan
     if (!adv.touched_down && rec.predicted_next) {
       const Vec6 err = (*rec.predicted_next - plant.state()).cwiseAbs();
       pred_err = pred_err ? Vec6(pred_err->cwiseMax(err)) : err;
+      pred_err_sq += err.cwiseProduct(err);
+      ++pred_count;
+    }
+    if (out.estimator) {
+      if (!est) est.emplace();
+      est->disturbance = out.estimator->disturbance;
+      est->mass = out.estimator->mass;
+      est->mass_excited_ticks += out.estimator->mass_excited ? 1 : 0;
+      if (out.estimator->nis_rows > 0) {
+        ++est->corrections;
+        est->nis_dof = out.estimator->nis_rows;
+        nis_sum += out.estimator->nis;
+      }
     }
     if (options.on_tick) {
       options.on_tick(rec);
@@ -197,6 +214,13 @@ SimulationResult simulate(const Scenario& scenario, Controller& controller, Plan
   rep.final_state = plant.state();
   rep.final_x_err = rep.final_state(gen::kX) - scenario.target.x;
   rep.prediction_error_max = pred_err;
+  if (est) {
+    est->plant_mass = plant.mass();
+    est->nis_mean = est->corrections > 0 ? nis_sum / static_cast<double>(est->corrections) : 0.0;
+    nis_bounds(est->corrections, est->nis_dof, est->nis_bound_lo, est->nis_bound_hi);
+    if (pred_count > 0) est->prediction_error_rms = (pred_err_sq / static_cast<double>(pred_count)).cwiseSqrt();
+    rep.estimator = est;
+  }
   rep.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   return result;
 }

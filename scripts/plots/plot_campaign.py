@@ -32,7 +32,7 @@ REQUIRED = ["run", "outcome"] + TOUCHDOWN
 PARAMETERS = ["x0", "y0", "alpha0", "vx0", "vy0", "alpha_rate0", "plant_mass", "plant_length", "thrust_scale",
               "thrust_bias", "nozzle_bias", "wind_x", "wind_y", "torque", "gust_x", "gust_y", "noise_scale",
               "delay_ticks", "wind_speed_x", "wind_speed_y", "turbulence_std", "sensor_delay_ticks", "thrust_lag",
-              "nozzle_lag"]
+              "nozzle_lag", "gust_speed_x", "gust_speed_y"]
 OUTCOMES = ["landed", "hard_landing", "timeout", "diverged"]  # drawing order; any other outcome comes last
 COLORS = {"landed": "tab:green", "hard_landing": "tab:red", "timeout": "tab:orange", "diverged": "tab:purple"}
 BINS = 10  # success_vs_parameters: equal-width bins per parameter

@@ -15,7 +15,7 @@ namespace rocket::model::test {
 struct EvalPoint {
   State<double> s;        // [m, m, rad, m/s, m/s, rad/s]
   Input<double> u;        // [N, rad]
-  ModelParams<double> p;  // [kg, m, m/s^2]
+  ModelParams<double> p;  // [kg, m, m/s^2, m/s^2, m/s^2, rad/s^2]
 };
 
 // A point anywhere in (and somewhat beyond) the flight envelope, with non-reference vehicles.
@@ -25,7 +25,7 @@ inline EvalPoint random_point(std::mt19937_64& rng) {
   pt.s << uni(-1000.0, 1000.0), uni(-50.0, 1500.0), uni(-1.5, 1.5), uni(-60.0, 60.0), uni(-60.0, 60.0),
       uni(-2.0, 2.0);
   pt.u << uni(0.0, 600.0), uni(-0.4, 0.4);
-  pt.p << uni(5.0, 60.0), uni(2.0, 20.0), uni(1.0, 12.0);
+  pt.p << uni(5.0, 60.0), uni(2.0, 20.0), uni(1.0, 12.0), uni(-2.0, 2.0), uni(-2.0, 2.0), uni(-0.5, 0.5);
   return pt;
 }
 
@@ -38,14 +38,14 @@ inline Eigen::Matrix<double, kNz, 1> stack(const State<double>& s, const Input<d
 // FD step for variable z_j: relative to its magnitude (thrust is O(100) N, angles O(1) rad).
 inline double fd_step(double zj) { return 1e-3 * std::max(1.0, std::abs(zj)); }
 
-// d g / d z by the 5-point central stencil (error O(delta^4)); g: R^nz -> R^rows.
-template <int Rows, typename G>
-Eigen::Matrix<double, Rows, kNz> central_difference(const G& g, const Eigen::Matrix<double, kNz, 1>& z) {
-  Eigen::Matrix<double, Rows, kNz> J;
-  for (int j = 0; j < kNz; ++j) {
+// d g / d z by the 5-point central stencil (error O(delta^4)); g: R^cols -> R^rows.
+template <int Rows, int Cols, typename G>
+Eigen::Matrix<double, Rows, Cols> central_difference(const G& g, const Eigen::Matrix<double, Cols, 1>& z) {
+  Eigen::Matrix<double, Rows, Cols> J;
+  for (int j = 0; j < Cols; ++j) {
     const double d = fd_step(z[j]);
     auto at = [&](double offset) {
-      Eigen::Matrix<double, kNz, 1> zz = z;
+      Eigen::Matrix<double, Cols, 1> zz = z;
       zz[j] += offset;
       return Eigen::Matrix<double, Rows, 1>(g(zz));
     };

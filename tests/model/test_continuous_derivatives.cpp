@@ -36,6 +36,21 @@ TEST(ModelContinuousDerivatives, JacobiansMatchCentralDifferences) {
   RecordProperty("worst_rel_error", std::to_string(worst));
 }
 
+TEST(ModelContinuousDerivatives, ParameterJacobianMatchesCentralDifferences) {
+  std::mt19937_64 rng(20261220);
+  double worst = 0.0;
+  for (int n = 0; n < kPoints; ++n) {
+    const EvalPoint pt = random_point(rng);
+    const ParameterJacobian<double> P = continuous_parameter_jacobian(pt.s, pt.u, pt.p);
+    auto g = [&](const ModelParams<double>& p) { return continuous_dynamics<double>(pt.s, pt.u, p); };
+    const ParameterJacobian<double> fd = central_difference<kNx>(g, pt.p);
+    const double err = max_rel_error(P, fd);
+    worst = std::max(worst, err);
+    ASSERT_LE(err, kTol) << "point " << n << "\nP=\n" << P << "\nFD=\n" << fd;
+  }
+  RecordProperty("worst_rel_error", std::to_string(worst));
+}
+
 TEST(ModelContinuousDerivatives, HessianMatchesDifferencesOfLambdaTransposedJacobian) {
   std::mt19937_64 rng(7);
   std::normal_distribution<double> normal(0.0, 1.0);

@@ -49,6 +49,7 @@ TEST(ModelPhysics, PositiveNozzleAngleGivesNegativeAngularAcceleration) {
   std::mt19937_64 rng(17);
   for (int n = 0; n < 200; ++n) {
     EvalPoint pt = random_point(rng);
+    pt.p.tail<kNd>().setZero();  // the vehicle's own torque only
     pt.u[gen::kThrust] = std::abs(pt.u[gen::kThrust]) + 1.0;
     pt.u[gen::kNozzle] = std::abs(pt.u[gen::kNozzle]) + 1e-3;
     const double r = gen::nozzle_arm(pt.p.data());
@@ -59,6 +60,20 @@ TEST(ModelPhysics, PositiveNozzleAngleGivesNegativeAngularAcceleration) {
     ASSERT_NEAR(f[gen::kAlphaRate], -(r / inertia) * pt.u[0] * std::sin(pt.u[1]), 1e-12);
     pt.u[gen::kNozzle] = -pt.u[gen::kNozzle];
     ASSERT_GT(continuous_dynamics(pt.s, pt.u, pt.p)[gen::kAlphaRate], 0.0);
+  }
+}
+
+TEST(ModelPhysics, DisturbanceAddsItsAccelerations) {
+  std::mt19937_64 rng(23);
+  for (int n = 0; n < 50; ++n) {
+    const EvalPoint pt = random_point(rng);
+    ModelParams<double> nominal = pt.p;
+    nominal.tail<kNd>().setZero();
+    const State<double> diff = continuous_dynamics(pt.s, pt.u, pt.p) - continuous_dynamics(pt.s, pt.u, nominal);
+    EXPECT_NEAR(diff[gen::kVx], pt.p[gen::kDisturbanceX], 1e-12);
+    EXPECT_NEAR(diff[gen::kVy], pt.p[gen::kDisturbanceY], 1e-12);
+    EXPECT_NEAR(diff[gen::kAlphaRate], pt.p[gen::kDisturbanceAlpha], 1e-12);
+    EXPECT_EQ(diff.head<3>(), (Eigen::Vector3d::Zero()));
   }
 }
 

@@ -195,6 +195,7 @@ wind_speed_x = [-12.0, 12.0]
 turbulence_std = [0.0, 2.0]
 sensor_delay_ticks = [0, 3]
 nozzle_lag = [0.0, 0.05]
+gust_speed_x = [-7.0, 7.0]
 )",
                                  "more.toml");
   // Without the new keys the defaults are the base's values.
@@ -211,6 +212,9 @@ nozzle_lag = [0.0, 0.05]
     EXPECT_EQ(r.scenario.disturbance.sensor_delay_ticks, d.sensor_delay_ticks);
     EXPECT_EQ(r.scenario.disturbance.thrust_lag, 0.02);
     EXPECT_EQ(r.scenario.disturbance.nozzle_lag, d.nozzle_lag);
+    EXPECT_GE(d.gust_speed_x, -7.0);
+    EXPECT_LE(d.gust_speed_x, 7.0);
+    EXPECT_EQ(r.scenario.disturbance.gust_speed(0), d.gust_speed_x);
     delays.insert(d.sensor_delay_ticks);
     EXPECT_NO_THROW(validate(r.scenario));
   }
@@ -221,6 +225,7 @@ nozzle_lag = [0.0, 0.05]
   same.dispersion.turbulence_std = Range{};
   same.dispersion.sensor_delay_ticks = Range{};
   same.dispersion.nozzle_lag = Range{};
+  same.dispersion.gust_speed_x = Range{};
   for (std::int64_t i = 0; i < 20; ++i) {
     const RunSpec a = sample_run(more, 9, i);
     const RunSpec b = sample_run(same, 9, i);

@@ -28,6 +28,7 @@ template <typename T>
 app::ControllerSettings<T> settings_from_config(const comm::ConfigMsg& m) {
   app::ControllerSettings<T> s;
   s.tick = static_cast<T>(m.tick);
+  s.estimator.enabled = true;  // the flight configuration flies with the navigation filter
   return s;
 }
 

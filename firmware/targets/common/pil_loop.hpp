@@ -8,7 +8,8 @@
 // the first measurement) runs the pre-flight solve outside the tick loop and answers with a Telemetry
 // frame of tick comm::kPreflightTick; without it the first measurement starts cold. When measurements stop for
 // link_timeout_ms, the controller is stepped without a measurement every tick period, which flies the previous
-// plan and then the safe law (FlightController's fallbacks); those commands carry LinkState::Fallback.
+// plan and then the safe law (FlightController's fallbacks); those commands carry LinkState::Fallback. Ticks
+// skipped between two measurements (lost frames) are coasted through (FlightController::coast).
 
 #include <array>
 #include <cstdint>
@@ -91,6 +92,11 @@ class PilLoop {
       return;
     }
     const model::State<T> x = to_state(m.state);
+    // Ticks skipped by lost frames: the controller coasts through them on the command the actuators held.
+    if (measuring_ && m.tick > last_tick_ + 1U) {
+      const std::uint32_t gap = m.tick - last_tick_ - 1U;
+      flight_.coast(gap > 1000U ? 1000 : static_cast<int>(gap));
+    }
     measuring_ = true;
     in_fallback_ = false;
     last_tick_ = m.tick;
