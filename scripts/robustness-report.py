@@ -56,6 +56,14 @@ def main(dirs, fuzz=None):
         if fuel.get("count", 0) > 0:
             details += ["", "Propellant burnt by the landed runs: median %s kg, max %s kg." % (
                 fmt(fuel["median"]), fmt(fuel["max"]))]
+        est = s.get("estimator")
+        if est:
+            n = est["nis_mean"]
+            details += ["", "Navigation filter (`docs/estimation.md`): mean NIS per run median %s, p99 %s, max %s "
+                        "(%d degrees of freedom); %d of %d runs inside their 95 %% chi-square interval; |final mass "
+                        "estimate - plant mass| median %s kg, max %s kg." % (
+                            fmt(n["median"]), fmt(n["p99"]), fmt(n["max"]), est["nis_dof"], est["runs_nis_in_bounds"],
+                            est["runs"], fmt(est["mass_error_abs"]["median"]), fmt(est["mass_error_abs"]["max"]))]
         ticks = s.get("status_ticks", {})
         if ticks:
             details += ["", "Controller statuses over all %d ticks: %s." % (

@@ -12,6 +12,9 @@
 
 namespace rocket::model {
 
+// [m/s^2] standard gravity g0, the unit of the specific impulse (mdot = -F / (isp g0)).
+inline constexpr double kStandardGravity = 9.80665;
+
 template <typename T>
 struct VehicleParams {
   T mass;        // [kg] the model's mass (the navigation filter may update it in flight)

@@ -26,9 +26,6 @@
 
 namespace rocket::nav {
 
-// [m/s^2] g0 of the specific impulse.
-inline constexpr double kStandardGravity = 9.80665;
-
 template <typename T>
 struct NavEstimate {
   model::State<T> state = model::State<T>::Zero();              // at the current tick
@@ -171,7 +168,7 @@ class NavigationFilter {
   }
 
   T mass_rate(const Input& u) const {  // [kg/s]
-    return settings_.isp > T(0) ? -u[gen::kThrust] / (settings_.isp * static_cast<T>(kStandardGravity)) : T(0);
+    return settings_.isp > T(0) ? -u[gen::kThrust] / (settings_.isp * static_cast<T>(model::kStandardGravity)) : T(0);
   }
 
   void propagate(const Input& u) {

@@ -145,7 +145,7 @@ int main(int argc, char** argv) {
   CLI::Option* mc_runs_opt = montecarlo->add_option("--runs", mc_runs, "number of runs (default: the campaign's)")
                                  ->type_name("N")
                                  ->check(CLI::Range(std::int64_t{1}, std::int64_t{100000000}));
-  montecarlo->add_option("--campaign", mc.campaign, "built-in campaign (nominal, stretch, dispersed, faults) or file")
+  montecarlo->add_option("--campaign", mc.campaign, "built-in campaign (nominal, stretch, noise, wind, mass, dispersed, faults) or file")
       ->type_name("NAME|FILE");
   montecarlo->add_option("--seed", mc.seed, "campaign seed (default 1)")->type_name("S");
   montecarlo->add_option("--jobs", mc.jobs, "threads (default: the cores)")->type_name("J")->check(CLI::Range(1, 1024));

@@ -44,32 +44,72 @@ vy = [-40.0, 10.0]
 alpha_rate = [-0.2, 0.2]
 )";
 
-constexpr const char* kDispersed = R"(name = "dispersed"
-description = "the landing envelope with plant, actuator, wind and sensor dispersions"
-runs = 1000
-[scenario]
-touchdown.t_max = 35.0
-plant.isp = 200.0
-plant.dry_mass = 20.0
-[initial]
-x = [0.0, 800.0]
-y = [700.0, 1000.0]
-alpha = [-1.05, 1.05]
-vx = [-20.0, 20.0]
-vy = [-40.0, 10.0]
-alpha_rate = [-0.2, 0.2]
-[dispersion]
-plant_mass_scale = [0.9, 1.1]
-thrust_scale = [0.95, 1.05]
-nozzle_bias = [-0.01, 0.01]
-wind_x = [-15.0, 15.0]
-gust_x = [-40.0, 40.0]
-gust_start = [0.0, 20.0]
-gust_duration = [1.0, 5.0]
-noise_std = [0.5, 0.5, 0.005, 0.05, 0.05, 0.005]
-noise_scale = 1.0
-delay_ticks = [0, 2]
-)";
+// The dispersed flights of docs/robustness.md: the contract's landing envelope, touchdown by 40 s within the
+// dispersed tolerances (|x - pad| <= 1 m, |vx| <= 0.2 m/s, |vy| <= 1 m/s, |alpha| <= 0.05 rad, |alpha_rate| <=
+// 0.1 rad/s), the flight configuration's navigation filter.
+#define ROCKET_DISPERSED_BASE \
+  "[scenario]\n" \
+  "touchdown.t_max = 40.0\n" \
+  "touchdown.x_err = 1.0\n" \
+  "touchdown.vx = 0.2\n" \
+  "touchdown.vy = 1.0\n" \
+  "touchdown.alpha = 0.05\n" \
+  "touchdown.alpha_rate = 0.1\n"
+// Wind through the drag model: 0.1 m^2 across the body (12.8 m/s of side wind load it with 10 N, 20.2 m/s
+// with 25 N), a little along it, the centre of pressure 0.5 m above the centre of mass.
+#define ROCKET_DRAG_BODY \
+  "disturbance.drag_area_normal = 0.1\n" \
+  "disturbance.drag_area_axial = 0.01\n" \
+  "disturbance.cp_offset = 0.5\n"
+#define ROCKET_FUEL_BURN \
+  "plant.isp = 200.0\n" \
+  "plant.dry_mass = 20.0\n" \
+  "estimator.isp = 200.0\n"
+#define ROCKET_ENVELOPE \
+  "[initial]\n" \
+  "x = [0.0, 800.0]\n" \
+  "y = [700.0, 1000.0]\n" \
+  "alpha = [-1.05, 1.05]\n" \
+  "vx = [-20.0, 20.0]\n" \
+  "vy = [-40.0, 10.0]\n" \
+  "alpha_rate = [-0.2, 0.2]\n"
+#define ROCKET_SENSOR_NOISE "noise_std = [0.5, 0.5, 0.005, 0.05, 0.05, 0.005]\nnoise_scale = 1.0\n"
+#define ROCKET_WIND \
+  "wind_speed_x = [-12.8, 12.8]\n" \
+  "gust_speed_x = [-7.4, 7.4]\n" \
+  "gust_start = [0.0, 20.0]\n" \
+  "gust_duration = [1.0, 5.0]\n"
+
+constexpr const char* kNoise = "name = \"noise\"\n"
+                               "description = \"the landing envelope with the sensor noise of docs/robustness.md\"\n"
+                               "runs = 200\n" ROCKET_DISPERSED_BASE ROCKET_ENVELOPE "[dispersion]\n" ROCKET_SENSOR_NOISE;
+
+constexpr const char* kWind = "name = \"wind\"\n"
+                              "description = \"the landing envelope in a side wind of up to 10 N plus gusts, 25 N at most\"\n"
+                              "runs = 200\n" ROCKET_DISPERSED_BASE ROCKET_DRAG_BODY ROCKET_ENVELOPE "[dispersion]\n" ROCKET_WIND;
+
+constexpr const char* kMass = "name = \"mass\"\n"
+                              "description = \"the landing envelope with the plant mass +-10 % and fuel burn\"\n"
+                              "runs = 200\n" ROCKET_DISPERSED_BASE ROCKET_FUEL_BURN ROCKET_ENVELOPE
+                              "[dispersion]\n"
+                              "plant_mass_scale = [0.9, 1.1]\n";
+
+constexpr const char* kDispersed =
+    "name = \"dispersed\"\n"
+    "description = \"the landing envelope with all of noise, wind, mass, fuel burn and actuator errors\"\n"
+    "runs = 200\n" ROCKET_DISPERSED_BASE ROCKET_DRAG_BODY ROCKET_FUEL_BURN ROCKET_ENVELOPE "[dispersion]\n"
+    ROCKET_SENSOR_NOISE ROCKET_WIND
+    "plant_mass_scale = [0.9, 1.1]\n"
+    "thrust_scale = [0.95, 1.05]\n"
+    "nozzle_bias = [-0.01, 0.01]\n"
+    "delay_ticks = [0, 2]\n";
+
+#undef ROCKET_DISPERSED_BASE
+#undef ROCKET_DRAG_BODY
+#undef ROCKET_FUEL_BURN
+#undef ROCKET_ENVELOPE
+#undef ROCKET_SENSOR_NOISE
+#undef ROCKET_WIND
 
 constexpr const char* kFaults = R"(name = "faults"
 description = "the landing envelope through every fault class of [faults], one window each"
@@ -100,7 +140,8 @@ alpha_rate = [-0.2, 0.2]
 
 const std::map<std::string, const char*>& builtins() {
   static const std::map<std::string, const char*> table = {
-      {"nominal", kNominal}, {"stretch", kStretch}, {"dispersed", kDispersed}, {"faults", kFaults}};
+      {"nominal", kNominal}, {"stretch", kStretch}, {"noise", kNoise},   {"wind", kWind},
+      {"mass", kMass},       {"dispersed", kDispersed}, {"faults", kFaults}};
   return table;
 }
 

@@ -59,7 +59,9 @@ CampaignIdentity identity_from_json(const nlohmann::json& j) {
 nlohmann::ordered_json campaign_summary(const CampaignIdentity& id, const std::vector<RunRow>& rows) {
   std::map<std::string, std::int64_t> outcomes = {{"landed", 0}, {"hard_landing", 0}, {"timeout", 0}, {"diverged", 0}};
   std::int64_t nonfinite = 0, bounds = 0, clamps = 0, ticks = 0;
-  std::vector<double> ax, avx, avy, aal, aar, td_t, impulse_landed, fuel_landed;
+  std::vector<double> ax, avx, avy, aal, aar, td_t, impulse_landed, fuel_landed, nis_means, mass_errors;
+  std::int64_t nis_in_bounds = 0;  // runs whose mean NIS lies inside its 95 % interval
+  int nis_dof = 0;
   std::map<std::string, std::int64_t> status_ticks;  // controller status -> ticks, over every run
   nlohmann::ordered_json failures = nlohmann::ordered_json::array();
   for (const RunRow& r : rows) {
@@ -69,6 +71,14 @@ nlohmann::ordered_json campaign_summary(const CampaignIdentity& id, const std::v
     clamps += r.plant_clamps;
     ticks += r.ticks;
     add_status_counts(r.statuses, status_ticks);
+    if (r.nis_mean && r.nis_samples > 0) {
+      nis_means.push_back(*r.nis_mean);
+      nis_dof = r.nis_dof;
+      double lo = 0.0, hi = 0.0;
+      nis_bounds(r.nis_samples, r.nis_dof, lo, hi);
+      nis_in_bounds += (*r.nis_mean >= lo && *r.nis_mean <= hi) ? 1 : 0;
+    }
+    if (r.mass_error) mass_errors.push_back(std::abs(*r.mass_error));
     if (r.touchdown) {
       ax.push_back(std::abs(r.touchdown->x_err));
       avx.push_back(std::abs(r.touchdown->vx));
@@ -108,6 +118,13 @@ nlohmann::ordered_json campaign_summary(const CampaignIdentity& id, const std::v
   j["fuel_impulse_landed"] = stats(impulse_landed);
   j["fuel_used_landed"] = stats(fuel_landed);
   j["status_ticks"] = status_ticks;
+  if (!nis_means.empty()) {
+    j["estimator"] = {{"runs", static_cast<std::int64_t>(nis_means.size())}, {"nis_dof", nis_dof},
+                      {"nis_mean", stats(nis_means)}, {"runs_nis_in_bounds", nis_in_bounds},
+                      {"mass_error_abs", stats(mass_errors)}};
+  } else {
+    j["estimator"] = nullptr;
+  }
   j["failures"] = failures;
   return j;
 }

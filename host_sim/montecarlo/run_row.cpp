@@ -36,7 +36,7 @@ const std::vector<std::string>& columns() {
       "wind_speed_y", "turbulence_std", "sensor_delay_ticks", "thrust_lag", "nozzle_lag", "gust_speed_x",
       "gust_speed_y", "td_t",
       "td_x_err",    "td_vx",         "td_vy",       "td_alpha",    "td_alpha_rate", "min_height",
-      "fuel_impulse", "fuel_used",    "ticks",       "nonfinite_commands", "command_bounds_violated",
+      "fuel_impulse", "fuel_used",    "nis_mean", "nis_dof", "nis_samples", "mass_error", "ticks",       "nonfinite_commands", "command_bounds_violated",
       "plant_clamps", "statuses",     "failed_checks", "detail"};
   return c;
 }
@@ -80,6 +80,12 @@ RunRow make_row(const RunSpec& spec, std::uint64_t seed, const SimulationReport&
   row.min_height = r.min_height;
   row.fuel_impulse = r.thrust_impulse;
   row.fuel_used = r.fuel_used;
+  if (r.estimator) {
+    row.nis_mean = r.estimator->nis_mean;
+    row.nis_dof = r.estimator->nis_dof;
+    row.nis_samples = r.estimator->corrections;
+    row.mass_error = r.estimator->mass - r.estimator->plant_mass;
+  }
   row.ticks = r.ticks;
   row.nonfinite_commands = r.nonfinite_commands;
   row.command_bounds_violated = r.command_bounds_violated;
@@ -127,7 +133,9 @@ void write_csv_row(std::ostream& out, const RunRow& r) {
     out << ',' << opt(td, v);
   }
   out << ',' << exact(r.min_height) << ',' << exact(r.fuel_impulse) << ','
-      << opt(r.fuel_used.has_value(), r.fuel_used.value_or(0.0)) << ',' << r.ticks << ',' << r.nonfinite_commands
+      << opt(r.fuel_used.has_value(), r.fuel_used.value_or(0.0)) << ','
+      << opt(r.nis_mean.has_value(), r.nis_mean.value_or(0.0)) << ',' << r.nis_dof << ',' << r.nis_samples << ','
+      << opt(r.mass_error.has_value(), r.mass_error.value_or(0.0)) << ',' << r.ticks << ',' << r.nonfinite_commands
       << ',' << r.command_bounds_violated << ',' << r.plant_clamps << ',' << quoted(r.statuses) << ','
       << quoted(r.failed_checks) << ',' << quoted(r.detail) << '\n';
 }
@@ -210,6 +218,18 @@ std::vector<RunRow> read_csv_rows(std::istream& in, const std::string& source) {
     r.fuel_impulse = num();
     if (!f[i].empty()) {
       r.fuel_used = num();
+    } else {
+      ++i;
+    }
+    if (!f[i].empty()) {
+      r.nis_mean = num();
+    } else {
+      ++i;
+    }
+    r.nis_dof = static_cast<int>(integer());
+    r.nis_samples = integer();
+    if (!f[i].empty()) {
+      r.mass_error = num();
     } else {
       ++i;
     }

@@ -24,6 +24,12 @@ struct RunRow {
   double min_height = 0.0;             // [m]
   double fuel_impulse = 0.0;           // [N s] integral of the applied thrust
   std::optional<double> fuel_used;     // [kg] (empty: the plant burns no propellant)
+  // The navigation filter (empty without one): mean NIS, its degrees of freedom and sample count, and the
+  // final mass estimate minus the plant's mass [kg].
+  std::optional<double> nis_mean;
+  int nis_dof = 0;
+  std::int64_t nis_samples = 0;
+  std::optional<double> mass_error;
   std::int64_t ticks = 0;
   std::int64_t nonfinite_commands = 0;
   std::int64_t command_bounds_violated = 0;

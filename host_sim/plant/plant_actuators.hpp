@@ -11,8 +11,8 @@
 
 namespace rocket::sim {
 
-// [m/s^2] standard gravity of the specific impulse (not the scenario's gravity).
-inline constexpr double kStandardGravity = 9.80665;
+// [m/s^2] standard gravity of the specific impulse (not the scenario's gravity), shared with the firmware's filter.
+inline constexpr double kStandardGravity = model::kStandardGravity;
 
 // Command [N, rad] clamped to [thrust_min, thrust_max] x [-nozzle_max, nozzle_max].
 inline Vec2 clamp_to_limits(const VehicleConfig& v, const Vec2& command) {

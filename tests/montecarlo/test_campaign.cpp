@@ -69,14 +69,27 @@ TEST(Campaign, BuiltinsLoad) {
     const Campaign c = load_campaign(name);
     EXPECT_EQ(c.name, name);
     EXPECT_EQ(c.source, "built-in");
-    EXPECT_EQ(c.runs, name == "faults" ? 200 : 1000);
-    EXPECT_EQ(c.base.touchdown.t_max, 35.0);  // the landing envelope's touchdown time (docs/cli.md)
+    const bool contract = name == "nominal" || name == "stretch" || name == "faults";
+    EXPECT_EQ(c.runs, name == "nominal" || name == "stretch" ? 1000 : 200);
+    // The landing envelope's touchdown time (docs/cli.md), 40 s for the dispersed flights, whose tolerances
+    // are the dispersed ones.
+    EXPECT_EQ(c.base.touchdown.t_max, contract ? 35.0 : 40.0) << name;
+    if (!contract) {
+      EXPECT_EQ(c.base.touchdown.vx, 0.2) << name;
+      EXPECT_EQ(c.base.touchdown.alpha, 0.05) << name;
+    }
+    EXPECT_TRUE(c.base.estimator.enabled) << name;  // the flight configuration
   }
+  EXPECT_EQ(builtin_campaign_names().size(), 7U);
   EXPECT_EQ(load_campaign("stretch").initial.state[1].lo, 300.0);
   EXPECT_TRUE(load_campaign("dispersed").dispersion.plant_mass_scale.dispersed());
   EXPECT_FALSE(load_campaign("nominal").dispersion.plant_mass_scale.dispersed());
   // The base scenario carries every scenario section: fuel burn, faults.
   EXPECT_TRUE(burns_fuel(load_campaign("dispersed").base.plant));
+  EXPECT_TRUE(burns_fuel(load_campaign("mass").base.plant));
+  EXPECT_EQ(load_campaign("mass").base.estimator.isp, 200.0);
+  EXPECT_GT(load_campaign("wind").base.disturbance.drag_area_normal, 0.0);
+  EXPECT_TRUE(load_campaign("wind").dispersion.gust_speed_x.dispersed());
   EXPECT_FALSE(burns_fuel(load_campaign("nominal").base.plant));
   const FaultsConfig& f = load_campaign("faults").base.faults;
   EXPECT_EQ(f.qp_failure, Vec2(11.0, 11.3));

@@ -2,7 +2,8 @@
 // (docs/cli.md, "The landing envelope"): corners, the centre and fixed-seed random points. Every one must
 // land inside the default tolerances by 35 s with the RTI controller against the RK4 plant, and against the
 // rigid-body (Chipmunk2D) plant, where it must also stay upright after contact. The reference landing flies on
-// each plant, and with fuel burn. (The controller here is the unsanitized instance: CMake links it in.)
+// each plant, and with fuel burn, and in the real world of the dispersed flights. (The controller here is the
+// unsanitized instance: CMake links it in.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -115,6 +116,85 @@ TEST(PlantLanding, ReferenceScenarioWithFuelBurn) {
   Scenario no_burn = reference_scenario();
   no_burn.simulation.t_max = 1.0;
   EXPECT_FALSE(fly(no_burn, "rk4").report.fuel_used.has_value());
+}
+
+// The reference start in the real world of docs/robustness.md's dispersed flights, each condition alone and
+// then all at once on the rigid-body plant: the navigation filter and the offset-free model land it within
+// the dispersed tolerances; without the filter the noise and the wind leave it hovering until the time runs
+// out (the measurements), which the test checks too, so that it cannot pass for the wrong reason.
+Scenario dispersed_reference() {
+  Scenario s = reference_scenario();
+  s.touchdown.t_max = 40.0;
+  s.simulation.t_max = 40.0;
+  s.touchdown.x_err = 1.0;
+  s.touchdown.vx = 0.2;
+  s.touchdown.vy = 1.0;
+  s.touchdown.alpha = 0.05;
+  s.touchdown.alpha_rate = 0.1;
+  return s;
+}
+void add_noise(Scenario& s) {
+  s.disturbance.noise_std << 0.5, 0.5, 0.005, 0.05, 0.05, 0.005;
+  s.disturbance.seed = 3;
+}
+void add_wind(Scenario& s) {  // 10 N steady from the left, a 1-cos gust to 25 N at 15-18 s
+  s.disturbance.drag_area_normal = 0.1;
+  s.disturbance.drag_area_axial = 0.01;
+  s.disturbance.cp_offset = 0.5;
+  s.disturbance.wind_speed = Vec2(12.8, 0.0);
+  s.disturbance.gust_speed = Vec2(7.4, 0.0);
+  s.disturbance.gust_start = 15.0;
+  s.disturbance.gust_duration = 3.0;
+}
+void add_mass_and_fuel(Scenario& s) {  // 10 % heavier than the model, burning down towards 20 kg dry
+  s.plant.mass = 33.0;
+  s.plant.isp = 200.0;
+  s.plant.dry_mass = 20.0;
+  s.estimator.isp = 200.0;
+}
+
+TEST(RealWorldLanding, SensorNoise) {
+  Scenario s = dispersed_reference();
+  add_noise(s);
+  validate(s);
+  const SimulationResult r = fly(s, "rk4");
+  expect_landed(r, s, "rk4");
+  ASSERT_TRUE(r.report.estimator.has_value());
+  s.estimator.enabled = false;
+  EXPECT_EQ(fly(s, "rk4").report.outcome, Outcome::kTimeout);
+}
+
+TEST(RealWorldLanding, SideWindAndGust) {
+  Scenario s = dispersed_reference();
+  add_wind(s);
+  validate(s);
+  const SimulationResult r = fly(s, "rk4");
+  expect_landed(r, s, "rk4");
+  // The estimate leans against the wind: d_x > 0 for a wind towards +x.
+  EXPECT_GT(r.report.estimator->disturbance[0], 0.1);
+  s.estimator.enabled = false;
+  EXPECT_EQ(fly(s, "rk4").report.outcome, Outcome::kTimeout);
+}
+
+TEST(RealWorldLanding, HeavierPlantBurningFuel) {
+  Scenario s = dispersed_reference();
+  add_mass_and_fuel(s);
+  validate(s);
+  const SimulationResult r = fly(s, "rk4");
+  expect_landed(r, s, "rk4");
+  EXPECT_LT(std::fabs(r.report.estimator->mass - r.report.estimator->plant_mass), 0.1 * s.vehicle.mass);
+}
+
+TEST(RealWorldLanding, AllAtOnceOnTheRigidBodyPlant) {
+  Scenario s = dispersed_reference();
+  add_noise(s);
+  add_wind(s);
+  add_mass_and_fuel(s);
+  s.disturbance.thrust_scale = 0.95;
+  s.disturbance.nozzle_bias = 0.01;
+  s.disturbance.delay_ticks = 1;
+  validate(s);
+  expect_landed(fly(s, "chipmunk"), s, "chipmunk");
 }
 
 INSTANTIATE_TEST_SUITE_P(Envelope, EnvelopeLanding, ::testing::ValuesIn(on(envelope_starts(), "rk4")), flight_name);

@@ -26,10 +26,7 @@ mpc::OcpConfig<T> ocp_from_config(const comm::ConfigMsg& m) {
 
 template <typename T>
 app::ControllerSettings<T> settings_from_config(const comm::ConfigMsg& m) {
-  app::ControllerSettings<T> s;
-  s.tick = static_cast<T>(m.tick);
-  s.estimator.enabled = true;  // the flight configuration flies with the navigation filter
-  return s;
+  return target_controller_settings<T>(static_cast<T>(m.tick));
 }
 
 }  // namespace rocket::targets

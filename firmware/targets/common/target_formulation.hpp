@@ -3,6 +3,7 @@
 // horizon, on fewer, longer intervals (compile-time N, runtime interval), to fit a Cortex-M7 tick budget.
 // Shared by the target images and by the host's native twin of the PIL run (host_sim/pil/).
 
+#include "firmware/app/controller_settings.hpp"
 #include "firmware/mpc/ocp_config.hpp"
 #include "firmware/mpc/ocp_dims.hpp"
 #include "firmware/mpc/sqp_settings.hpp"
@@ -55,6 +56,16 @@ mpc::OcpConfig<T> target_landing_config() {
 //   ~0.39 M instructions on the M7, the rest of a tick ~0.5 M, so the worst tick is ~4.4 M instructions
 //   and the median (7 iterations) 3.3 M; with the defaults 3.7 M median, 8.5 M worst. The reference
 //   landing and 14 of 16 envelope starts land the same either way (docs/targets.md, "The tick budget").
+// Controller settings of the flight images at control period `tick` [s]: the defaults with the navigation
+// filter on (docs/estimation.md).
+template <typename T>
+app::ControllerSettings<T> target_controller_settings(T tick) {
+  app::ControllerSettings<T> s;
+  s.tick = tick;
+  s.estimator.enabled = true;
+  return s;
+}
+
 template <typename T>
 mpc::SqpSettings<T> target_sqp_settings() {
   mpc::SqpSettings<T> s;

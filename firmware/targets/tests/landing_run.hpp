@@ -39,7 +39,7 @@ inline constexpr int kPlantSubsteps = 10;      // RK4 substeps of the plant per 
 template <typename T, typename Dims>
 LandingResult<T> run_landing(app::FlightController<T, Dims>& fc, const mpc::OcpConfig<T>& ocp,
                              std::uint32_t* costs, std::uint16_t* qp_iters /* max_ticks each */, int max_ticks) {
-  app::ControllerSettings<T> settings;
+  const app::ControllerSettings<T> settings = target_controller_settings<T>(app::ControllerSettings<T>{}.tick);
   fc.configure(ocp, target_sqp_settings<T>(), settings, board_clock());
   const model::ModelParams<T> p = model::model_parameters(ocp.vehicle);
   model::State<T> x;
