@@ -57,7 +57,11 @@ def main(dirs, fuzz=None):
             details += ["", "Propellant burnt by the landed runs: median %s kg, max %s kg." % (
                 fmt(fuel["median"]), fmt(fuel["max"]))]
         est = s.get("estimator")
-        if est:
+        if est and est["nis_mean"]["max"] < 1e-3:
+            details += ["", "Navigation filter (`docs/estimation.md`): no sensor noise in this campaign, so the "
+                        "innovations are ~0 (max mean NIS %s); |final mass estimate - plant mass| max %s kg." % (
+                            fmt(est["nis_mean"]["max"]), fmt(est["mass_error_abs"]["max"]))]
+        elif est:
             n = est["nis_mean"]
             details += ["", "Navigation filter (`docs/estimation.md`): mean NIS per run median %s, p99 %s, max %s "
                         "(%d degrees of freedom); %d of %d runs inside their 95 %% chi-square interval; |final mass "

@@ -48,6 +48,9 @@ struct EstimatorSettings {
   T mass_excitation = T(15);     // [N]
   T mass_bound = T(0.5);         // the estimate stays within (1 -+ mass_bound) x the model's mass
   T isp = T(0);                  // [s] > 0: the filter predicts the mass falling by F / (isp g0); 0: constant
+  // Uncertainty of the command the actuators really apply, as a fraction of its last change: an actuator delay
+  // or lag of about a tick applies the previous command instead (thrust and nozzle; 0: the command is exact).
+  T command_uncertainty = T(1);
   // Innovation gate: a measurement whose normalized innovation |z_i - h_i(x)| / sqrt(S_ii) exceeds gate_sigma
   // in any row is rejected (an outlier); the filter keeps predicting.
   T gate_sigma = T(6);

@@ -4,7 +4,8 @@
 //
 //   augmented state  xa = [s (6); d (3); m (1)]          [m, m, rad, m/s, m/s, rad/s | m/s^2, m/s^2, rad/s^2 | kg]
 //   prediction       s+ = RK4(s, u, p(m, d), tick), d+ = d, m+ = m - F tick / (isp g0) (isp > 0) or m
-//   covariance       P+ = Phi P Phi' + Qd,  Phi = I + F tick + (F tick)^2 / 2,  F = d(sdot, ddot, mdot)/dxa
+//   covariance       P+ = Phi P Phi' + Qd + Bh Su Bh',  Phi = I + F tick + (F tick)^2 / 2,  F = d(sdot, ddot, mdot)/dxa,
+//                    Bh = B tick, Su = diag(command_uncertainty * |u - u_prev|)^2 (the applied command's uncertainty)
 //   measurement      z = s (full state) or [x, y, alpha]; R diagonal; sequential scalar updates (Joseph form)
 //
 // A sensor delay of D ticks: the filter's (xa, P) describe the state D ticks ago, where the measurement
@@ -88,6 +89,7 @@ class NavigationFilter {
     hover << vehicle_.mass * vehicle_.gravity, T(0);
     for (auto& u : history_) u = hover;
     head_ = 0;
+    have_flown_ = false;
     initialized_ = true;
     nis_ = T(0);
     update_current();
@@ -145,7 +147,10 @@ class NavigationFilter {
       history_[static_cast<std::size_t>(head_)] = u;
       head_ = (head_ + 1) % delay_;
     }
-    propagate(flown);
+    const Input change = have_flown_ ? Input(flown - last_flown_) : Input(Input::Zero());
+    last_flown_ = flown;
+    have_flown_ = true;
+    propagate(flown, change);
     update_current();
   }
 
@@ -171,7 +176,9 @@ class NavigationFilter {
     return settings_.isp > T(0) ? -u[gen::kThrust] / (settings_.isp * static_cast<T>(model::kStandardGravity)) : T(0);
   }
 
-  void propagate(const Input& u) {
+  // change: the command's change from the tick before [N, rad], the standard deviation (times
+  // command_uncertainty) of what the actuators really apply.
+  void propagate(const Input& u, const Input& change) {
     const State s = xa_.template head<kNx>();
     const model::ModelParams<T> p = params_of(xa_);
     State f;
@@ -194,6 +201,11 @@ class NavigationFilter {
     const Matrix PPhi = P_ * Phi.transpose();
     P_.noalias() = Phi * PPhi;
     for (int i = 0; i < kNx; ++i) P_(i, i) += sq(settings_.process_std[static_cast<std::size_t>(i)]) * tick_;
+    // The applied command's uncertainty through the input Jacobian over the tick: B_h diag(sigma_u^2) B_h'.
+    const model::InputJacobian<T> Bh = B * tick_;
+    const model::Input<T> sigma_u = settings_.command_uncertainty * change.cwiseAbs();
+    const model::InputJacobian<T> BhS = Bh * sigma_u.cwiseProduct(sigma_u).asDiagonal();
+    P_.template topLeftCorner<kNx, kNx>().noalias() += BhS * Bh.transpose();
     if (settings_.estimate_disturbance) {
       for (int i = 0; i < kNd; ++i) P_(kNx + i, kNx + i) += sq(settings_.disturbance_std[static_cast<std::size_t>(i)]) * tick_;
     }
@@ -258,6 +270,8 @@ class NavigationFilter {
   int head_ = 0;
   NavEstimate<T> current_{};
   T nis_ = T(0);
+  Input last_flown_ = Input::Zero();  // [N, rad] the command of the filter's last prediction
+  bool have_flown_ = false;
   T thrust_mean_ = T(0);  // [N]
   T thrust_var_ = T(0);   // [N^2]
 };

@@ -33,6 +33,7 @@ nav::EstimatorSettings<T> estimator_settings_from_scenario(const EstimatorConfig
   s.mass_excitation = static_cast<T>(c.mass_excitation);
   s.mass_bound = static_cast<T>(c.mass_bound);
   s.isp = static_cast<T>(c.isp);
+  s.command_uncertainty = static_cast<T>(c.command_uncertainty);
   s.gate_sigma = static_cast<T>(c.gate_sigma);
   return s;
 }
@@ -61,6 +62,7 @@ inline EstimatorConfig estimator_config_from_settings(const nav::EstimatorSettin
   c.mass_excitation = s.mass_excitation;
   c.mass_bound = s.mass_bound;
   c.isp = s.isp;
+  c.command_uncertainty = s.command_uncertainty;
   c.gate_sigma = s.gate_sigma;
   return c;
 }

@@ -156,6 +156,7 @@ struct EstimatorConfig {
   double mass_excitation;         // [N]
   double mass_bound;              // [-]
   double isp;                     // [s] 0: the filter assumes a constant mass
+  double command_uncertainty;     // [-] fraction of the command's last change
   double gate_sigma;              // [-]
 };
 

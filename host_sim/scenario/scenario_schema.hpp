@@ -192,6 +192,7 @@ void visit_fields(Self& c, V&& v) {
   v("mass_excitation", c.mass_excitation, at_least(0.0));
   v("mass_bound", c.mass_bound, interval(0.0, false, 1.0, true));
   v("isp", c.isp, interval(0.0, false, 1.0e4, false));
+  v("command_uncertainty", c.command_uncertainty, interval(0.0, false, 10.0, false));
   v("gate_sigma", c.gate_sigma, greater(0.0));
 }
 

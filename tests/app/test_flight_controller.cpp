@@ -81,6 +81,64 @@ TEST_F(Fixture, InvalidMeasurementsNeverReachTheSolverAndTheLoopRecovers) {
       << to_string(o.status);
 }
 
+// With the navigation filter (the flight configuration).
+struct FilterFixture : Fixture {
+  void SetUp() override {
+    Fixture::SetUp();
+    ControllerSettings<T> settings;
+    settings.estimator.enabled = true;
+    controller().configure(mpc::landing_config<T>(), mpc::SqpSettings<T>{}, settings, clock);
+    ASSERT_TRUE(mpc::usable(controller().initialize(x, settings.init_sqp_iterations)));
+  }
+};
+
+TEST_F(FilterFixture, TicksFlyTheEstimateAndReportIt) {
+  for (int i = 0; i < 20; ++i) {
+    const auto o = controller().step(x);
+    expect_bounded(o);
+    EXPECT_EQ(o.telemetry.measurement, MeasurementStatus::Valid);
+    EXPECT_EQ(o.telemetry.nis_rows, 6);
+    EXPECT_TRUE(o.telemetry.estimate.state.allFinite());
+    EXPECT_EQ(o.telemetry.predicted_next, o.telemetry.estimate.state);
+    advance(o);
+  }
+  // The model is the plant here: nothing to estimate.
+  EXPECT_LT(controller().navigation().estimate().disturbance.cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_NEAR(controller().navigation().estimate().mass, controller().ocp().vehicle.mass, 1e-6);
+}
+
+TEST_F(FilterFixture, InvalidMeasurementsNeverReachTheFilter) {
+  for (int i = 0; i < 5; ++i) advance(controller().step(x));
+  model::State<T> bad = x;
+  bad[4] = std::numeric_limits<T>::quiet_NaN();
+  const auto before = controller().navigation().filter_state();
+  const auto o = controller().step(bad);
+  expect_bounded(o);
+  EXPECT_EQ(o.status, ControllerStatus::InvalidMeasurement);
+  EXPECT_EQ(o.telemetry.measurement, MeasurementStatus::NonFinite);
+  EXPECT_EQ(o.telemetry.nis_rows, 0);
+  // The filter predicted one tick (under the command flown) but took nothing from the measurement.
+  EXPECT_NE(controller().navigation().filter_state(), before);
+  EXPECT_TRUE(controller().navigation().filter_state().allFinite());
+  advance(o);
+  model::State<T> outlier = x;
+  outlier[1] += 50.0;  // 100 measurement standard deviations
+  EXPECT_EQ(controller().step(outlier).telemetry.measurement, MeasurementStatus::Inconsistent);
+}
+
+// Ticks lost between two measurements (the PIL loop's dropped frames): coasting through them on the held
+// command keeps the estimate on the plant, so the next measurement passes the gate.
+TEST_F(FilterFixture, CoastingThroughLostTicksKeepsTheEstimateOnThePlant) {
+  for (int i = 0; i < 100; ++i) advance(controller().step(x));
+  const auto o = controller().step(x);
+  advance(o);                               // its own tick
+  for (int i = 0; i < 29; ++i) advance(o);  // 29 more on the held command, the controller not running
+  controller().coast(29);
+  const auto next = controller().step(x);
+  EXPECT_EQ(next.telemetry.measurement, MeasurementStatus::Valid);
+  EXPECT_LT(std::fabs(controller().navigation().estimate().state[1] - x[1]), 0.5);
+}
+
 TEST_F(Fixture, AllocationCounterSeesHeapUse) {
   // The counter itself works (otherwise the zero count below would prove nothing).
   const long n = rocket::test::allocations_during([] {
@@ -91,6 +149,16 @@ TEST_F(Fixture, AllocationCounterSeesHeapUse) {
     delete p;
   });
   EXPECT_GE(n, 2);
+}
+
+TEST_F(FilterFixture, NoHeapAllocationPerTickWithTheFilter) {
+  advance(controller().step(x));
+  const long n = rocket::test::allocations_during([&] {
+    for (int i = 0; i < 50; ++i) advance(controller().step(x));
+    controller().coast(3);
+    (void)controller().step_without_measurement();
+  });
+  EXPECT_EQ(n, 0);
 }
 
 TEST_F(Fixture, NoHeapAllocationPerTick) {

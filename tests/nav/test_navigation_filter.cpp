@@ -119,6 +119,7 @@ TEST(NavigationFilter, InnovationStatisticsAreConsistent) {
   e.enabled = true;
   e.estimate_mass = false;
   e.disturbance_std = {0.05, 0.05, 0.01};  // slow enough to stay inside disturbance_max over the run
+  e.command_uncertainty = 0.0;              // the truth applies the commands exactly
   Filter f;
   f.configure(e, model::reference_vehicle<T>(), kTick);
   Truth truth;
