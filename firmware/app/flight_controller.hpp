@@ -135,15 +135,13 @@ class FlightController {
       return;
     }
     for (int i = 0; i < ticks; ++i) {
-      if (estimating() && nav_.initialized()) {
-        nav_.predict(last_command_);
-        prediction_ = nav_.estimate().state;
+      if (filtering()) {
+        predict_with_filter(last_command_);
       } else if (have_prediction_) {
         prediction_ = model::rk4_step<1>(prediction_, last_command_, params_, settings_.tick);
       }
       advance_plan();
     }
-    if (estimating() && nav_.initialized()) apply_estimate();
     have_prediction_ = have_prediction_ && prediction_.allFinite();
   }
 
@@ -358,19 +356,25 @@ class FlightController {
     out.telemetry.cost = stats.objective;
     out.telemetry.consecutive_failures = failures_;
     out.telemetry.consecutive_rejected = rejected_;
-    if (estimating() && nav_.initialized()) {
-      // The filter flies the command one tick forward; the MPC's model takes its new estimates.
-      nav_.predict(u);
-      apply_estimate();
-      out.telemetry.predicted_next = nav_.estimate().state;
+    if (filtering()) {
+      predict_with_filter(u);
       out.telemetry.estimate = nav_.estimate();
       out.telemetry.mass_excited = nav_.mass_excited();
     } else {
-      out.telemetry.predicted_next = model::rk4_step<1>(x, u, params_, settings_.tick);
+      prediction_ = model::rk4_step<1>(x, u, params_, settings_.tick);
     }
+    out.telemetry.predicted_next = prediction_;
     out.telemetry.feedback_ns = elapsed(t_start, t_feedback);
-    prediction_ = out.telemetry.predicted_next;
     have_prediction_ = prediction_.allFinite();
+  }
+
+  bool filtering() const { return estimating() && nav_.initialized(); }
+
+  // The filter flies command u one tick forward; the MPC's model takes its new estimates.
+  void predict_with_filter(const Input& u) {
+    nav_.predict(u);
+    apply_estimate();
+    prediction_ = nav_.estimate().state;
   }
 
   // Offset-free MPC: the prediction model carries the estimated mass and disturbance; a formulation that

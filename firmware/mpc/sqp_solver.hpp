@@ -61,7 +61,6 @@ class SqpSolver {
   ROCKET_NOINLINE void configure(const OcpConfig<T>& config, const SqpSettings<T>& settings) {
     config_ = config;
     settings_ = settings;
-    disturbance_.setZero();
     params_ = model::model_parameters(config.vehicle);
     data_.reset();
     set_constant_terms<T, Dims>(config_, data_);
@@ -125,14 +124,11 @@ class SqpSolver {
     config_.vehicle.mass = mass;
     config_.state_reference = state_reference;
     config_.input_reference = input_reference;
-    disturbance_ = d;
-    params_ = model::model_parameters(config_.vehicle, disturbance_);
+    params_ = model::model_parameters(config_.vehicle, d);
     for (int k = 0; k <= N; ++k) set_stage_cost<T, Dims>(k, config_, data_);
     exact_in_data_ = false;
     prepared_ = false;
   }
-
-  const model::Disturbance<T>& disturbance() const { return disturbance_; }
 
   // RTI preparation: linearizes the dynamics at the current iterate (no measurement needed).
   [[nodiscard]] ROCKET_NOINLINE SqpStatus prepare() {
@@ -457,7 +453,6 @@ class SqpSolver {
   OcpConfig<T> config_{};
   SqpSettings<T> settings_{};
   model::ModelParams<T> params_ = model::ModelParams<T>::Zero();
-  model::Disturbance<T> disturbance_ = model::Disturbance<T>::Zero();  // [m/s^2, m/s^2, rad/s^2] in params_
   StateTrajectory x_{};       // current primal iterate, states
   InputTrajectory u_{};       // current primal iterate, inputs
   StateTrajectory xt_{};      // line-search trial point
