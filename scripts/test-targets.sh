@@ -57,17 +57,18 @@ run_pil() {
   if [[ " ${presets[*]} " == *" cortex-m7 "* ]] && [ -n "$rocketsim" ]; then
     out=build/cortex-m7/pil.json
     "$rocketsim" pil --json > "$out" || return 1
-    # Acceptance (docs/targets.md): landed like the native twin; a clean link; the instruction count within
-    # ROCKET_PIL_INSTRUCTION_BUDGET (per tick, median; default 5e6, the design target) and every tick within
-    # ROCKET_PIL_TICK_MAX (default 5e6: the design target holds for the worst tick too; 6.4e6 would be the
-    # 20 ms period at 480 MHz and CPI 1.5; the cold start is the pre-flight solve, before the first tick);
-    # the closed-loop trajectories agree within
-    # ROCKET_PIL_STATE_DIFF [m or rad].
-    /usr/bin/python3 - "$out" "${ROCKET_PIL_INSTRUCTION_BUDGET:-5e6}" "${ROCKET_PIL_STATE_DIFF:-1.0}" \
-      "${ROCKET_PIL_TICK_MAX:-5e6}" <<'PY'
+    # Acceptance (docs/targets.md, docs/tick-contract.md): landed like the native twin; a clean link; every
+    # tick within ROCKET_PIL_TICK_MAX instructions (default 4e6, the tick contract: 62.5 % of the 20 ms period
+    # at 480 MHz and CPI 1.5; the cold start is the pre-flight solve, before the first tick) and so the
+    # median (ROCKET_PIL_INSTRUCTION_BUDGET, default the same); the closed-loop trajectories agree within
+    # ROCKET_PIL_STATE_DIFF [m or rad] (default 1.0: the twin executable has the target's arithmetic but
+    # glibc's sin/cos, not picolibc's; docs/targets.md, "Agreement").
+    /usr/bin/python3 - "$out" "${ROCKET_PIL_INSTRUCTION_BUDGET:-4e6}" "${ROCKET_PIL_STATE_DIFF:-1.0}" \
+      "${ROCKET_PIL_TICK_MAX:-4e6}" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))
-budget, diff_limit, tick_max = float(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4])
+budget, tick_max = float(sys.argv[2]), float(sys.argv[4])
+diff_limit = float(sys.argv[3])
 checks = {
     "landed": r["outcome"] == "landed",
     "native twin landed with the same tick count": r["native"]["outcome"] == "landed"
@@ -81,9 +82,11 @@ checks = {
 }
 for name, ok in checks.items():
     print(("ok   " if ok else "FAIL ") + name)
-print("pil: instructions per tick median %d max %d; pre-flight solve %d (%s); max state diff vs native %.3g" % (
-    r["instructions_per_tick"]["median"], r["instructions_per_tick"]["max"], r["preflight"]["instructions"],
-    r["preflight"]["sqp_status"], r["max_state_diff_vs_native"]))
+print("pil: instructions per tick median %d max %d, per feedback median %d max %d; pre-flight solve %d (%s); "
+      "max state diff vs native (%s twin) %.3g" % (
+    r["instructions_per_tick"]["median"], r["instructions_per_tick"]["max"],
+    r["instructions_per_feedback"]["median"], r["instructions_per_feedback"]["max"], r["preflight"]["instructions"],
+    r["preflight"]["sqp_status"], r["native"].get("twin", "?"), r["max_state_diff_vs_native"]))
 failed = sum(not ok for ok in checks.values())
 print("pil: %d passed, %d failed" % (len(checks) - failed, failed))
 sys.exit(1 if failed else 0)

@@ -17,8 +17,19 @@ template <typename T>
 struct ControllerSettings {
   SolverMode mode = SolverMode::RealTimeIteration;
   T tick = T(0.02);                   // [s] control period (50 Hz)
-  std::uint64_t budget_ns = 0;        // full mode: stop iterating past this time per tick (0: no budget)
-  int init_sqp_iterations = 30;       // first tick: full-SQP iterations from the cold guess
+  // The tick's work budget (docs/tick-contract.md), shared by every solve of one tick: feedback, its
+  // fallback QP, retries, preparation and re-initialization.
+  int tick_qp_iterations = 20;        // IPM iterations per tick, summed over all its QPs
+  int tick_sqp_iterations = 10;       // full mode: SQP iterations per tick
+  std::uint64_t budget_ns = 0;        // [ns] wall clock per tick, checked between IPM iterations (0: none)
+  int init_sqp_iterations = 30;       // initialize() (pre-flight, no budget): full-SQP iterations from the cold guess
+  // Re-initialization (no initialize(), after the safe law, after a reset): the safe law flies while the
+  // preparation phase of each tick takes reinit_sqp_iterations full-SQP iterations (within the tick's
+  // budget) from a cold guess at the predicted state, until the KKT residual is below reinit_kkt or
+  // max_reinit_ticks ticks have passed with a usable plan.
+  int reinit_sqp_iterations = 2;
+  T reinit_kkt = T(1e-3);
+  int max_reinit_ticks = 50;
   int max_consecutive_failures = 5;   // failed ticks flown on the previous plan before the safe law
   int recovery_ticks = 1;             // good ticks needed to leave the safe law
   // Measurement plausibility limits (beyond: rejected, never passed to the solver).

@@ -1,7 +1,11 @@
 #pragma once
 // The fixed-tick flight controller: measurement in, bounded command + status + telemetry out.
-// Owns the tick logic (RTI split, deadline guard, fallbacks, recovery) around the pure-math SQP.
-// One statically sized object, no heap; time only through the injected clock.
+// Owns the tick logic (feedback/preparation split, work budget, fallbacks, re-initialization) around the
+// pure-math SQP. One statically sized object, no heap; time only through the injected clock.
+//
+// A tick is feedback(measurement) -> the command goes out -> prepare(); step() does both. Every solve of
+// a tick takes its work from one budget (settings.tick_qp_iterations, tick_sqp_iterations, budget_ns):
+// the contract of docs/tick-contract.md.
 
 #include <cstdint>
 
@@ -36,9 +40,13 @@ struct Telemetry {
   T cost = T(0);                    // NLP objective of the plan
   model::State<T> predicted_next{}; // model prediction of the state one tick ahead under the command
   std::uint64_t feedback_ns = 0;    // [ns] measurement -> command
-  std::uint64_t prepare_ns = 0;     // [ns] shift + linearization for the next tick (after the command)
-  std::uint64_t total_ns = 0;       // [ns] whole step()
-  bool overrun = false;             // total_ns exceeded the tick period: the tick returned late
+  std::uint64_t prepare_ns = 0;     // [ns] preparation for the next tick, after the command (step() only)
+  std::uint64_t total_ns = 0;       // [ns] feedback + preparation (step() only; else feedback_ns)
+  bool overrun = false;             // the tick took longer than its period (step(); feedback() alone: so far)
+  bool feedback_qp = false;         // advanced step: the command needed a QP at the measurement (a fallback)
+  bool reinitializing = false;      // the safe law flies while the plan is re-initialized
+  int tick_qp_iterations = 0;       // IPM iterations of the whole tick, feedback and preparation (step() only)
+  int tick_sqp_iterations = 0;      // SQP iterations of the whole tick (step() only)
   int consecutive_failures = 0;     // ticks in a row without a usable solve
   int consecutive_rejected = 0;     // ticks in a row without an accepted measurement
   // Navigation filter (settings.estimator.enabled; zero otherwise).
@@ -46,6 +54,17 @@ struct Telemetry {
   T nis = T(0);                     // normalized innovation squared of this tick's measurement (0: none used)
   int nis_rows = 0;                 // its degrees of freedom (0: no measurement corrected the filter this tick)
   bool mass_excited = false;        // the thrust varied enough for the mass to be estimated
+};
+
+// What the preparation phase of a tick did.
+struct PrepareReport {
+  mpc::SqpStatus sqp_status = mpc::SqpStatus::NotPrepared;  // prepared QP, or the re-initialization's solve
+  int qp_iterations = 0;            // IPM iterations of the preparation
+  int sqp_iterations = 0;           // SQP iterations of the preparation (re-initialization)
+  int budget_left = 0;              // IPM iterations of the tick's budget left after it
+  std::uint64_t prepare_ns = 0;     // [ns]
+  bool reinitializing = false;      // still re-initializing after this preparation
+  bool overrun = false;             // feedback + preparation took longer than the tick period
 };
 
 template <typename T>
@@ -83,8 +102,11 @@ class FlightController {
     if (estimating()) nav_.initialize(x_expected);  // the prior of the first fix
     solver_.cold_start(x_expected);
     const mpc::SqpStatus st = solver_.solve(x_expected, sqp_iterations);
+    init_stats_ = solver_.stats();
     initialized_ = mpc::usable(st) && command_finite();
-    prepared_ = false;
+    if (initialized_ && settings_.mode == SolverMode::RealTimeIteration) {
+      (void)solver_.prepare(x_expected);  // the first tick's feedback is already the first-order correction
+    }
     return st;
   }
 
@@ -100,14 +122,17 @@ class FlightController {
     rejected_ = 0;
     nav_.reset();
     first_fix_ = true;
+    reinit_started_ = false;
+    reinit_ticks_ = 0;
+    pending_prepare_ = false;
   }
 
   // Test-only (firmware/common/fault_hook.hpp; an empty type in flight images): faults injected into the QPs.
   void set_fault_hook(const FaultHook& hook) { solver_.set_fault_hook(hook); }
 
-  // One tick with a measurement.
-  ROCKET_NOINLINE ControlOutput<T> step(const State& measurement) {
-    const std::uint64_t t_start = clock_.now();
+  // Measurement to command: the first half of a tick. The loop sends the command, then calls prepare().
+  ROCKET_NOINLINE ControlOutput<T> feedback(const State& measurement) {
+    const std::uint64_t t_start = begin_tick();
     if (estimating()) return step_estimated(measurement, t_start);
     MeasurementStatus m = check_measurement(measurement, settings_);
     if (m == MeasurementStatus::Valid && have_last_valid_ && measurement == last_valid_) m = MeasurementStatus::Frozen;
@@ -116,10 +141,42 @@ class FlightController {
     return step_measured(measurement, t_start);
   }
 
-  // One tick whose measurement did not arrive (lost, late, sensor silent): flown like a rejected one.
-  ROCKET_NOINLINE ControlOutput<T> step_without_measurement() {
-    return step_unmeasured(MeasurementStatus::Missing, clock_.now());
+  // The command of a tick whose measurement did not arrive (lost, late, sensor silent): flown like a rejected one.
+  ROCKET_NOINLINE ControlOutput<T> feedback_without_measurement() {
+    return step_unmeasured(MeasurementStatus::Missing, begin_tick());
   }
+
+  // The second half of a tick, after the command went out: the plan moves one tick forward and is prepared
+  // for the next measurement (advanced step: the QP at the predicted state), or the re-initialization takes
+  // its next iterations; all from what the tick's budget has left. Does nothing without a feedback before it.
+  ROCKET_NOINLINE PrepareReport prepare() {
+    PrepareReport r;
+    if (!pending_prepare_) return r;
+    pending_prepare_ = false;
+    const std::uint64_t t0 = clock_.now();
+    const int qp_before = budget_.qp_iterations;
+    advance_plan();
+    if (initialized_) {
+      if (settings_.mode == SolverMode::RealTimeIteration && have_prediction_) {
+        r.sqp_status = solver_.prepare(prediction_, budget_);
+        r.sqp_iterations = solver_.stats().sqp_iterations;
+      }
+    } else if (have_prediction_) {
+      r.sqp_status = reinitialize_step();
+      r.sqp_iterations = solver_.stats().sqp_iterations;
+    }
+    r.reinitializing = !initialized_;
+    r.qp_iterations = qp_before - budget_.qp_iterations;
+    r.budget_left = budget_.qp_iterations;
+    const std::uint64_t t1 = clock_.now();
+    r.prepare_ns = elapsed(t0, t1);
+    r.overrun = elapsed(tick_start_, t1) > tick_ns();
+    return r;
+  }
+
+  // One whole tick: feedback(), then prepare() (for loops that do not send the command in between).
+  ROCKET_NOINLINE ControlOutput<T> step(const State& measurement) { return with_preparation(feedback(measurement)); }
+  ROCKET_NOINLINE ControlOutput<T> step_without_measurement() { return with_preparation(feedback_without_measurement()); }
 
   // Ticks that passed without this controller running (a lost frame the loop noticed from the tick count):
   // the filter (or the model's prediction) and the plan move forward under the last command, which the
@@ -134,6 +191,7 @@ class FlightController {
       initialized_ = false;
       return;
     }
+    pending_prepare_ = false;
     for (int i = 0; i < ticks; ++i) {
       if (filtering()) {
         predict_with_filter(last_command_);
@@ -143,9 +201,11 @@ class FlightController {
       advance_plan();
     }
     have_prediction_ = have_prediction_ && prediction_.allFinite();
+    // The next feedback finds nothing prepared at this state: it prepares at the measurement, a fallback.
   }
 
   const Solver& solver() const { return solver_; }
+  const mpc::SqpStats<T>& initialization_stats() const { return init_stats_; }  // initialize()'s solve
   const nav::NavigationFilter<T>& navigation() const { return nav_; }
   const ControllerSettings<T>& settings() const { return settings_; }
   const mpc::OcpConfig<T>& ocp() const { return ocp_; }
@@ -166,12 +226,11 @@ class FlightController {
     }
     out.telemetry.measurement = why;
     out.status = ControllerStatus::InvalidMeasurement;
+    out.telemetry.reinitializing = !initialized_;
     const State x = have_prediction_ ? prediction_ : last_valid_;
     const Input u = (initialized_ && !in_safe_law_ && !plan_exhausted()) ? plan_input() : safe_input(x);
-    finish(out, u, x, t_start, t_start);
-    advance_plan();
-    out.telemetry.total_ns = elapsed(t_start, clock_.now());
-    out.telemetry.overrun = out.telemetry.total_ns > tick_ns();
+    finish(out, u, x, t_start, clock_.now());
+    pending_prepare_ = true;
     return out;
   }
 
@@ -247,18 +306,30 @@ class FlightController {
     return true;
   }
 
-  // The tick's work from state x (a measurement, or the dead-reckoned state): the solve, the fallbacks of a
-  // failed one, the command and the preparation for the next tick.
+  // The command from state x (a measurement, or the dead-reckoned state): the feedback solve, the fallbacks
+  // of a failed one. Re-initializing: the safe law (the re-initialization runs in prepare()).
   void control(const State& x, std::uint64_t t_start, ControlOutput<T>& out) {
-    mpc::SqpStatus st;
+    pending_prepare_ = true;
     if (!initialized_) {
-      solver_.cold_start(x);
-      st = solver_.solve(x, settings_.init_sqp_iterations, deadline(t_start));
-      initialized_ = true;
-    } else if (settings_.mode == SolverMode::RealTimeIteration) {
-      st = prepared_ ? solver_.feedback(x) : prepare_then_feedback(x);
+      out.status = ControllerStatus::SafeLaw;
+      out.telemetry.reinitializing = true;
+      out.telemetry.sqp_status = mpc::SqpStatus::NotPrepared;
+      finish(out, safe_input(x), x, t_start, clock_.now());
+      return;
+    }
+    mpc::SqpStatus st;
+    if (settings_.mode == SolverMode::RealTimeIteration) {
+      if (!solver_.prepared()) {
+        // Nothing prepared (its preparation failed, or ticks were coasted): prepare at x, within the budget.
+        const mpc::SqpStatus p = solver_.prepare(x, budget_);
+        st = mpc::usable(p) ? solver_.feedback(x, budget_) : p;
+        out.telemetry.feedback_qp = true;
+      } else {
+        st = solver_.feedback(x, budget_);
+        out.telemetry.feedback_qp = solver_.stats().feedback_qp;
+      }
     } else {
-      st = solver_.solve(x, -1, deadline(t_start));
+      st = solver_.solve(x, budget_);
     }
     const std::uint64_t t_feedback = clock_.now();
     out.telemetry.sqp_status = st;
@@ -282,24 +353,74 @@ class FlightController {
         in_safe_law_ = true;
         out.status = ControllerStatus::SafeLaw;
         u = safe_input(x);
-        initialized_ = false;  // re-initialize from the next good x
+        start_reinitialization();
       } else {
         out.status = ControllerStatus::PreviousPlan;
         u = plan_input();  // the last plan, already shifted to this tick
       }
     }
     finish(out, u, x, t_start, t_feedback);
+  }
 
-    // Preparation for the next tick, off the x-to-command path.
-    const std::uint64_t t_prep = clock_.now();
-    advance_plan();
-    if (initialized_ && settings_.mode == SolverMode::RealTimeIteration) {
-      prepared_ = solver_.prepare() == mpc::SqpStatus::Solved;
+  // The re-initialization starts over at the next preparation (from a cold guess).
+  void start_reinitialization() {
+    initialized_ = false;
+    reinit_started_ = false;
+    reinit_ticks_ = 0;
+  }
+
+  // One tick's share of the re-initialization, at the predicted state of the next tick: the first from a
+  // cold guess, then from the shifted iterate, settings.reinit_sqp_iterations full-SQP iterations within
+  // the tick's budget. Done (the MPC flies from the next tick) once the KKT residual is below reinit_kkt,
+  // or after max_reinit_ticks ticks with a usable plan; the plan is then prepared with what is left.
+  mpc::SqpStatus reinitialize_step() {
+    if (!reinit_started_) {
+      solver_.cold_start(prediction_);
+      reinit_started_ = true;
+      reinit_ticks_ = 0;
+      plan_age_ = 0;
     }
-    const std::uint64_t t_end = clock_.now();
-    out.telemetry.prepare_ns = elapsed(t_prep, t_end);
-    out.telemetry.total_ns = elapsed(t_start, t_end);
+    ++reinit_ticks_;
+    mpc::WorkBudget b = budget_;
+    b.sqp_iterations = settings_.reinit_sqp_iterations < budget_.sqp_iterations ? settings_.reinit_sqp_iterations
+                                                                                 : budget_.sqp_iterations;
+    const int sqp_before = b.sqp_iterations;
+    const mpc::SqpStatus st = solver_.solve(prediction_, b);
+    budget_.qp_iterations = b.qp_iterations;
+    budget_.sqp_iterations -= sqp_before - b.sqp_iterations;
+    const bool converged = st == mpc::SqpStatus::Solved ||
+                           (solver_.has_duals() && solver_.stats().kkt <= settings_.reinit_kkt && reinit_ticks_ > 1);
+    if (mpc::usable(st) && command_finite() && (converged || reinit_ticks_ >= settings_.max_reinit_ticks)) {
+      initialized_ = true;
+      plan_age_ = 0;
+      failures_ = 0;
+      if (settings_.mode == SolverMode::RealTimeIteration && budget_.qp_iterations > 0 && !budget_.deadline.expired()) {
+        (void)solver_.prepare(prediction_, budget_);
+      }
+    }
+    return st;
+  }
+
+  // Opens a tick: its start time and its work budget.
+  std::uint64_t begin_tick() {
+    const std::uint64_t t_start = clock_.now();
+    budget_ = mpc::WorkBudget{};
+    budget_.qp_iterations = settings_.tick_qp_iterations;
+    budget_.sqp_iterations = settings_.tick_sqp_iterations;
+    budget_.deadline = deadline(t_start);
+    pending_prepare_ = false;
+    tick_start_ = t_start;
+    return t_start;
+  }
+
+  ControlOutput<T> with_preparation(ControlOutput<T> out) {
+    const PrepareReport r = prepare();
+    out.telemetry.prepare_ns = r.prepare_ns;
+    out.telemetry.tick_qp_iterations = settings_.tick_qp_iterations - budget_.qp_iterations;
+    out.telemetry.tick_sqp_iterations = settings_.tick_sqp_iterations - budget_.sqp_iterations;
+    out.telemetry.total_ns = elapsed(tick_start_, clock_.now());
     out.telemetry.overrun = out.telemetry.total_ns > tick_ns();
+    return out;
   }
 
   // [ns] from a to b; 0 when the clock went backwards (a jump), never a wrapped-around huge value.
@@ -315,11 +436,6 @@ class FlightController {
     return d;
   }
 
-  mpc::SqpStatus prepare_then_feedback(const State& x0) {
-    const mpc::SqpStatus p = solver_.prepare();
-    return p == mpc::SqpStatus::Solved ? solver_.feedback(x0) : p;
-  }
-
   // The previous plan covers N h seconds from its solve.
   bool plan_exhausted() const {
     return static_cast<T>(plan_age_ + 1) * settings_.tick > static_cast<T>(Dims::horizon) * ocp_.interval;
@@ -331,12 +447,11 @@ class FlightController {
 
   Input safe_input(const State& s) const { return mpc::safe_law(s, ocp_.vehicle, ocp_.pad_x(), mpc::SafeLawGains<T>{}); }
 
-  // The plan moves one tick forward whether or not this tick solved.
+  // The plan (or the re-initialization's iterate) moves one tick forward whether or not this tick solved.
   void advance_plan() {
-    if (!initialized_) return;
+    if (!initialized_ && !reinit_started_) return;
     solver_.shift(settings_.tick);
     ++plan_age_;
-    prepared_ = false;
   }
 
   // Clamp to the actuator box (a NaN becomes the hover command), fill telemetry.
@@ -365,6 +480,8 @@ class FlightController {
     }
     out.telemetry.predicted_next = prediction_;
     out.telemetry.feedback_ns = elapsed(t_start, t_feedback);
+    out.telemetry.total_ns = out.telemetry.feedback_ns;
+    out.telemetry.overrun = out.telemetry.feedback_ns > tick_ns();
     have_prediction_ = prediction_.allFinite();
   }
 
@@ -407,8 +524,13 @@ class FlightController {
   bool have_prediction_ = false;
   bool have_last_valid_ = false;
   int rejected_ = 0;                  // ticks in a row without an accepted measurement
-  bool initialized_ = false;
-  bool prepared_ = false;
+  bool initialized_ = false;         // the MPC flies (else: re-initializing under the safe law)
+  bool reinit_started_ = false;      // the re-initialization has its cold guess
+  int reinit_ticks_ = 0;             // preparations spent re-initializing
+  bool pending_prepare_ = false;     // a feedback ran; its prepare() has not
+  mpc::WorkBudget budget_{};         // what is left of this tick's work
+  std::uint64_t tick_start_ = 0;     // [ns] clock at this tick's feedback
+  mpc::SqpStats<T> init_stats_{};    // of initialize()'s solve
   bool in_safe_law_ = false;
   int failures_ = 0;
   int good_ticks_ = 0;

@@ -1,6 +1,8 @@
 #pragma once
 // Options of the SQP (both modes) and of the QP it calls.
 
+#include <array>
+
 #include "firmware/qp/qp_settings.hpp"
 
 namespace rocket::mpc {
@@ -20,6 +22,13 @@ qp::OcpQpSettings<T> sqp_qp_settings() {
   s.warm_start_mu = T(100);
   return s;
 }
+
+// How the real-time iteration splits its work between the measurement and the command.
+enum class RtiScheme : unsigned char {
+  AdvancedStep,  // prepare(x_predicted) linearizes and solves the QP at the predicted state; feedback(x)
+                 // corrects that solution to first order for x - x_predicted (one gain, no QP)
+  Standard,      // prepare() only linearizes; feedback(x) solves the QP at x
+};
 
 template <typename T>
 struct SqpSettings {
@@ -45,9 +54,14 @@ struct SqpSettings {
   T merit_noise = is_double ? T(1e-11) : T(1e-5);       // relative merit change treated as round-off
   T hessian_min_eigenvalue = is_double ? T(1e-8) : T(1e-5);  // projection floor, relative to max(1, |H|)
   qp::OcpQpSettings<T> qp = sqp_qp_settings<T>();                            // settings of every QP solve
-  int rti_qp_max_iterations = 20;                       // RTI: QP iteration cap per tick (bounds the tick)
+  RtiScheme rti_scheme = RtiScheme::AdvancedStep;      // RTI: where the QP is solved (see RtiScheme)
+  int rti_qp_max_iterations = 20;                       // RTI: cap of one warm-started QP (the tick's own
+                                                        // ... budget, mpc::WorkBudget, bounds all of them)
   T rti_qp_tolerance = is_double ? T(1e-6) : T(1e-5);   // RTI: all four QP tolerances (<= 0: settings.qp's)
-  int cold_qp_max_iterations = 200;                     // first solve / after reset: cold-start cap
+  int cold_qp_max_iterations = 200;                     // cap of a cold-started QP (within the budget)
+  // Advanced-step feedback: the first-order correction is trusted while every |x_i - x_predicted_i| is
+  // within this [m, m, rad, m/s, m/s, rad/s]; beyond, feedback solves the QP at x (a fallback).
+  std::array<T, 6> feedback_trust = {T(5), T(5), T(0.1), T(2), T(2), T(0.3)};
 };
 
 }  // namespace rocket::mpc

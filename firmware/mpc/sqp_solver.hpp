@@ -1,8 +1,13 @@
 #pragma once
 // Multiple-shooting SQP with a Gauss-Newton Hessian over the OCP of one formulation.
 //
-// Real-time iteration:  shift(dt) -> prepare() [linearize, before the measurement] -> feedback(x0)
-//                       [one warm-started QP, full step].
+// Real-time iteration, advanced-step scheme (RtiScheme::AdvancedStep, the default):
+//   feedback(x) [measurement -> command: u_0 = u_0* + K_0 (x - x_pred), clamped; no QP]
+//   -> shift(dt) [also applies the first-order correction to the rest of the plan]
+//   -> prepare(x_pred) [linearize, then the warm-started QP at the predicted next state x_pred].
+//   feedback(x) solves the QP at x instead (a fallback) when x - x_pred is outside settings.feedback_trust
+//   or nothing is prepared.
+// Real-time iteration, standard scheme: prepare() linearizes only; feedback(x) solves the QP at x.
 // Full mode:            solve(x0) iterates prepare + QP + merit line search until the NLP KKT
 //                       residual is below settings.kkt_tolerance. Hessian (HessianMode::Exact):
 //                       Gauss-Newton far from a solution; near it the unmodified exact Hessian
@@ -10,6 +15,8 @@
 //                       correction; where the QP's solution is still not convex on the null space
 //                       of the dynamics, a diagonal shift of the whole QP, stage-wise projection
 //                       last; a Gauss-Newton step where that step fails the line search.
+// Work: every QP takes its IPM iterations from the caller's WorkBudget (a cold retry only from what is
+// left); solve() also stops when the budget's SQP iterations or deadline run out.
 // Heap-free: every array is a fixed-size member; one object holds the whole solver state.
 
 #include <array>
@@ -26,6 +33,7 @@
 #include "firmware/mpc/safe_law.hpp"
 #include "firmware/mpc/sqp_settings.hpp"
 #include "firmware/mpc/sqp_status.hpp"
+#include "firmware/mpc/work_budget.hpp"
 #include "firmware/qp/ipm.hpp"
 
 namespace rocket::mpc {
@@ -39,6 +47,7 @@ struct SqpStats {
   T max_defect = T(0);       // [state units] largest |F(x_k, u_k) - x_{k+1}| before the last step
   T step = T(0);             // last line-search step length (1 for RTI)
   int hessian_corrections = 0;  // full mode: QPs redone with a shifted or projected exact Hessian, or Gauss-Newton
+  bool feedback_qp = false;  // advanced-step RTI: this feedback solved a QP (a fallback from the first-order correction)
   qp::QpStatus qp_status = qp::QpStatus::InvalidInput;  // status of the last QP
 };
 
@@ -67,6 +76,7 @@ class SqpSolver {
     exact_in_data_ = false;
     has_duals_ = false;
     prepared_ = false;
+    correction_pending_ = false;
   }
 
   // Dynamically consistent guess: roll the model out under a simple guidance law from x0; zero duals.
@@ -84,11 +94,13 @@ class SqpSolver {
     qp_sol_.set_zero();
     has_duals_ = false;
     prepared_ = false;
+    correction_pending_ = false;
   }
 
   // Receding horizon: moves the primal-dual iterate forward by dt [s] (linear interpolation of the
   // states, piecewise-constant inputs, nearest-node duals); the tail repeats the last node.
   ROCKET_NOINLINE void shift(T dt) {
+    apply_feedback_correction();
     const T h = config_.interval;
     for (std::size_t k = 0; k <= Ns; ++k) {
       const T tau = (static_cast<T>(k) * h + dt) / h;  // position in old intervals
@@ -113,6 +125,9 @@ class SqpSolver {
     prepared_ = false;
   }
 
+  // Replaces the settings; the iterate, the duals and a preparation are kept.
+  void set_settings(const SqpSettings<T>& settings) { settings_ = settings; }
+
   // Test-only (firmware/common/fault_hook.hpp; an empty type in flight images): faults injected into the QPs.
   void set_fault_hook(const FaultHook& hook) { fault_hook_ = hook; }
 
@@ -130,37 +145,106 @@ class SqpSolver {
     prepared_ = false;
   }
 
-  // RTI preparation: linearizes the dynamics at the current iterate (no measurement needed).
-  [[nodiscard]] ROCKET_NOINLINE SqpStatus prepare() {
-    prepared_ = false;
-    if (!linearize(settings_.rti_hessian == HessianMode::Exact && has_duals_)) return SqpStatus::NonFinite;
-    prepared_ = true;
-    return SqpStatus::Solved;
-  }
-
-  // RTI feedback: one QP at x0 around the prepared linearization, full step.
-  [[nodiscard]] ROCKET_NOINLINE SqpStatus feedback(const State& x0) {
-    if (!x0.allFinite()) return SqpStatus::InvalidInput;
-    if (!prepared_) return SqpStatus::NotPrepared;
+  // RTI preparation, before the measurement. Advanced step: linearizes at the current iterate and solves
+  // the QP at x_predicted (the expected next measurement); its solution becomes the iterate, and its last
+  // Riccati factorization is kept for feedback(). Standard: linearizes only. Returns the QP's status as
+  // feedback() will report it (Solved or QpMaxIterations: prepared), or why nothing is prepared.
+  [[nodiscard]] ROCKET_NOINLINE SqpStatus prepare(const State& x_predicted, WorkBudget& budget) {
+    apply_feedback_correction();
     prepared_ = false;
     stats_ = SqpStats<T>{};
+    if (!x_predicted.allFinite()) return SqpStatus::InvalidInput;
+    if (!linearize(settings_.rti_hessian == HessianMode::Exact && has_duals_)) return SqpStatus::NonFinite;
+    if (settings_.rti_scheme == RtiScheme::Standard) {
+      prepared_ = true;
+      prepared_status_ = SqpStatus::Solved;
+      return SqpStatus::Solved;
+    }
     stats_.sqp_iterations = 1;
-    const int cap = has_duals_ ? settings_.rti_qp_max_iterations : settings_.cold_qp_max_iterations;
-    const qp::QpStatus qs = solve_qp(x0, cap, settings_.rti_qp_tolerance);
-    stats_.step = T(1);
-    if (!qp_usable(qs)) return SqpStatus::QpFailed;
-    for (std::size_t k = 0; k <= Ns; ++k) x_[k] = qp_sol_.x[k];
-    for (std::size_t k = 0; k < Ns; ++k) u_[k] = qp_sol_.u[k];
-    stats_.objective = nlp_objective(x_, u_);
-    return qs == qp::QpStatus::Solved ? SqpStatus::Solved : SqpStatus::QpMaxIterations;
+    const SqpStatus st = rti_qp(x_predicted, budget);
+    if (!usable(st)) return st;
+    x_predicted_ = x_predicted;
+    prepared_ = true;
+    prepared_status_ = st;
+    return st;
+  }
+  [[nodiscard]] SqpStatus prepare(const State& x_predicted) {
+    WorkBudget unlimited;
+    return prepare(x_predicted, unlimited);
   }
 
-  // Full mode: SQP to the KKT tolerance with an L1-merit backtracking line search.
-  // max_iterations < 0 uses settings.max_iterations; the deadline is checked between iterations.
-  [[nodiscard]] ROCKET_NOINLINE SqpStatus solve(const State& x0, int max_iterations = -1,
-                                                const Deadline& deadline = Deadline{}) {
+  // RTI feedback at the measured (or estimated) state x. Advanced step, x within settings.feedback_trust
+  // of the prepared x_predicted: u_0 = u_0* + K_0 (x - x_predicted) clamped to the actuator box (the
+  // tangential predictor of the prepared QP's last factorization, barrier terms included), O(nu nx) work;
+  // the rest of the plan is corrected in shift(). Otherwise one warm-started QP at x around the prepared
+  // linearization (stats().feedback_qp), within the budget. Standard scheme: always that QP.
+  [[nodiscard]] ROCKET_NOINLINE SqpStatus feedback(const State& x, WorkBudget& budget) {
+    if (!x.allFinite()) return SqpStatus::InvalidInput;
+    if (!prepared_) return SqpStatus::NotPrepared;
+    prepared_ = false;
+    if (settings_.rti_scheme == RtiScheme::AdvancedStep && within_trust(x)) {
+      const State dx = x - x_predicted_;
+      Input u0 = u_[0] + qp_.feedback_gain0() * dx;
+      if (!u0.allFinite()) return feedback_qp(x, budget);  // a degenerate factorization: no usable gain
+      clamp_input(u0);
+      u_[0] = u0;
+      x_[0] = x;
+      correction_dx0_ = dx;
+      correction_pending_ = true;
+      stats_.feedback_qp = false;
+      return prepared_status_;
+    }
+    return feedback_qp(x, budget);
+  }
+  [[nodiscard]] SqpStatus feedback(const State& x) {
+    WorkBudget unlimited;
+    return feedback(x, unlimited);
+  }
+
+  // Advanced step: applies the first-order correction of the last feedback to the whole plan (one forward
+  // pass of the prepared factorization's gains: dx_k, du_k for dx_0 = x - x_predicted; inputs clamped to
+  // the box), unless the correction leaves kRolloutTrustFactor times the trust region at some node (then
+  // only node 0 is corrected: a factorization with extreme barrier terms, e.g. of an IPM driven far past
+  // its tolerance, has no usable gains beyond the first stage). shift() and prepare() call it; idempotent.
+  ROCKET_NOINLINE void apply_feedback_correction() {
+    if (!correction_pending_) return;
+    correction_pending_ = false;
+    qp_.x0_sensitivity(correction_dx0_, du_, dx_);
+    for (std::size_t k = 1; k <= Ns; ++k) {
+      if (!within_trust_step(dx_[k], kRolloutTrustFactor)) return;
+    }
+    for (std::size_t k = 1; k < Ns; ++k) {
+      if (!du_[k].allFinite()) return;
+    }
+    for (std::size_t k = 1; k < Ns; ++k) {
+      Input u = u_[k] + du_[k];
+      clamp_input(u);
+      u_[k] = u;
+    }
+    for (std::size_t k = 1; k <= Ns; ++k) x_[k] += dx_[k];
+  }
+
+  // Full mode within a tick's budget: at most budget.sqp_iterations SQP iterations (and settings'
+  // max_iterations), QPs capped by budget.qp_iterations; BudgetExhausted when either or the deadline runs out.
+  [[nodiscard]] ROCKET_NOINLINE SqpStatus solve(const State& x0, WorkBudget& budget) {
+    const bool budget_caps = budget.sqp_iterations < settings_.max_iterations;
+    return solve_within(x0, budget_caps ? budget.sqp_iterations : settings_.max_iterations, budget_caps, budget);
+  }
+
+  // Full mode: SQP to the KKT tolerance with an L1-merit backtracking line search, without a work budget
+  // (pre-flight). max_iterations < 0 uses settings.max_iterations.
+  [[nodiscard]] ROCKET_NOINLINE SqpStatus solve(const State& x0, int max_iterations = -1) {
+    WorkBudget unlimited;
+    return solve_within(x0, max_iterations >= 0 ? max_iterations : settings_.max_iterations, false, unlimited);
+  }
+
+ private:
+  // The full mode's iterations; cap_sqp SQP iterations (budget_caps: the tick's budget set it, and reaching
+  // it is BudgetExhausted rather than MaxIterations).
+  [[nodiscard]] ROCKET_NOINLINE SqpStatus solve_within(const State& x0, int cap_sqp, bool budget_caps, WorkBudget& budget) {
     if (!x0.allFinite()) return SqpStatus::InvalidInput;
-    const int cap_sqp = max_iterations >= 0 ? max_iterations : settings_.max_iterations;
+    apply_feedback_correction();
+    prepared_ = false;
     stats_ = SqpStats<T>{};
     x_[0] = x0;
     last_shift_ = T(0);
@@ -183,8 +267,9 @@ class SqpSolver {
         multipliers_.set_zero();
       }
       T model_at_iterate = ocp_objective<T, Dims>(data_, x_, u_);
-      if (it >= cap_sqp) return SqpStatus::MaxIterations;
-      if (it > 0 && deadline.expired()) return SqpStatus::BudgetExhausted;
+      if (it >= cap_sqp) return budget_caps ? SqpStatus::BudgetExhausted : SqpStatus::MaxIterations;
+      if (budget.exhausted()) return SqpStatus::BudgetExhausted;
+      --budget.sqp_iterations;
       stats_.sqp_iterations = it + 1;
 
       const int cap = has_duals_ ? settings_.qp.max_iterations : settings_.cold_qp_max_iterations;
@@ -192,7 +277,7 @@ class SqpSolver {
       const T qp_tol = has_duals_ ? std::fmin(settings_.qp.tol_stationarity,
                                               std::fmax(settings_.full_qp_tolerance, T(0.01) * stats_.kkt))
                                   : settings_.qp.tol_stationarity;
-      qp::QpStatus qs = solve_qp(x0, cap, qp_tol, !newton, newton ? settings_.newton_qp_inertia_shift : T(0));
+      qp::QpStatus qs = solve_qp(x0, cap, qp_tol, budget, !newton, newton ? settings_.newton_qp_inertia_shift : T(0));
       if (newton && !convex_solution(qs)) {
         // The unmodified Hessian is not positive definite on the null space of the dynamics here:
         // shift its diagonal by delta, 10 delta, ... (inertia correction), then project stage-wise.
@@ -202,10 +287,11 @@ class SqpSolver {
         for (int attempt = 0; attempt <= settings_.inertia_shift_attempts; ++attempt) {
           const bool project = attempt == settings_.inertia_shift_attempts;
           ++stats_.hessian_corrections;
+          if (budget.qp_iterations <= 0) return SqpStatus::BudgetExhausted;
           add_exact_hessian(project, project ? T(0) : shift);
           qp_sol_ = multipliers_;  // warm start from the multiplier iterate, not the failed QP
           has_duals_ = true;
-          qs = solve_qp(x0, cap, qp_tol, project);
+          qs = solve_qp(x0, cap, qp_tol, budget, project);
           if (convex_solution(qs)) {
             if (!project) last_shift_ = shift;
             break;
@@ -221,12 +307,13 @@ class SqpSolver {
       if (!accepted && exact_in_data_) {
         // The exact-Hessian step (shifted or projected far from the unmodified Hessian) is not a
         // descent direction of the merit here: redo this iteration with the Gauss-Newton Hessian.
+        if (budget.qp_iterations <= 0) return SqpStatus::BudgetExhausted;
         ++stats_.hessian_corrections;
         restore_gauss_newton_costs();
         model_at_iterate = ocp_objective<T, Dims>(data_, x_, u_);
         qp_sol_ = multipliers_;
         has_duals_ = true;
-        qs = solve_qp(x0, cap, qp_tol);
+        qs = solve_qp(x0, cap, qp_tol, budget);
         if (!qp_usable(qs)) return SqpStatus::QpFailed;
         accepted = line_search(false, model_at_iterate, alpha);
       }
@@ -241,6 +328,8 @@ class SqpSolver {
     }
   }
 
+
+ public:
   const StateTrajectory& states() const { return x_; }
   const InputTrajectory& inputs() const { return u_; }
   const QpSolution& qp_solution() const { return qp_sol_; }
@@ -249,10 +338,13 @@ class SqpSolver {
   const OcpConfig<T>& config() const { return config_; }
   const SqpSettings<T>& settings() const { return settings_; }
   bool has_duals() const { return has_duals_; }
+  bool prepared() const { return prepared_; }
+  const State& predicted_state() const { return x_predicted_; }  // advanced step: x0 of the prepared QP
 
   // Replaces the multipliers (e.g. with those of a reference solution); the next QP is warm-started
   // from them. The primal part of m is not used: every QP starts from the iterate (x, u).
   ROCKET_NOINLINE void set_multipliers(const QpSolution& m) {
+    apply_feedback_correction();
     qp_sol_ = m;
     has_duals_ = true;
     prepared_ = false;
@@ -261,6 +353,7 @@ class SqpSolver {
   // NLP KKT residual at the current primal iterate with multipliers m (relinearizes; the measure of
   // the full mode's termination test, mpc/ocp_kkt.hpp).
   ROCKET_NOINLINE KktResidual<T> kkt_residual_at(const QpSolution& m) {
+    apply_feedback_correction();
     prepared_ = false;
     if (!linearize(false)) {
       const T inf = std::numeric_limits<T>::infinity();
@@ -274,10 +367,52 @@ class SqpSolver {
     x_ = x;
     u_ = u;
     prepared_ = false;
+    correction_pending_ = false;
   }
 
  private:
-  static bool qp_usable(qp::QpStatus s) { return s == qp::QpStatus::Solved || s == qp::QpStatus::MaxIterations; }
+  static bool qp_usable(qp::QpStatus s) {
+    return s == qp::QpStatus::Solved || s == qp::QpStatus::MaxIterations || s == qp::QpStatus::BudgetExhausted;
+  }
+
+  // One RTI QP at x0 around the current linearization, warm-started when there are duals, within the
+  // budget; a full step.
+  SqpStatus rti_qp(const State& x0, WorkBudget& budget) {
+    const int cap = has_duals_ ? settings_.rti_qp_max_iterations : settings_.cold_qp_max_iterations;
+    const qp::QpStatus qs = solve_qp(x0, cap, settings_.rti_qp_tolerance, budget);
+    stats_.step = T(1);
+    if (!qp_usable(qs)) return SqpStatus::QpFailed;
+    for (std::size_t k = 0; k <= Ns; ++k) x_[k] = qp_sol_.x[k];
+    for (std::size_t k = 0; k < Ns; ++k) u_[k] = qp_sol_.u[k];
+    stats_.objective = nlp_objective(x_, u_);
+    if (qs == qp::QpStatus::Solved) return SqpStatus::Solved;
+    return qs == qp::QpStatus::BudgetExhausted ? SqpStatus::BudgetExhausted : SqpStatus::QpMaxIterations;
+  }
+
+  bool within_trust(const State& x) const { return within_trust_step(State(x - x_predicted_)); }
+
+  // Every |dx_i| within scale times settings.feedback_trust (false for a NaN).
+  bool within_trust_step(const State& dx, T scale = T(1)) const {
+    for (int i = 0; i < NX; ++i) {
+      if (!(std::fabs(dx[i]) <= scale * settings_.feedback_trust[static_cast<std::size_t>(i)])) return false;
+    }
+    return true;
+  }
+  static constexpr T kRolloutTrustFactor = T(10);
+
+  // The feedback's fallback: one warm-started QP at x around the prepared linearization, within the budget.
+  SqpStatus feedback_qp(const State& x, WorkBudget& budget) {
+    stats_ = SqpStats<T>{};
+    stats_.sqp_iterations = 1;
+    stats_.feedback_qp = settings_.rti_scheme == RtiScheme::AdvancedStep;
+    return rti_qp(x, budget);
+  }
+
+  void clamp_input(Input& u) const {
+    const auto& v = config_.vehicle;
+    u[gen::kThrust] = clamp_to(u[gen::kThrust], v.thrust_min, v.thrust_max);
+    u[gen::kNozzle] = clamp_to(u[gen::kNozzle], -v.nozzle_max, v.nozzle_max);
+  }
 
   // The QP returned a point and its last factorization needed no pivot replacement (the QP model is
   // strictly convex there, so the step is a descent direction of the merit).
@@ -341,43 +476,48 @@ class SqpSolver {
     exact_in_data_ = true;
   }
 
-  // tolerance <= 0 keeps the QP settings' own tolerances. cold_retry: a failed warm-started QP is
-  // solved once more from a cold start.
-  // inertia_shift: the IPM's own inertia correction (qp::OcpQpSettings::inertia_shift).
-  qp::QpStatus solve_qp(const State& x0, int max_iterations, T tolerance = T(0), bool cold_retry = true,
+  // tolerance <= 0 keeps the QP settings' own tolerances. The QP's cap is max_iterations or what the budget
+  // has left (0 left: the IPM returns its start point, the iterate itself, as MaxIterations); its
+  // iterations are taken from the budget. cold_retry: a failed warm-started QP is solved once more from a
+  // cold start, from what the budget has left. inertia_shift: the IPM's own inertia correction
+  // (qp::OcpQpSettings::inertia_shift).
+  qp::QpStatus solve_qp(const State& x0, int max_iterations, T tolerance, WorkBudget& budget, bool cold_retry = true,
                         T inertia_shift = T(0)) {
     data_.x0 = x0;
-    for (std::size_t k = 0; k <= Ns; ++k) qp_sol_.x[k] = x_[k];
-    qp_sol_.x[0] = x0;
-    for (std::size_t k = 0; k < Ns; ++k) qp_sol_.u[k] = u_[k];
+    load_qp_start(x0);
     qp::OcpQpSettings<T> qs = settings_.qp;
-    qs.max_iterations = max_iterations;
+    qs.max_iterations = budget.qp_cap(max_iterations);
+    if (qs.max_iterations < 0) qs.max_iterations = 0;
     qs.warm_start = has_duals_;
     qs.inertia_shift = inertia_shift;
     if (tolerance > T(0)) {
       qs.tol_stationarity = qs.tol_equality = qs.tol_inequality = qs.tol_complementarity = tolerance;
     }
-    qp::QpStatus status = run_qp(qs);
-    stats_.qp_iterations += qp_sol_.iterations;
-    if (cold_retry && !qp_usable(status) && qs.warm_start && status != qp::QpStatus::InvalidInput) {
+    qp::QpStatus status = run_qp(qs, budget);
+    if (cold_retry && !qp_usable(status) && qs.warm_start && status != qp::QpStatus::InvalidInput &&
+        budget.qp_iterations > 0 && !budget.deadline.expired()) {
       // A stale dual warm start can stall the IPM: retry once from a cold start.
-      for (std::size_t k = 0; k <= Ns; ++k) qp_sol_.x[k] = x_[k];
-      qp_sol_.x[0] = x0;
-      for (std::size_t k = 0; k < Ns; ++k) qp_sol_.u[k] = u_[k];
+      load_qp_start(x0);
       qs.warm_start = false;
-      qs.max_iterations = settings_.cold_qp_max_iterations;
-      status = run_qp(qs);
-      stats_.qp_iterations += qp_sol_.iterations;
+      qs.max_iterations = budget.qp_cap(settings_.cold_qp_max_iterations);
+      status = run_qp(qs, budget);
     }
     stats_.qp_status = status;
     has_duals_ = qp_usable(status);
     return status;
   }
 
+  // The QP's primal start: the iterate, with x0 at node 0.
+  void load_qp_start(const State& x0) {
+    for (std::size_t k = 0; k <= Ns; ++k) qp_sol_.x[k] = x_[k];
+    qp_sol_.x[0] = x0;
+    for (std::size_t k = 0; k < Ns; ++k) qp_sol_.u[k] = u_[k];
+  }
+
   // One IPM solve, with the injected fault if there is one (never in a flight image: there the fault is the
   // constant None and these branches compile away). A NaN in the dynamics offset b lasts until the next
   // linearization rewrites it.
-  qp::QpStatus run_qp(qp::OcpQpSettings<T> qs) {
+  qp::QpStatus run_qp(qp::OcpQpSettings<T> qs, WorkBudget& budget) {
     const QpFault fault = fault_hook_.qp();
     if (fault == QpFault::IterationCap) {
       qs.tol_stationarity = qs.tol_equality = qs.tol_inequality = qs.tol_complementarity = T(0);
@@ -385,7 +525,9 @@ class SqpSolver {
     } else if (fault == QpFault::NonFiniteData) {
       data_.b[Ns / 2][0] = std::numeric_limits<T>::quiet_NaN();
     }
-    qp::QpStatus status = qp_.solve(data_, qs, qp_sol_);
+    qp::QpStatus status = qp_.solve(data_, qs, qp_sol_, budget.deadline);
+    budget.qp_iterations -= qp_sol_.iterations;
+    stats_.qp_iterations += qp_sol_.iterations;
     if (fault == QpFault::Failure && qp_usable(status)) status = qp::QpStatus::MinStep;
     return status;
   }
@@ -468,6 +610,12 @@ class SqpSolver {
   T last_shift_ = T(0);       // full mode: the last diagonal shift that made the exact-Hessian QP convex
   bool has_duals_ = false;    // qp_sol_ holds multipliers usable as a warm start
   bool prepared_ = false;     // prepare() ran since the last iterate change
+  SqpStatus prepared_status_ = SqpStatus::NotPrepared;  // what the prepared QP returned
+  State x_predicted_ = State::Zero();  // [state units] advanced step: x0 of the prepared QP
+  bool correction_pending_ = false;    // feedback() corrected u_0 only; the rest waits for shift()/prepare()
+  State correction_dx0_ = State::Zero();  // x - x_predicted of that feedback
+  std::array<Input, Ns> du_{};         // scratch of apply_feedback_correction()
+  std::array<State, Ns + 1> dx_{};
   FaultHook fault_hook_{};    // test-only fault injection (empty in flight images)
 };
 

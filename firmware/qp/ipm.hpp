@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 
+#include "firmware/common/clock.hpp"
 #include "firmware/common/noinline.hpp"
 #include "firmware/qp/qp_data.hpp"
 #include "firmware/qp/qp_dims.hpp"
@@ -48,8 +49,11 @@ class OcpQpIpm {
 
   // Solve the QP. With settings.warm_start, sol (primal and dual, e.g. a shifted previous
   // solution) is the starting point; otherwise a cold start is built from the data. On return sol
-  // holds the last iterate (always finite), its residuals, iteration count and status.
-  [[nodiscard]] ROCKET_NOINLINE QpStatus solve(const Data& d, const Settings& s, Solution& sol) {
+  // holds the last iterate (always finite), its residuals, iteration count and status. The deadline
+  // (inactive by default) is checked between iterations, after the first: past it the last iterate is
+  // returned with BudgetExhausted.
+  [[nodiscard]] ROCKET_NOINLINE QpStatus solve(const Data& d, const Settings& s, Solution& sol,
+                                               const Deadline& deadline = Deadline{}) {
     sol.iterations = 0;
     inertia_shift_ = T(0);
     last_inertia_shift_ = T(0);
@@ -80,6 +84,10 @@ class OcpQpIpm {
       }
       if (it >= s.max_iterations) {
         status = QpStatus::MaxIterations;
+        break;
+      }
+      if (it > 0 && deadline.expired()) {
+        status = QpStatus::BudgetExhausted;
         break;
       }
       if (res.dual_norm > s.divergence_threshold * data_scale_ &&

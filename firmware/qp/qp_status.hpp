@@ -12,6 +12,7 @@ enum class QpStatus : std::uint8_t {
   NonFinite,      // a NaN/Inf appeared in the iteration; last finite iterate returned
   Infeasible,     // the hard constraints admit no point (dual iterates diverge, primal residual stalls)
   InvalidInput,   // NaN/Inf in the data, lb > ub on a hard row, bad idxbx, negative soft weights
+  BudgetExhausted,  // the caller's deadline passed between iterations; the solution holds the last iterate
 };
 
 constexpr const char* to_string(QpStatus s) {
@@ -22,6 +23,7 @@ constexpr const char* to_string(QpStatus s) {
     case QpStatus::NonFinite: return "non_finite";
     case QpStatus::Infeasible: return "infeasible";
     case QpStatus::InvalidInput: return "invalid_input";
+    case QpStatus::BudgetExhausted: return "budget_exhausted";
   }
   return "unknown";
 }

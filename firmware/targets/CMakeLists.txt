@@ -67,6 +67,21 @@ endfunction()
 rocket_target_test(target_units tests/test_units.cpp)
 rocket_target_test(target_landing tests/test_landing.cpp)
 
+# The tick contract under faults (docs/tick-contract.md): a test image with the fault hook compiled in and
+# its own controller instance (the flight images' controller objects have none). On the Cortex-M7 every
+# tick of every scenario is checked against ROCKET_TICK_COST_LIMIT instructions.
+if(ROCKET_TARGET_BOARD STREQUAL "mps2" AND NOT ROCKET_TARGET_FLOAT)
+  set(_tick_limit 4000000)
+else()
+  set(_tick_limit 0)
+endif()
+set(ROCKET_TICK_COST_LIMIT ${_tick_limit} CACHE STRING "[instructions] per-tick limit of target_faults (0: report only)")
+add_executable(target_faults tests/test_faults.cpp)
+target_link_libraries(target_faults PRIVATE rocket_target_board)
+target_compile_definitions(target_faults PRIVATE ROCKET_FAULT_INJECTION=1 ROCKET_TICK_COST_LIMIT=${ROCKET_TICK_COST_LIMIT})
+add_test(NAME target_faults COMMAND target_faults)
+set_tests_properties(target_faults PROPERTIES TIMEOUT 900 LABELS target)
+
 if(ROCKET_TARGET_BOARD STREQUAL "mps2" AND NOT ROCKET_TARGET_FLOAT)
   add_executable(rocket_pil_mps2 mps2/pil_main.cpp $<TARGET_OBJECTS:rocket_target_controller>)
   target_link_libraries(rocket_pil_mps2 PRIVATE rocket_target_board)

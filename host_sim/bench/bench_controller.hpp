@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 
 #include "host_sim/common/types.hpp"
 #include "host_sim/scenario/scenario.hpp"
@@ -19,7 +20,8 @@ struct BenchTick {
   std::uint64_t feedback_ns = 0;   // [ns] measurement -> command (controller telemetry)
   std::uint64_t prepare_ns = 0;    // [ns] shift + prepare for the next tick, after the command
   std::uint64_t step_ns = 0;       // [ns] whole step() (controller telemetry)
-  int qp_iterations = 0;           // IPM iterations this tick
+  int qp_iterations = 0;           // IPM iterations of the QP behind this tick's command
+  int tick_qp_iterations = 0;      // IPM iterations of the whole tick (feedback and preparation)
   const char* status = "";         // app::ControllerStatus name ("optimal", ...), static storage
 };
 
@@ -37,7 +39,9 @@ class BenchController {
   // Returns false when the initialization did not produce a usable plan (the first step then starts cold).
   bool reset(const Scenario& scenario, double tick_s);
 
-  BenchTick step(const Vec6& measurement);
+  // The tick at flight time t [s] (the scenario's QP faults of that time reach the controller through its
+  // fault hook); measurement empty: it did not arrive (a measurement fault).
+  BenchTick step(double t, const std::optional<Vec6>& measurement);
 
  private:
   struct Impl;

@@ -21,6 +21,7 @@
 
 #include "host_sim/bench/bench_controller.hpp"
 #include "host_sim/plant/plant_factory.hpp"
+#include "host_sim/sim/fault_schedule.hpp"
 
 namespace rocket::sim::bench {
 
@@ -254,9 +255,11 @@ BenchResult run_bench(const Scenario& scenario_in, const BenchOptions& o) {
   RealTimeSetup rt(o, c);
 
   double t_flight = 0.0;
+  MeasurementFaults measurement_faults(scenario.faults);
   const auto start_flight = [&]() {
     plant->reset(0.0, scenario.initial.state);
     if (!controller->reset(scenario, period_s)) ++r.init_failures;
+    measurement_faults = MeasurementFaults(scenario.faults);
     t_flight = 0.0;
     ++r.flights;
   };
@@ -269,9 +272,10 @@ BenchResult run_bench(const Scenario& scenario_in, const BenchOptions& o) {
   for (long k = 0; k < o.ticks; ++k) {
     sleep_until(deadline);
     const std::int64_t wake = now_ns();
-    const Vec6 measurement = plant->state();  // the state at this tick (what the sensors deliver)
+    // The state at this tick (what the sensors deliver), through the scenario's measurement faults.
+    const std::optional<Vec6> measurement = measurement_faults.apply(t_flight, plant->state());
     const std::int64_t t0 = now_ns();
-    const BenchTick tick = controller->step(measurement);
+    const BenchTick tick = controller->step(t_flight, measurement);
     const std::int64_t t1 = now_ns();
 
     TickRecord rec;
@@ -284,6 +288,7 @@ BenchResult run_bench(const Scenario& scenario_in, const BenchOptions& o) {
     rec.solve_us = static_cast<double>(t1 - t0) * 1e-3;
     rec.work_us = static_cast<double>(t1 - deadline) * 1e-3;
     rec.qp_iterations = tick.qp_iterations;
+    rec.tick_qp_iterations = tick.tick_qp_iterations;
     rec.status = tick.status;
     std::int64_t next = deadline + period_ns;
     if (t1 > next) {
@@ -316,8 +321,8 @@ BenchResult run_bench(const Scenario& scenario_in, const BenchOptions& o) {
   c.cpu_at_end = sched_getcpu();
   if (getloadavg(c.loadavg_end, 3) != 3) c.loadavg_end[0] = c.loadavg_end[1] = c.loadavg_end[2] = -1.0;
 
-  std::vector<double> wake, solve, fb, prep, work, iters;
-  for (std::vector<double>* v : {&wake, &solve, &fb, &prep, &work, &iters}) v->reserve(r.records.size());
+  std::vector<double> wake, solve, fb, prep, work, iters, tick_iters;
+  for (std::vector<double>* v : {&wake, &solve, &fb, &prep, &work, &iters, &tick_iters}) v->reserve(r.records.size());
   std::map<std::string, long> counts;
   std::vector<std::string> order;
   for (const TickRecord& rec : r.records) {
@@ -327,6 +332,7 @@ BenchResult run_bench(const Scenario& scenario_in, const BenchOptions& o) {
     prep.push_back(rec.prepare_us);
     work.push_back(rec.work_us);
     iters.push_back(static_cast<double>(rec.qp_iterations));
+    tick_iters.push_back(static_cast<double>(rec.tick_qp_iterations));
     if (counts[rec.status]++ == 0) order.emplace_back(rec.status);
   }
   r.wake_latency_us = summarize(std::move(wake));
@@ -335,6 +341,7 @@ BenchResult run_bench(const Scenario& scenario_in, const BenchOptions& o) {
   r.prepare_us = summarize(std::move(prep));
   r.work_us = summarize(std::move(work));
   r.qp_iterations = summarize(std::move(iters));
+  r.tick_qp_iterations = summarize(std::move(tick_iters));
   for (const std::string& s : order) r.status_counts.emplace_back(s, counts[s]);
   return r;
 }

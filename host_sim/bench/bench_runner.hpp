@@ -47,7 +47,8 @@ struct TickRecord {
   double solve_us = 0.0;            // [us] whole step(), timed by the runner (CLOCK_MONOTONIC)
   double work_us = 0.0;             // [us] deadline -> end of step() (latency + solve)
   bool miss = false;                // work not done by the next tick's deadline
-  int qp_iterations = 0;
+  int qp_iterations = 0;           // IPM iterations of the QP behind the command
+  int tick_qp_iterations = 0;      // IPM iterations of the whole tick (the work budget's unit)
   const char* status = "";          // controller status name
 };
 
@@ -87,6 +88,7 @@ struct BenchResult {
   Summary prepare_us;
   Summary work_us;
   Summary qp_iterations;
+  Summary tick_qp_iterations;  // IPM iterations of whole ticks (feedback and preparation)
   long deadline_misses = 0;
   long skipped_periods = 0;               // grid points skipped after misses
   int flights = 0;                        // flights started (restarts + 1)

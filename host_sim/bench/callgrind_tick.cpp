@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
   for (long k = 0; k < ticks; ++k) {
     const Vec6 x = plant->state();
     CALLGRIND_TOGGLE_COLLECT;
-    const bench::BenchTick tick = controller->step(x);
+    const bench::BenchTick tick = controller->step(t, x);
     CALLGRIND_TOGGLE_COLLECT;
     CALLGRIND_DUMP_STATS;
     optimal += tick.qp_iterations >= 0 ? 1 : 0;

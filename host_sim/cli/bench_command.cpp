@@ -81,6 +81,7 @@ ordered_json report_json(const bench::BenchResult& r, const bench::Histogram& so
                       {"prepare_us", summary_json(r.prepare_us)},
                       {"work_us", summary_json(r.work_us)},
                       {"qp_iterations", summary_json(r.qp_iterations)},
+                      {"tick_qp_iterations", summary_json(r.tick_qp_iterations)},
                       {"period_us", r.period_us},
                       {"skipped_periods", r.skipped_periods},
                       {"wall_s", r.wall_s},

@@ -2,6 +2,8 @@
 // plant in lockstep over the UART link; then the same controller natively for comparison.
 #include "host_sim/cli/pil_command.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -13,6 +15,7 @@
 #include "firmware/targets/common/target_formulation.hpp"
 #include "host_sim/cli/commands.hpp"
 #include "host_sim/cli/human_summary.hpp"
+#include "host_sim/pil/child_process_link.hpp"
 #include "host_sim/pil/native_twin.hpp"
 #include "host_sim/pil/pil_controller.hpp"
 #include "host_sim/pil/qemu_process.hpp"
@@ -35,6 +38,40 @@ constexpr int kReplyTimeoutMs = 30000;    // per tick (the emulator is slow, not
 std::string default_firmware() {
   if (const char* env = std::getenv("ROCKET_PIL_FIRMWARE")) return env;
   return std::string(ROCKET_SOURCE_DIR) + "/build/cortex-m7/firmware/targets/rocket_pil_mps2";
+}
+
+// The native twin executable (host_sim/CMakeLists.txt: rocket_pil_twin, the Linux flight loop with the
+// target's arithmetic): $ROCKET_PIL_TWIN, else beside this rocketsim. Empty when there is none.
+std::string twin_executable() {
+  if (const char* env = std::getenv("ROCKET_PIL_TWIN")) return env;
+  char self[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
+  if (n <= 0) return "";
+  std::string dir(self, static_cast<std::size_t>(n));
+  dir = dir.substr(0, dir.find_last_of('/'));
+  const std::string path = dir + "/rocket_pil_twin";
+  return ::access(path.c_str(), X_OK) == 0 ? path : "";
+}
+
+// The twin as a controller: the twin executable over its stdin / stdout (bit-identical to the target by
+// construction), or, without one, the same controller compiled into rocketsim (host arithmetic).
+struct Twin {
+  std::unique_ptr<pil::ChildProcessLink> link;
+  std::unique_ptr<Controller> controller;
+  std::string kind;  // "process" or "in_process"
+};
+Twin make_twin() {
+  Twin t;
+  const std::string exe = twin_executable();
+  if (!exe.empty()) {
+    t.link = std::make_unique<pil::ChildProcessLink>(exe);
+    t.controller = std::make_unique<pil::PilController>(*t.link, "native-twin", kReplyTimeoutMs);
+    t.kind = "process";
+  } else {
+    t.controller = pil::make_native_twin();
+    t.kind = "in_process";
+  }
+  return t;
 }
 
 // The target controller with the native twin fed the same measurements alongside (shadow): separates
@@ -60,6 +97,10 @@ class ShadowedTarget final : public Controller {
     }
     ++tick_;
     return out;
+  }
+  bool prepare(double t) override {
+    (void)shadow_.prepare(t);
+    return target_.prepare(t);  // the target prepares on its own after each command
   }
   std::string name() const override { return target_.name(); }
   double max_thrust_diff() const { return max_thrust_diff_; }  // [N]
@@ -104,8 +145,8 @@ int run_pil(const PilOptions& opt) {
   link.accept_one(20000);
   std::cerr << "rocketsim pil: target " << opt.target << " (" << elf << ") connected on 127.0.0.1:" << port << "\n";
   pil::PilController target(link, opt.target, kReplyTimeoutMs);
-  std::unique_ptr<Controller> shadow = pil::make_native_twin();
-  ShadowedTarget shadowed(target, *shadow);
+  Twin shadow = make_twin();
+  ShadowedTarget shadowed(target, *shadow.controller);
   std::unique_ptr<Plant> plant = make_plant(opt.plant, scenario);
   SimulationOptions sim_opt;
   sim_opt.controller_name = "rti";
@@ -119,18 +160,23 @@ int run_pil(const PilOptions& opt) {
   }
   qemu.stop();
 
-  // The native twin: same formulation and configuration path, host libm and compiler.
-  std::unique_ptr<Controller> twin = pil::make_native_twin();
+  // The native twin in a closed loop of its own: the same flight code and arithmetic on the host.
+  Twin twin = make_twin();
   std::unique_ptr<Plant> plant2 = make_plant(opt.plant, scenario);
-  const SimulationResult native = simulate(scenario, *twin, *plant2, sim_opt);
+  const SimulationResult native = simulate(scenario, *twin.controller, *plant2, sim_opt);
 
   const std::size_t n = std::min(pil_run.log.size(), native.log.size());
   double max_diff = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     max_diff = std::max(max_diff, (pil_run.log[i].state - native.log[i].state).cwiseAbs().maxCoeff());
   }
-  std::vector<double> instr;
-  for (const auto& t : target.telemetry()) instr.push_back(static_cast<double>(t.cost_total));
+  std::vector<double> instr, instr_feedback;
+  for (const auto& t : target.telemetry()) {
+    instr.push_back(static_cast<double>(t.cost_total));
+    instr_feedback.push_back(static_cast<double>(t.cost_feedback));
+  }
+  const double feedback_median = median_of(instr_feedback);
+  const double feedback_max = instr_feedback.empty() ? 0.0 : *std::max_element(instr_feedback.begin(), instr_feedback.end());
   const double instr_median = median_of(instr);
   const double instr_max = instr.empty() ? 0.0 : *std::max_element(instr.begin(), instr.end());
   const double instr_max_after_first =
@@ -143,6 +189,8 @@ int run_pil(const PilOptions& opt) {
   j["target"] = opt.target;
   j["instructions_per_tick"] = {{"median", instr_median}, {"max", instr_max},
                                 {"max_after_first_tick", instr_max_after_first}};
+  // Measurement to command (the command frame goes out before the preparation of the next tick).
+  j["instructions_per_feedback"] = {{"median", feedback_median}, {"max", feedback_max}};
   // The pre-flight solve (Initialize message, before the first tick; not a control tick).
   const comm::TelemetryMsg& pre = target.preflight();
   const auto pre_status = static_cast<mpc::SqpStatus>(pre.sqp_status);
@@ -159,7 +207,7 @@ int run_pil(const PilOptions& opt) {
                                   {"status_mismatches", shadowed.status_mismatches()},
                                   {"first_divergence_tick", shadowed.first_divergence_tick()},
                                   {"first_status_mismatch_tick", shadowed.first_status_mismatch_tick()}};
-  j["native"] = {{"outcome", to_string(native.report.outcome)}, {"ticks", native.report.ticks}};
+  j["native"] = {{"outcome", to_string(native.report.outcome)}, {"ticks", native.report.ticks}, {"twin", twin.kind}};
   j["formulation"] = {{"horizon", targets::kTargetHorizon}, {"substeps", targets::kTargetSubsteps},
                       {"interval", targets::target_landing_config<double>().interval}};
   const double cycles = instr_median * kAssumedCpi;

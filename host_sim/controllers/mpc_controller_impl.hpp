@@ -31,6 +31,10 @@ class MpcController final : public Controller {
     const mpc::OcpConfig<T> ocp = ocp_config_from_scenario<T>(scenario, landing_);
     app::ControllerSettings<T> settings;
     settings.mode = mode_;
+    if (mode_ == app::SolverMode::FullSqp) {  // to convergence every tick: the full mode's own budget
+      settings.tick_sqp_iterations = mpc::SqpSettings<T>{}.max_iterations;
+      settings.tick_qp_iterations = 1000;
+    }
     settings.tick = static_cast<T>(1.0 / scenario.simulation.rate_hz);
     settings.estimator = estimator_settings_from_scenario<T>(scenario.estimator);
     // The scenario's [faults] reach the controller through its clock and its fault hook only.
@@ -49,15 +53,18 @@ class MpcController final : public Controller {
     (void)fc_->initialize(scenario.initial.state.template cast<T>(), settings.init_sqp_iterations);
   }
 
+  // The command (feedback); the simulator calls prepare() once it has gone out.
   ControllerOutput step(double t, const Vec6& measurement) override {
     begin_tick(t);
-    return output(fc_->step(measurement.cast<T>()));
+    return output(fc_->feedback(measurement.cast<T>()));
   }
 
   std::optional<ControllerOutput> step_without_measurement(double t) override {
     begin_tick(t);
-    return output(fc_->step_without_measurement());
+    return output(fc_->feedback_without_measurement());
   }
+
+  bool prepare(double /*t*/) override { return fc_->prepare().overrun; }
 
   std::string name() const override { return name_; }
 
@@ -88,6 +95,7 @@ class MpcController final : public Controller {
     out.cost = static_cast<double>(o.telemetry.cost);
     out.kkt = static_cast<double>(o.telemetry.kkt);
     out.overrun = o.telemetry.overrun;
+    out.feedback_fallback = o.telemetry.feedback_qp;
     if (fc_->settings().estimator.enabled) {
       EstimatorTelemetry e;
       e.disturbance = o.telemetry.estimate.disturbance.template cast<double>();

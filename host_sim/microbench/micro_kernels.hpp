@@ -244,12 +244,18 @@ void bm_qp(benchmark::State& st) {
 
 template <typename T, typename Dims>
 void bm_prepare(benchmark::State& st) {
-  auto solver = std::make_unique<mpc::SqpSolver<T, Dims>>(*sample_for<T, Dims>(st).solver);
+  const Sample<T, Dims>& s = sample_for<T, Dims>(st);
+  auto solver = std::make_unique<mpc::SqpSolver<T, Dims>>(*s.solver);
+  int it = 0;
   for (auto _ : st) {
-    const mpc::SqpStatus status = solver->prepare();
+    st.PauseTiming();
+    *solver = *s.solver;
+    st.ResumeTiming();
+    const mpc::SqpStatus status = solver->prepare(s.solver->predicted_state());
     benchmark::DoNotOptimize(status);
-    benchmark::ClobberMemory();
+    it = solver->stats().qp_iterations;
   }
+  st.counters["qp_it"] = it;
 }
 
 // feedback() on the prepared sample (the solver is restored, untimed, before every call).
@@ -269,7 +275,8 @@ void bm_feedback(benchmark::State& st) {
   st.counters["qp_it"] = it;
 }
 
-// One RTI tick as the flight controller runs it: feedback(x), shift(tick), prepare().
+// One RTI tick as the flight controller runs it: feedback(x), shift(tick), prepare(x_predicted) (here the
+// plan's own state at the next tick).
 template <typename T, typename Dims>
 void bm_rti_tick(benchmark::State& st, const Sample<T, Dims>& s) {
   auto solver = std::make_unique<mpc::SqpSolver<T, Dims>>(*s.solver);
@@ -282,7 +289,7 @@ void bm_rti_tick(benchmark::State& st, const Sample<T, Dims>& s) {
     const mpc::SqpStatus fs = solver->feedback(s.x_next);
     benchmark::DoNotOptimize(fs);
     solver->shift(dt);
-    const mpc::SqpStatus ps = solver->prepare();
+    const mpc::SqpStatus ps = solver->prepare(solver->states()[0]);
     benchmark::DoNotOptimize(ps);
     it = solver->stats().qp_iterations;
   }

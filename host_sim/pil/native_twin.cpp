@@ -25,7 +25,7 @@ class NativeTwin final : public Controller {
 
   ControllerOutput step(double /*t*/, const Vec6& measurement) override {
     const model::State<double> x = measurement;
-    const app::ControlOutput<double> o = fc_->step(x);
+    const app::ControlOutput<double> o = fc_->feedback(x);
     ControllerOutput out;
     out.thrust = o.command.thrust;
     out.nozzle = o.command.nozzle;
@@ -35,6 +35,8 @@ class NativeTwin final : public Controller {
     out.kkt = o.telemetry.kkt;
     return out;
   }
+
+  bool prepare(double /*t*/) override { return fc_->prepare().overrun; }
 
   std::string name() const override { return "native-target-formulation"; }
 

@@ -28,13 +28,15 @@ struct ControllerOutput {
   double nozzle = 0.0;        // [rad] commanded nozzle angle theta
   std::string status = "ok";  // solver status, counted in the report's status_counts (e.g. "solved")
   int iterations = 0;         // solver iterations this tick
-  // [us] solver time as measured by the controller itself (NaN = not reported). The simulator separately
-  // times the whole step() call with std::chrono::steady_clock; that is the report's solve_us.
+  // [us] measurement-to-command time as measured by the controller itself (NaN = not reported). The
+  // simulator separately times step() and prepare() with std::chrono::steady_clock: the report's
+  // feedback_us, prepare_us and (their sum) solve_us.
   double solve_us = std::numeric_limits<double>::quiet_NaN();
   std::optional<Vec6> predicted_next;                      // predicted state one control period ahead (for the log)
   double cost = std::numeric_limits<double>::quiet_NaN();  // objective value (NaN = n/a)
   double kkt = std::numeric_limits<double>::quiet_NaN();   // KKT / optimality residual (NaN = n/a)
   bool overrun = false;  // the controller's own clock says the tick took longer than its period
+  bool feedback_fallback = false;  // advanced-step RTI: the command needed a QP at the measurement
   std::optional<EstimatorTelemetry> estimator;  // empty: no navigation filter
 };
 
@@ -49,6 +51,10 @@ class Controller {
   // Command for the tick at t [s] when no measurement arrived. Empty: this controller has no such path, and
   // the simulator holds the last command (status "measurement_missing").
   virtual std::optional<ControllerOutput> step_without_measurement(double t);
+  // After the command of the tick at t went out: the controller's preparation for the next tick (default:
+  // none). The simulator times it apart from step(). True: the controller's own clock says the whole tick
+  // (step + prepare) took longer than its period.
+  virtual bool prepare(double t);
   virtual std::string name() const = 0;
 };
 

@@ -70,6 +70,9 @@ nlohmann::ordered_json to_json(const SimulationReport& r) {
   j["thrust_impulse"] = r.thrust_impulse;
   j["fuel_used"] = r.fuel_used ? nlohmann::ordered_json(*r.fuel_used) : nlohmann::ordered_json(nullptr);
   j["solve_us"] = stats_json(r.solve_us);
+  j["feedback_us"] = stats_json(r.feedback_us);
+  j["prepare_us"] = stats_json(r.prepare_us);
+  j["feedback_fallbacks"] = r.feedback_fallbacks;
   j["iterations"] = stats_json(r.iterations);
   j["status_counts"] = nlohmann::ordered_json::object();
   for (const auto& [status, count] : r.status_counts) {

@@ -74,7 +74,10 @@ struct SimulationReport {
   double thrust_impulse = 0.0;               // [N s] integral of the thrust the plant applied, until touchdown
   std::optional<double> fuel_used;           // [kg] propellant burnt (empty: the plant burns none)
   std::optional<bool> upright_after_contact;  // stayed upright touchdown.upright_time after contact (chipmunk)
-  SampleStats solve_us;                      // [us] wall time of Controller::step (steady_clock)
+  SampleStats solve_us;                      // [us] wall time of a tick's computation: feedback + preparation
+  SampleStats feedback_us;                   // [us] wall time of Controller::step (measurement -> command)
+  SampleStats prepare_us;                    // [us] wall time of Controller::prepare (after the command)
+  std::int64_t feedback_fallbacks = 0;       // ticks whose command needed a QP at the measurement
   SampleStats iterations;                    // solver iterations per tick
   std::map<std::string, std::int64_t> status_counts;
   double t_end = 0.0;                        // [s] simulated time at the end (touchdown time if any)

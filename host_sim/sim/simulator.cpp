@@ -78,6 +78,8 @@ SimulationResult simulate(const Scenario& scenario, Controller& controller, Plan
   std::deque<Vec2> pipeline(static_cast<std::size_t>(dist.delay_ticks), held);
   ActuatorModel actuators(dist, held);
   std::vector<double> step_us;
+  std::vector<double> feedback_us;
+  std::vector<double> prepare_us;
   std::vector<double> iterations;
   std::optional<Vec6> pred_err;
   Vec6 pred_err_sq = Vec6::Zero();  // sum of squared one-tick prediction errors
@@ -106,6 +108,8 @@ SimulationResult simulate(const Scenario& scenario, Controller& controller, Plan
     std::optional<ControllerOutput> maybe_out =
         received ? std::optional<ControllerOutput>(controller.step(t, *received)) : controller.step_without_measurement(t);
     const auto t1 = Clock::now();
+    const bool prepare_late = controller.prepare(t);  // after the command went out
+    const auto t2 = Clock::now();
     if (!maybe_out) {  // no measurement, and the controller has no path for that: hold the last command
       maybe_out.emplace();
       maybe_out->thrust = held(gen::kThrust);
@@ -113,9 +117,13 @@ SimulationResult simulate(const Scenario& scenario, Controller& controller, Plan
       maybe_out->status = "measurement_missing";
     }
     const ControllerOutput& out = *maybe_out;
-    rep.overruns += out.overrun ? 1 : 0;
-    rec.overrun = out.overrun;
-    rec.step_us = std::chrono::duration<double, std::micro>(t1 - t0).count();
+    rec.overrun = out.overrun || prepare_late;
+    rep.overruns += rec.overrun ? 1 : 0;
+    rec.feedback_us = std::chrono::duration<double, std::micro>(t1 - t0).count();
+    rec.prepare_us = std::chrono::duration<double, std::micro>(t2 - t1).count();
+    rec.step_us = rec.feedback_us + rec.prepare_us;
+    rec.feedback_fallback = out.feedback_fallback;
+    rep.feedback_fallbacks += out.feedback_fallback ? 1 : 0;
 
     rec.command = Vec2(out.thrust, out.nozzle);
     rec.status = out.status;
@@ -155,6 +163,8 @@ SimulationResult simulate(const Scenario& scenario, Controller& controller, Plan
     ++rep.ticks;
     ++rep.status_counts[rec.status];
     step_us.push_back(rec.step_us);
+    feedback_us.push_back(rec.feedback_us);
+    prepare_us.push_back(rec.prepare_us);
     iterations.push_back(static_cast<double>(rec.iterations));
 
     if (!adv.touched_down && rec.predicted_next) {
@@ -207,6 +217,8 @@ SimulationResult simulate(const Scenario& scenario, Controller& controller, Plan
   }
   rep.min_height = plant.min_lowest_point_height();
   rep.solve_us = compute_stats(std::move(step_us));
+  rep.feedback_us = compute_stats(std::move(feedback_us));
+  rep.prepare_us = compute_stats(std::move(prepare_us));
   rep.iterations = compute_stats(std::move(iterations));
   rep.t_end = plant.time();
   rep.fuel_used = plant.fuel_used();

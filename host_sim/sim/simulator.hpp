@@ -37,7 +37,10 @@ struct TickRecord {
   std::optional<Vec6> predicted_next;  // controller's prediction of the state at t + 1/rate
   std::string status;
   int iterations = 0;
-  double step_us = 0.0;    // [us] wall time of Controller::step
+  double step_us = 0.0;      // [us] wall time of the tick's computation: feedback_us + prepare_us
+  double feedback_us = 0.0;  // [us] wall time of Controller::step (measurement -> command)
+  double prepare_us = 0.0;   // [us] wall time of Controller::prepare (after the command)
+  bool feedback_fallback = false;  // the controller's command needed a QP at the measurement
   double solver_us = 0.0;  // [us] controller-reported solver time (NaN = not reported)
   double cost = 0.0;
   double kkt = 0.0;

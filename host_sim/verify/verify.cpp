@@ -50,6 +50,7 @@ class SamplingRti final : public sim::Controller {
     MonotonicClock clock;
     clock.now_ns = &steady_ns;
     fc_->configure(ocp, mpc::SqpSettings<double>{}, settings, clock);
+    (void)fc_->initialize(scenario.initial.state, settings.init_sqp_iterations);  // as the "rti" controller
     next_ = 0;
   }
 
@@ -58,6 +59,7 @@ class SamplingRti final : public sim::Controller {
       ++next_;
       auto plan = std::make_unique<Sqp>(fc_->solver());
       mpc::SqpStatus st = plan->feedback(measurement);  // what the controller does at this tick
+      plan->apply_feedback_correction();                // the whole plan, not only its first input
       if (!mpc::usable(st)) {  // first tick (or no prepared plan): the controller's cold start
         plan->cold_start(measurement);
         st = plan->solve(measurement, init_iterations_);

@@ -1,8 +1,10 @@
 // Fault injection into the flight controller (docs/faults.md): measurement faults (NaN, Inf, out of range,
 // frozen, missing, outliers), solver faults through the test-only hook (iteration cap, failure, non-finite data,
 // a run of failures into the safe law), timing faults through the injected clock (overrun, jumps both ways).
-// Every tick of every case: a finite command inside the actuator box; during the fault the status names it;
-// after it the controller is back on its own solve within the stated number of ticks.
+// Every tick of every case: a finite command inside the actuator box, and the tick's work (feedback and
+// preparation) within its budget (docs/tick-contract.md); during the fault the status names it; after it the
+// controller is back on its own solve within the stated number of ticks. With the advanced-step RTI a
+// tick's QP is solved in its preparation, so a solver fault shows in the status of the next tick.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -83,7 +85,10 @@ struct Faults : ::testing::Test {
     EXPECT_GE(o.command.thrust, v.thrust_min);
     EXPECT_LE(o.command.thrust, v.thrust_max);
     EXPECT_LE(std::fabs(o.command.nozzle), v.nozzle_max);
-    max_qp_iterations = std::max(max_qp_iterations, o.telemetry.qp_iterations);
+    const ControllerSettings<T>& s = controller().settings();
+    EXPECT_LE(o.telemetry.tick_qp_iterations, s.tick_qp_iterations);
+    EXPECT_LE(o.telemetry.tick_sqp_iterations, s.tick_sqp_iterations);
+    max_qp_iterations = std::max(max_qp_iterations, o.telemetry.tick_qp_iterations);
     advance(o);
     return o;
   }
@@ -199,11 +204,13 @@ TEST_F(Faults, QpForcedToItsIterationCapGivesASuboptimalPlanOfBoundedWork) {
   fly_nominal(10);
   const mpc::SqpSettings<T> sqp{};
   script.fault = QpFault::IterationCap;
+  EXPECT_TRUE(on_own_solve(nominal().status));  // its command was prepared before the fault
   for (int i = 0; i < 5; ++i) {
     const auto o = nominal();
     EXPECT_EQ(o.status, ControllerStatus::SuboptimalSolve) << to_string(o.status);
     EXPECT_EQ(o.telemetry.sqp_status, mpc::SqpStatus::QpMaxIterations) << mpc::to_string(o.telemetry.sqp_status);
     EXPECT_EQ(o.telemetry.qp_iterations, sqp.rti_qp_max_iterations);  // the cap, exactly: no retry is paid
+    EXPECT_FALSE(o.telemetry.feedback_qp);  // still the first-order correction of the (capped) prepared QP
   }
   EXPECT_GT(script.faulted_solves, 0);
   script.fault = QpFault::None;
@@ -213,11 +220,13 @@ TEST_F(Faults, QpForcedToItsIterationCapGivesASuboptimalPlanOfBoundedWork) {
 TEST_F(Faults, QpFailureFliesThePreviousPlan) {
   fly_nominal(10);
   script.fault = QpFault::Failure;
+  EXPECT_TRUE(on_own_solve(nominal().status));  // prepared before the fault; its preparation fails
   for (int i = 0; i < controller().settings().max_consecutive_failures; ++i) {
     const auto o = nominal();
     EXPECT_EQ(o.status, ControllerStatus::PreviousPlan) << to_string(o.status);
     EXPECT_EQ(o.telemetry.sqp_status, mpc::SqpStatus::QpFailed);
     EXPECT_EQ(o.telemetry.consecutive_failures, i + 1);
+    EXPECT_TRUE(o.telemetry.feedback_qp);  // nothing prepared: the QP at the measurement, within the budget
   }
   script.fault = QpFault::None;
   EXPECT_EQ(ticks_to_recover(), 1);
@@ -226,6 +235,7 @@ TEST_F(Faults, QpFailureFliesThePreviousPlan) {
 TEST_F(Faults, NonFiniteQpDataIsCaughtBeforeTheSolve) {
   fly_nominal(10);
   script.fault = QpFault::NonFiniteData;
+  EXPECT_TRUE(on_own_solve(nominal().status));
   for (int i = 0; i < 3; ++i) {
     const auto o = nominal();
     EXPECT_EQ(o.status, ControllerStatus::PreviousPlan) << to_string(o.status);
@@ -235,18 +245,48 @@ TEST_F(Faults, NonFiniteQpDataIsCaughtBeforeTheSolve) {
   EXPECT_EQ(ticks_to_recover(), 1);
 }
 
-TEST_F(Faults, RunOfFailuresReachesTheSafeLawAndTheControllerRecovers) {
+TEST_F(Faults, RunOfFailuresReachesTheSafeLawAndTheReinitializationIsSpreadOverTicks) {
   fly_nominal(10);
   script.fault = QpFault::Failure;
-  const int to_safe_law = controller().settings().max_consecutive_failures + 1;
+  const int to_safe_law = controller().settings().max_consecutive_failures + 2;  // +1: the prepared tick
   for (int i = 0; i < to_safe_law + 5; ++i) {
     const auto o = nominal();
-    EXPECT_EQ(o.status, i + 1 < to_safe_law ? ControllerStatus::PreviousPlan : ControllerStatus::SafeLaw)
-        << "tick " << i << ": " << to_string(o.status);
+    const ControllerStatus expected = i == 0 ? o.status
+                                      : i + 1 < to_safe_law ? ControllerStatus::PreviousPlan
+                                                            : ControllerStatus::SafeLaw;
+    EXPECT_EQ(o.status, expected) << "tick " << i << ": " << to_string(o.status);
+    if (i + 1 > to_safe_law) EXPECT_TRUE(o.telemetry.reinitializing) << "tick " << i;
   }
   script.fault = QpFault::None;
-  EXPECT_LE(ticks_to_recover(), controller().settings().recovery_ticks);
+  // Re-initializing: the safe law flies, each preparation takes its share of the SQP iterations.
+  int reinit_ticks = 0;
+  ControlOutput<T> o = nominal();
+  while (o.telemetry.reinitializing && reinit_ticks < 200) {
+    EXPECT_EQ(o.status, ControllerStatus::SafeLaw);
+    EXPECT_LE(o.telemetry.tick_sqp_iterations, controller().settings().reinit_sqp_iterations);
+    ++reinit_ticks;
+    o = nominal();
+  }
+  EXPECT_GE(reinit_ticks, 1);
+  EXPECT_LE(reinit_ticks, controller().settings().max_reinit_ticks);
+  EXPECT_LE(ticks_to_recover(), controller().settings().recovery_ticks + 1);
   fly_nominal(20);
+  RecordProperty("reinitialization_ticks", reinit_ticks);
+}
+
+TEST_F(Faults, WithoutPreflightTheFirstTicksReinitializeUnderTheSafeLawWithinTheBudget) {
+  controller().reset();
+  int reinit_ticks = 0;
+  ControlOutput<T> o = nominal();
+  EXPECT_TRUE(o.telemetry.reinitializing);
+  while (o.telemetry.reinitializing && reinit_ticks < 200) {
+    EXPECT_EQ(o.status, ControllerStatus::SafeLaw);
+    ++reinit_ticks;
+    o = nominal();
+  }
+  EXPECT_LE(reinit_ticks, controller().settings().max_reinit_ticks);
+  fly_nominal(20);
+  RecordProperty("reinitialization_ticks", reinit_ticks);
 }
 
 // --- Timing ---------------------------------------------------------------------------------------------
@@ -278,6 +318,8 @@ TEST_F(Faults, ClockJumpingBackwardsGivesZeroDurationsNotWrappedOnes) {
 TEST_F(Faults, ClockJumpingForwardEndsAFullSqpSolveAtTheBudget) {
   ControllerSettings<T> s;
   s.mode = SolverMode::FullSqp;
+  s.tick_qp_iterations = 1000;
+  s.tick_sqp_iterations = 50;
   s.budget_ns = 50'000'000;  // 50 ms
   configure(s);
   for (int i = 0; i < 3; ++i) EXPECT_TRUE(on_own_solve(nominal().status));
@@ -290,20 +332,38 @@ TEST_F(Faults, ClockJumpingForwardEndsAFullSqpSolveAtTheBudget) {
   EXPECT_EQ(ticks_to_recover(), 1);
 }
 
-TEST_F(Faults, WorstQpWorkOfAnRtiTickUnderFaultsIsTheRetryBound) {
-  // Every fault above, one after the other, in RTI mode: no tick exceeds the RTI cap plus one cold retry
-  // (docs/faults.md; the re-initialization after the safe law is counted separately below).
-  const mpc::SqpSettings<T> sqp{};
+TEST_F(Faults, ClockJumpingForwardStopsTheRtiQpInsideItsIterations) {
+  ControllerSettings<T> s;
+  s.budget_ns = 10'000'000;  // 10 ms of the 20 ms tick
+  configure(s);
+  fly_nominal(5);
+  fake.jump = 1'000'000'000;  // one second forward, inside the tick's preparation (after a few readings)
+  fake.jump_at_call = 8;
+  const auto late = nominal();
+  EXPECT_TRUE(late.telemetry.overrun);
+  EXPECT_TRUE(on_own_solve(late.status));
+  const auto o = nominal();  // flies the plan of the QP the deadline stopped
+  EXPECT_EQ(o.telemetry.sqp_status, mpc::SqpStatus::BudgetExhausted) << mpc::to_string(o.telemetry.sqp_status);
+  EXPECT_EQ(o.telemetry.qp_status, qp::QpStatus::BudgetExhausted) << qp::to_string(o.telemetry.qp_status);
+  EXPECT_LT(o.telemetry.qp_iterations, mpc::SqpSettings<T>{}.rti_qp_max_iterations);
+  EXPECT_EQ(o.status, ControllerStatus::SuboptimalSolve);
+  EXPECT_EQ(ticks_to_recover(), 1);
+}
+
+TEST_F(Faults, EveryTickOfEveryFaultStaysWithinTheTickBudget) {
+  // Every solver fault, one after the other, long enough to reach the safe law and re-initialize: no tick
+  // (the check in tick()) exceeds the budget, retries and re-initialization included.
   fly_nominal(5);
   for (QpFault f : {QpFault::IterationCap, QpFault::Failure, QpFault::NonFiniteData}) {
     script.fault = f;
-    for (int i = 0; i < 3; ++i) {
-      const auto o = nominal();
-      EXPECT_LE(o.telemetry.qp_iterations, sqp.rti_qp_max_iterations + sqp.cold_qp_max_iterations) << to_string(f);
-    }
+    for (int i = 0; i < controller().settings().max_consecutive_failures + 4; ++i) (void)nominal();
     script.fault = QpFault::None;
+    EXPECT_LE(ticks_to_recover(controller().settings().max_reinit_ticks + 2),
+              controller().settings().max_reinit_ticks + 1)
+        << to_string(f);
     fly_nominal(3);
   }
+  EXPECT_LE(max_qp_iterations, controller().settings().tick_qp_iterations);
   RecordProperty("max_qp_iterations_per_tick", max_qp_iterations);
 }
 

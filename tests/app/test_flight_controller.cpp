@@ -50,17 +50,28 @@ struct Fixture : ::testing::Test {
   model::State<T> x;
 };
 
-TEST_F(Fixture, FirstTickConvergesAndCommandsAreBounded) {
-  for (int i = 0; i < 20; ++i) {
+TEST_F(Fixture, WithoutPreflightTheSafeLawFliesWhileThePlanIsInitializedOverTicks) {
+  int reinit = 0;
+  for (int i = 0; i < 80; ++i) {
     const auto o = controller().step(x);
     expect_bounded(o);
-    EXPECT_TRUE(o.status == ControllerStatus::Optimal || o.status == ControllerStatus::SuboptimalSolve)
-        << to_string(o.status);
+    EXPECT_LE(o.telemetry.tick_qp_iterations, controller().settings().tick_qp_iterations);
+    if (o.telemetry.reinitializing) {
+      ++reinit;
+      EXPECT_EQ(o.status, ControllerStatus::SafeLaw);
+      EXPECT_EQ(reinit, i + 1);  // only the first ticks
+    } else {
+      EXPECT_TRUE(o.status == ControllerStatus::Optimal || o.status == ControllerStatus::SuboptimalSolve)
+          << "tick " << i << ": " << to_string(o.status);
+    }
     advance(o);
   }
+  EXPECT_GE(reinit, 1);
+  EXPECT_LE(reinit, controller().settings().max_reinit_ticks);
 }
 
 TEST_F(Fixture, InvalidMeasurementsNeverReachTheSolverAndTheLoopRecovers) {
+  ASSERT_TRUE(mpc::usable(controller().initialize(x, controller().settings().init_sqp_iterations)));
   for (int i = 0; i < 5; ++i) advance(controller().step(x));
   const T nan = std::numeric_limits<T>::quiet_NaN();
   const T inf = std::numeric_limits<T>::infinity();
@@ -162,7 +173,7 @@ TEST_F(FilterFixture, NoHeapAllocationPerTickWithTheFilter) {
 }
 
 TEST_F(Fixture, NoHeapAllocationPerTick) {
-  advance(controller().step(x));  // first tick: cold start
+  for (int i = 0; i < 60; ++i) advance(controller().step(x));  // through the re-initialization
   const long n = rocket::test::allocations_during([&] {
     for (int i = 0; i < 50; ++i) advance(controller().step(x));
     model::State<T> nan_state = x;

@@ -7,6 +7,7 @@ if(ROCKET_SANITIZE)
   target_sources(test_envelope_landing PRIVATE $<TARGET_OBJECTS:rocket_landing_f64_unsanitized>)
 endif()
 rocket_add_test(test_full_sqp SOURCES test_full_sqp.cpp LIBS rocket_landing_f64 COST 50)
+rocket_add_test(test_advanced_step SOURCES test_advanced_step.cpp LIBS rocket_landing_f64 COST 5)
 rocket_add_test(test_symmetric_eigen SOURCES test_symmetric_eigen.cpp)
 rocket_add_test(test_ocp_qp_builder SOURCES test_ocp_qp_builder.cpp)
 # Measurement, not a test: full-mode SQP cold starts across the envelope (docs/design.md, "The SQP").

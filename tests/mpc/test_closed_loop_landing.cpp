@@ -7,6 +7,7 @@
 #include <set>
 #include <string>
 
+#include "firmware/app/controller_settings.hpp"
 #include "host_sim/controllers/registry.hpp"
 #include "host_sim/plant/plant_factory.hpp"
 #include "host_sim/scenario/scenario.hpp"
@@ -96,14 +97,29 @@ TEST(ClosedLoopLanding, ReferenceScenarioThroughEveryFaultClass) {
   EXPECT_EQ(statuses(r, 5.0 + tick, 5.5), rejected);  // the window's first reading is new, its repeats are not
   EXPECT_EQ(statuses(r, 7.0, 7.4), rejected);
   EXPECT_EQ(statuses(r, 9.0, 9.2), rejected);
-  EXPECT_EQ(statuses(r, 11.0, 11.0 + 5 * tick), std::set<std::string>{"previous_plan"});
-  EXPECT_EQ(statuses(r, 11.0 + 5 * tick, 11.3), std::set<std::string>{"safe_law"});
-  EXPECT_EQ(statuses(r, 13.0, 13.5), std::set<std::string>{"suboptimal"});
-  EXPECT_EQ(statuses(r, 15.0, 15.06), std::set<std::string>{"previous_plan"});
-  // Recovery: the first tick after each window flies the controller's own solve.
-  for (const double end : {3.3, 4.1, 5.5, 7.4, 9.2, 11.3, 13.5, 15.06}) {
+  // A QP fault hits the preparation of its tick, so its status shows from the next tick on. A failed
+  // preparation leaves nothing prepared: the first tick after the window solves at its measurement.
+  EXPECT_EQ(statuses(r, 11.0 + tick, 11.0 + 6 * tick), std::set<std::string>{"previous_plan"});
+  EXPECT_EQ(statuses(r, 11.0 + 6 * tick, 11.3 + tick), std::set<std::string>{"safe_law"});
+  EXPECT_EQ(statuses(r, 13.0 + tick, 13.5 + tick), std::set<std::string>{"suboptimal"});
+  EXPECT_EQ(statuses(r, 15.0 + tick, 15.06), std::set<std::string>{"previous_plan"});
+  // Recovery: the first tick after each window flies the controller's own solve; after the safe law, the
+  // first tick after the re-initialization, spread over at most max_reinit_ticks preparations.
+  for (const double end : {3.3, 4.1, 5.5, 7.4, 9.2, 13.5 + tick, 15.06}) {
     EXPECT_TRUE(own_solve(statuses(r, end, end + tick))) << "after the window ending at " << end << " s";
   }
+  const int max_reinit = app::ControllerSettings<double>{}.max_reinit_ticks;
+  double recovered_at = -1.0;
+  for (const TickRecord& t : r.log) {
+    if (t.t + 1e-9 >= 11.3 && (t.status == "solved" || t.status == "suboptimal")) {
+      recovered_at = t.t;
+      break;
+    }
+  }
+  EXPECT_GE(recovered_at, 11.3 + tick);
+  EXPECT_LE(recovered_at, 11.3 + (max_reinit + 1) * tick);
+  EXPECT_EQ(statuses(r, 11.3, recovered_at), std::set<std::string>{"safe_law"});
+  RecordProperty("reinitialization_s", std::to_string(recovered_at - 11.3));
   // Every tick of the overrun window reads as late on the controller's clock; the tick whose clock jumps back
   // reads as taking no time. (Other ticks may overrun too on a slow build: the clock is the host's.)
   int late = 0;

@@ -45,7 +45,7 @@ std::vector<Sample> reference_descent(const std::vector<T>& times) {
   const T dt = 0.02;
   for (int tick = 0; tick < 1500 && out.size() < times.size(); ++tick) {
     if (tick > 0) rti->shift(dt);
-    EXPECT_EQ(rti->prepare(), SqpStatus::Solved);
+    EXPECT_TRUE(usable(rti->prepare(x)));
     EXPECT_TRUE(usable(rti->feedback(x)));
     const model::Input<T> u = rti->inputs()[0];
     if (std::fabs(static_cast<T>(tick) * dt - times[out.size()]) < 0.5 * dt) {

@@ -123,11 +123,12 @@ class PilLoop {
     t.cost_total = static_cast<std::uint32_t>(c1 - c0);
     t.cost_feedback = t.cost_total;
     t.sqp_status = static_cast<std::uint8_t>(st);
-    t.qp_status = static_cast<std::uint8_t>(flight_.solver().stats().qp_status);
-    t.qp_iterations = comm::saturate16(static_cast<std::uint32_t>(flight_.solver().stats().qp_iterations));
-    t.sqp_iterations = comm::saturate16(static_cast<std::uint32_t>(flight_.solver().stats().sqp_iterations));
-    t.kkt = static_cast<double>(flight_.solver().stats().kkt);
-    t.cost = static_cast<double>(flight_.solver().stats().objective);
+    const auto& stats = flight_.initialization_stats();
+    t.qp_status = static_cast<std::uint8_t>(stats.qp_status);
+    t.qp_iterations = comm::saturate16(static_cast<std::uint32_t>(stats.qp_iterations));
+    t.sqp_iterations = comm::saturate16(static_cast<std::uint32_t>(stats.sqp_iterations));
+    t.kkt = static_cast<double>(stats.kkt);
+    t.cost = static_cast<double>(stats.objective);
     send_telemetry(t);
   }
 
@@ -139,8 +140,9 @@ class PilLoop {
 
   // x: the measurement, or nullptr when none arrived (the controller flies its fallbacks).
   void step_and_reply(const model::State<T>* x, std::uint32_t tick, comm::LinkState link) {
+    // The command goes out before the preparation of the next tick.
     const std::uint64_t c0 = cost_counter();
-    const app::ControlOutput<T> o = x != nullptr ? flight_.step(*x) : flight_.step_without_measurement();
+    const app::ControlOutput<T> o = x != nullptr ? flight_.feedback(*x) : flight_.feedback_without_measurement();
     const std::uint64_t c1 = cost_counter();
     comm::CommandMsg cmd;
     cmd.tick = tick;
@@ -151,13 +153,14 @@ class PilLoop {
     std::uint8_t buf[comm::kMaxFrame];
     const std::size_t n = comm::encode_message(comm::MessageType::Command, tx_seq_++, cmd, buf, sizeof buf);
     link_.write(buf, n);
+    const std::uint64_t c2 = cost_counter();
+    (void)flight_.prepare();
+    const std::uint64_t c3 = cost_counter();
 
     comm::TelemetryMsg t;
     t.tick = tick;
-    const double feedback_fraction =
-        o.telemetry.total_ns > 0U ? static_cast<double>(o.telemetry.feedback_ns) / static_cast<double>(o.telemetry.total_ns) : 1.0;
-    t.cost_total = static_cast<std::uint32_t>(c1 - c0);
-    t.cost_feedback = static_cast<std::uint32_t>(feedback_fraction * static_cast<double>(c1 - c0));
+    t.cost_total = static_cast<std::uint32_t>((c1 - c0) + (c3 - c2));  // the tick's computation, the link excluded
+    t.cost_feedback = static_cast<std::uint32_t>(c1 - c0);
     t.sqp_status = static_cast<std::uint8_t>(o.telemetry.sqp_status);
     t.qp_status = static_cast<std::uint8_t>(o.telemetry.qp_status);
     t.measurement = static_cast<std::uint8_t>(o.telemetry.measurement);

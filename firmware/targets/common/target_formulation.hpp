@@ -56,13 +56,32 @@ mpc::OcpConfig<T> target_landing_config() {
 //   ~0.39 M instructions on the M7, the rest of a tick ~0.5 M, so the worst tick is ~4.4 M instructions
 //   and the median (7 iterations) 3.3 M; with the defaults 3.7 M median, 8.5 M worst. The reference
 //   landing and 14 of 16 envelope starts land the same either way (docs/targets.md, "The tick budget").
+// The tick budget of the flight computer (docs/tick-contract.md): a Cortex-M7 at 480 MHz and ~1.5 cycles
+// per instruction (double-precision FPv5 arithmetic is mostly single-issue) may spend kTickComputeShare of
+// each period on the controller's computation; the rest of a period is the I/O's and the margin's. The
+// computation is the rest of the tick (outside the IPM iterations: shift, linearization, filter,
+// feedback) plus the IPM iterations, each measured on the emulated M7 (target_faults, target_landing).
+inline constexpr double kCoreHz = 480.0e6;                    // [Hz]
+inline constexpr double kCyclesPerInstruction = 1.5;
+inline constexpr double kTickComputeShare = 0.625;            // 4 M of the 6.4 M instructions of a 20 ms tick
+inline constexpr double kInstructionsOutsideQp = 0.6e6;       // per tick, the worst path (re-initialization)
+inline constexpr double kInstructionsPerIpmIteration = 0.39e6;
+
+// IPM iterations a tick of period `tick` [s] may spend (at least 1).
+constexpr int target_tick_qp_iterations(double tick) {
+  const double instructions = kTickComputeShare * tick * kCoreHz / kCyclesPerInstruction;
+  const double n = (instructions - kInstructionsOutsideQp) / kInstructionsPerIpmIteration;
+  return n < 1.0 ? 1 : static_cast<int>(n);
+}
+
 // Controller settings of the flight images at control period `tick` [s]: the defaults with the navigation
-// filter on (docs/estimation.md).
+// filter on (docs/estimation.md) and the tick's work budget of the flight computer.
 template <typename T>
 app::ControllerSettings<T> target_controller_settings(T tick) {
   app::ControllerSettings<T> s;
   s.tick = tick;
   s.estimator.enabled = true;
+  s.tick_qp_iterations = target_tick_qp_iterations(static_cast<double>(tick));
   return s;
 }
 

@@ -97,7 +97,7 @@ void sqp_converges(targets::test::Harness& h) {
   TARGET_NEAR(h, (g_sqp.states()[0] - x0).cwiseAbs().maxCoeff(), 0.0, kEps * 600);
   // RTI on top of the converged plan: one QP, solved.
   g_sqp.shift(T(0.02));
-  TARGET_CHECK(h, g_sqp.prepare() == mpc::SqpStatus::Solved);
+  TARGET_CHECK(h, g_sqp.prepare(x0) == mpc::SqpStatus::Solved);
   TARGET_CHECK(h, g_sqp.feedback(x0) == mpc::SqpStatus::Solved);
   std::printf("sqp: status %s (qp %s), %d iterations, kkt %.3e, objective %.9e\n", mpc::to_string(st),
               qp::to_string(g_sqp.stats().qp_status), g_sqp.stats().sqp_iterations,

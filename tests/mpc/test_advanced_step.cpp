@@ -1,0 +1,130 @@
+// Advanced-step real-time iteration (SqpSolver, RtiScheme::AdvancedStep): the feedback is the first-order
+// correction of the QP prepared at the predicted state, exact at the predicted state, accurate to first order
+// near it, and a QP at the measurement (the fallback) outside settings.feedback_trust. Work budget of the QP.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "firmware/mpc/ocp_config.hpp"
+#include "firmware/mpc/ocp_dims.hpp"
+#include "firmware/mpc/sqp_solver.hpp"
+#include "host_sim/instances/landing_f64.hpp"
+
+namespace rocket::mpc {
+namespace {
+
+using T = double;
+using Dims = LandingOcpDims;
+using Solver = SqpSolver<T, Dims>;
+using State = model::State<T>;
+using Input = model::Input<T>;
+
+// The converged plan at the reference start, shifted one tick and prepared at the plan's own next state.
+struct Prepared : ::testing::Test {
+  static const Solver& prepared() {
+    static const std::unique_ptr<Solver> s = [] {
+      auto p = std::make_unique<Solver>();
+      p->configure(landing_config<T>(), SqpSettings<T>{});
+      State x0;
+      x0 << 100, 600, 1.04, 0, 0, 0;
+      p->cold_start(x0);
+      EXPECT_TRUE(usable(p->solve(x0, 30)));
+      p->shift(0.02);
+      EXPECT_TRUE(usable(p->prepare(p->states()[0])));
+      return p;
+    }();
+    return *s;
+  }
+  // The QP solved at x around the prepared linearization (the fallback path, forced by a zero trust region).
+  static Input qp_at(const State& x) {
+    auto s = std::make_unique<Solver>(prepared());
+    SqpSettings<T> settings = s->settings();
+    settings.feedback_trust.fill(T(0));
+    s->set_settings(settings);
+    EXPECT_TRUE(usable(s->feedback(x)));
+    EXPECT_TRUE(s->stats().feedback_qp);
+    return s->inputs()[0];
+  }
+  static Input tangential_at(const State& x) {
+    auto s = std::make_unique<Solver>(prepared());
+    EXPECT_TRUE(usable(s->feedback(x)));
+    EXPECT_FALSE(s->stats().feedback_qp);
+    EXPECT_EQ(s->stats().qp_iterations, prepared().stats().qp_iterations);  // no QP of its own
+    return s->inputs()[0];
+  }
+  // [N, rad] -> relative to the input ranges
+  static T input_distance(const Input& a, const Input& b) {
+    const auto& v = landing_config<T>().vehicle;
+    return std::fmax(std::fabs(a[0] - b[0]) / (v.thrust_max - v.thrust_min), std::fabs(a[1] - b[1]) / (2 * v.nozzle_max));
+  }
+};
+
+TEST_F(Prepared, FeedbackAtThePredictedStateIsThePreparedSolutionBitForBit) {
+  const State x_hat = prepared().predicted_state();
+  const Input u = tangential_at(x_hat);
+  EXPECT_EQ(u[0], prepared().inputs()[0][0]);
+  EXPECT_EQ(u[1], prepared().inputs()[0][1]);
+}
+
+TEST_F(Prepared, FeedbackIsTheQpSolutionToFirstOrder) {
+  const State x_hat = prepared().predicted_state();
+  State direction;
+  direction << 0.4, -0.3, 0.004, 0.1, -0.1, 0.004;  // [m, m, rad, m/s, m/s, rad/s]
+  const Input u_star = prepared().inputs()[0];
+  const T change = input_distance(qp_at(x_hat + direction), u_star);
+  ASSERT_GT(change, 1e-4);  // the perturbation moves the QP's solution
+  // The first-order correction captures most of that move, and its error shrinks faster than the step.
+  const T err1 = input_distance(tangential_at(x_hat + direction), qp_at(x_hat + direction));
+  const T err_half = input_distance(tangential_at(x_hat + 0.5 * direction), qp_at(x_hat + 0.5 * direction));
+  EXPECT_LT(err1, 0.2 * change);
+  EXPECT_LT(err_half, 0.5 * err1 + 1e-6);
+  RecordProperty("relative_change", std::to_string(change));
+  RecordProperty("relative_error", std::to_string(err1));
+}
+
+TEST_F(Prepared, OutsideTheTrustRegionFeedbackSolvesTheQpAtTheMeasurement) {
+  const State x_hat = prepared().predicted_state();
+  State far = x_hat;
+  far[gen::kX] += 2 * prepared().settings().feedback_trust[gen::kX];
+  auto s = std::make_unique<Solver>(prepared());
+  EXPECT_TRUE(usable(s->feedback(far)));
+  EXPECT_TRUE(s->stats().feedback_qp);
+  EXPECT_GT(s->stats().qp_iterations, 0);
+  EXPECT_EQ(s->states()[0], far);
+}
+
+TEST_F(Prepared, TheCorrectionOfTheWholePlanFollowsTheGainsAndKeepsTheInputsInTheBox) {
+  const State x_hat = prepared().predicted_state();
+  State dx;
+  dx << 1.0, -1.0, 0.02, 0.5, -0.5, 0.05;
+  auto s = std::make_unique<Solver>(prepared());
+  ASSERT_TRUE(usable(s->feedback(x_hat + dx)));
+  s->apply_feedback_correction();
+  const auto& v = landing_config<T>().vehicle;
+  for (const Input& u : s->inputs()) {
+    EXPECT_GE(u[0], v.thrust_min);
+    EXPECT_LE(u[0], v.thrust_max);
+    EXPECT_LE(std::fabs(u[1]), v.nozzle_max);
+  }
+  EXPECT_EQ(s->states()[0], State(x_hat + dx));
+  // Node 1 moved by the linearized dynamics of the correction (A_0 dx + B_0 du_0 of the prepared QP).
+  const auto& d = prepared().qp_data();
+  const Input du0 = s->inputs()[0] - prepared().inputs()[0];
+  const State expected = prepared().states()[1] + d.A[0] * dx + d.B[0] * du0;
+  EXPECT_LT((s->states()[1] - expected).cwiseAbs().maxCoeff(), 1e-6);
+}
+
+TEST_F(Prepared, TheQpTakesItsIterationsFromTheBudgetAndStopsWhenItIsEmpty) {
+  auto s = std::make_unique<Solver>(prepared());
+  s->shift(0.02);
+  WorkBudget b;
+  b.qp_iterations = 2;
+  const SqpStatus st = s->prepare(s->states()[0], b);
+  EXPECT_TRUE(st == SqpStatus::QpMaxIterations || st == SqpStatus::Solved) << to_string(st);
+  EXPECT_LE(s->stats().qp_iterations, 2);
+  EXPECT_EQ(b.qp_iterations, 2 - s->stats().qp_iterations);
+}
+
+}  // namespace
+}  // namespace rocket::mpc
