@@ -156,7 +156,10 @@ class FlightController {
     const std::uint64_t t0 = clock_.now();
     const int qp_before = budget_.qp_iterations;
     advance_plan();
-    if (initialized_) {
+    const bool budget_left = budget_.qp_iterations > 0 && !budget_.deadline.expired();
+    if (!budget_left) {
+      // Nothing left for a QP this tick: nothing is prepared, and the next feedback solves at its measurement.
+    } else if (initialized_) {
       if (settings_.mode == SolverMode::RealTimeIteration && have_prediction_) {
         r.sqp_status = solver_.prepare(prediction_, budget_);
         r.sqp_iterations = solver_.stats().sqp_iterations;
@@ -180,8 +183,9 @@ class FlightController {
 
   // Ticks that passed without this controller running (a lost frame the loop noticed from the tick count):
   // the filter (or the model's prediction) and the plan move forward under the last command, which the
-  // actuators held. More than kMaxCoastTicks: the estimate is forgotten and re-initialized from the next fix.
-  static constexpr int kMaxCoastTicks = 50;
+  // actuators held. More than kMaxCoastTicks (0.5 s at 50 Hz; their filter predictions are work of the next
+  // tick, docs/tick-contract.md): the estimate is forgotten and re-initialized from the next fix.
+  static constexpr int kMaxCoastTicks = 25;
   ROCKET_NOINLINE void coast(int ticks) {
     if (ticks <= 0) return;
     if (ticks > kMaxCoastTicks) {
@@ -194,11 +198,18 @@ class FlightController {
     pending_prepare_ = false;
     for (int i = 0; i < ticks; ++i) {
       if (filtering()) {
-        predict_with_filter(last_command_);
+        nav_.predict(last_command_);
       } else if (have_prediction_) {
         prediction_ = model::rk4_step<1>(prediction_, last_command_, params_, settings_.tick);
       }
-      advance_plan();
+    }
+    if (filtering()) {  // the MPC's model takes the estimates once, for the whole gap
+      apply_estimate();
+      prediction_ = nav_.estimate().state;
+    }
+    if (initialized_ || reinit_started_) {  // the plan moves over the whole gap in one shift
+      solver_.shift(static_cast<T>(ticks) * settings_.tick);
+      plan_age_ += ticks;
     }
     have_prediction_ = have_prediction_ && prediction_.allFinite();
     // The next feedback finds nothing prepared at this state: it prepares at the measurement, a fallback.

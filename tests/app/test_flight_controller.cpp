@@ -143,8 +143,9 @@ TEST_F(FilterFixture, CoastingThroughLostTicksKeepsTheEstimateOnThePlant) {
   for (int i = 0; i < 100; ++i) advance(controller().step(x));
   const auto o = controller().step(x);
   advance(o);                               // its own tick
-  for (int i = 0; i < 29; ++i) advance(o);  // 29 more on the held command, the controller not running
-  controller().coast(29);
+  const int lost = Controller::kMaxCoastTicks;  // the most it coasts through
+  for (int i = 0; i < lost; ++i) advance(o);    // on the held command, the controller not running
+  controller().coast(lost);
   const auto next = controller().step(x);
   EXPECT_EQ(next.telemetry.measurement, MeasurementStatus::Valid);
   EXPECT_LT(std::fabs(controller().navigation().estimate().state[1] - x[1]), 0.5);

@@ -64,7 +64,8 @@ mpc::OcpConfig<T> target_landing_config() {
 inline constexpr double kCoreHz = 480.0e6;                    // [Hz]
 inline constexpr double kCyclesPerInstruction = 1.5;
 inline constexpr double kTickComputeShare = 0.625;            // 4 M of the 6.4 M instructions of a 20 ms tick
-inline constexpr double kInstructionsOutsideQp = 0.6e6;       // per tick, the worst path (re-initialization)
+inline constexpr double kInstructionsOutsideQp = 1.2e6;       // per tick, the worst path: re-initialization,
+                                                              // 1.13 M measured (target_faults, reset)
 inline constexpr double kInstructionsPerIpmIteration = 0.39e6;
 
 // IPM iterations a tick of period `tick` [s] may spend (at least 1).

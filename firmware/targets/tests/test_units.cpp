@@ -113,7 +113,12 @@ void controller_ticks(targets::test::Harness& h) {
     return o.command.thrust >= v.thrust_min && o.command.thrust <= v.thrust_max &&
            std::fabs(o.command.nozzle) <= v.nozzle_max;
   };
+  // Without the pre-flight solve the first ticks fly the safe law while the plan is initialized.
   app::ControlOutput<T> o = g_flight.step(x0);
+  TARGET_CHECK(h, o.status == app::ControllerStatus::SafeLaw && o.telemetry.reinitializing);
+  TARGET_CHECK(h, in_box(o));
+  TARGET_CHECK(h, mpc::usable(g_flight.initialize(x0, app::ControllerSettings<T>{}.init_sqp_iterations)));
+  o = g_flight.step(x0);
   TARGET_CHECK(h, o.status == app::ControllerStatus::Optimal || o.status == app::ControllerStatus::SuboptimalSolve);
   TARGET_CHECK(h, in_box(o));
   State x = o.telemetry.predicted_next;  // the next measurement: the plant as the model predicts it
