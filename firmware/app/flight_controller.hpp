@@ -60,8 +60,6 @@ struct Telemetry {
 struct PrepareReport {
   mpc::SqpStatus sqp_status = mpc::SqpStatus::NotPrepared;  // prepared QP, or the re-initialization's solve
   int qp_iterations = 0;            // IPM iterations of the preparation
-  int sqp_iterations = 0;           // SQP iterations of the preparation (re-initialization)
-  int budget_left = 0;              // IPM iterations of the tick's budget left after it
   std::uint64_t prepare_ns = 0;     // [ns]
   bool reinitializing = false;      // still re-initializing after this preparation
   bool overrun = false;             // feedback + preparation took longer than the tick period
@@ -162,15 +160,12 @@ class FlightController {
     } else if (initialized_) {
       if (settings_.mode == SolverMode::RealTimeIteration && have_prediction_) {
         r.sqp_status = solver_.prepare(prediction_, budget_);
-        r.sqp_iterations = solver_.stats().sqp_iterations;
       }
     } else if (have_prediction_) {
       r.sqp_status = reinitialize_step();
-      r.sqp_iterations = solver_.stats().sqp_iterations;
     }
     r.reinitializing = !initialized_;
     r.qp_iterations = qp_before - budget_.qp_iterations;
-    r.budget_left = budget_.qp_iterations;
     const std::uint64_t t1 = clock_.now();
     r.prepare_ns = elapsed(t0, t1);
     r.overrun = elapsed(tick_start_, t1) > tick_ns();
@@ -392,13 +387,7 @@ class FlightController {
       plan_age_ = 0;
     }
     ++reinit_ticks_;
-    mpc::WorkBudget b = budget_;
-    b.sqp_iterations = settings_.reinit_sqp_iterations < budget_.sqp_iterations ? settings_.reinit_sqp_iterations
-                                                                                 : budget_.sqp_iterations;
-    const int sqp_before = b.sqp_iterations;
-    const mpc::SqpStatus st = solver_.solve(prediction_, b);
-    budget_.qp_iterations = b.qp_iterations;
-    budget_.sqp_iterations -= sqp_before - b.sqp_iterations;
+    const mpc::SqpStatus st = solver_.solve(prediction_, budget_, settings_.reinit_sqp_iterations);
     const bool converged = st == mpc::SqpStatus::Solved ||
                            (solver_.has_duals() && solver_.stats().kkt <= settings_.reinit_kkt && reinit_ticks_ > 1);
     if (mpc::usable(st) && command_finite() && (converged || reinit_ticks_ >= settings_.max_reinit_ticks)) {
@@ -467,10 +456,8 @@ class FlightController {
 
   // Clamp to the actuator box (a NaN becomes the hover command), fill telemetry.
   void finish(ControlOutput<T>& out, Input u, const State& x, std::uint64_t t_start, std::uint64_t t_feedback) {
-    const auto& v = ocp_.vehicle;
     if (!u.allFinite()) u << ocp_.hover_thrust(), T(0);
-    u[gen::kThrust] = mpc::clamp_to(u[gen::kThrust], v.thrust_min, v.thrust_max);
-    u[gen::kNozzle] = mpc::clamp_to(u[gen::kNozzle], -v.nozzle_max, v.nozzle_max);
+    mpc::clamp_to_actuators(u, ocp_.vehicle);
     out.command.thrust = u[gen::kThrust];
     out.command.nozzle = u[gen::kNozzle];
     last_command_ = u;

@@ -29,6 +29,13 @@ T clamp_to(T v, T lo, T hi) {
   return v < lo ? lo : (v > hi ? hi : v);
 }
 
+// u [N, rad] clamped to the vehicle's actuator box.
+template <typename T>
+void clamp_to_actuators(model::Input<T>& u, const model::VehicleParams<T>& v) {
+  u[gen::kThrust] = clamp_to(u[gen::kThrust], v.thrust_min, v.thrust_max);
+  u[gen::kNozzle] = clamp_to(u[gen::kNozzle], -v.nozzle_max, v.nozzle_max);
+}
+
 // Command [N, rad] for state s; always finite and inside the vehicle's input bounds for a finite s.
 template <typename T>
 model::Input<T> safe_law(const model::State<T>& s, const model::VehicleParams<T>& v, T pad_x,

@@ -186,7 +186,7 @@ class SqpSolver {
       const State dx = x - x_predicted_;
       Input u0 = u_[0] + qp_.feedback_gain0() * dx;
       if (!u0.allFinite()) return feedback_qp(x, budget);  // a degenerate factorization: no usable gain
-      clamp_input(u0);
+      clamp_to_actuators(u0, config_.vehicle);
       u_[0] = u0;
       x_[0] = x;
       correction_dx0_ = dx;
@@ -218,17 +218,19 @@ class SqpSolver {
     }
     for (std::size_t k = 1; k < Ns; ++k) {
       Input u = u_[k] + du_[k];
-      clamp_input(u);
+      clamp_to_actuators(u, config_.vehicle);
       u_[k] = u;
     }
     for (std::size_t k = 1; k <= Ns; ++k) x_[k] += dx_[k];
   }
 
-  // Full mode within a tick's budget: at most budget.sqp_iterations SQP iterations (and settings'
-  // max_iterations), QPs capped by budget.qp_iterations; BudgetExhausted when either or the deadline runs out.
-  [[nodiscard]] ROCKET_NOINLINE SqpStatus solve(const State& x0, WorkBudget& budget) {
-    const bool budget_caps = budget.sqp_iterations < settings_.max_iterations;
-    return solve_within(x0, budget_caps ? budget.sqp_iterations : settings_.max_iterations, budget_caps, budget);
+  // Full mode within a tick's budget: at most budget.sqp_iterations SQP iterations (and max_iterations when
+  // >= 0, and settings' max_iterations), QPs capped by budget.qp_iterations; BudgetExhausted when a cap below
+  // settings' max_iterations, the budget or the deadline runs out.
+  [[nodiscard]] ROCKET_NOINLINE SqpStatus solve(const State& x0, WorkBudget& budget, int max_iterations = -1) {
+    int cap = budget.sqp_iterations < settings_.max_iterations ? budget.sqp_iterations : settings_.max_iterations;
+    if (max_iterations >= 0 && max_iterations < cap) cap = max_iterations;
+    return solve_within(x0, cap, cap < settings_.max_iterations, budget);
   }
 
   // Full mode: SQP to the KKT tolerance with an L1-merit backtracking line search, without a work budget
@@ -406,12 +408,6 @@ class SqpSolver {
     stats_.sqp_iterations = 1;
     stats_.feedback_qp = settings_.rti_scheme == RtiScheme::AdvancedStep;
     return rti_qp(x, budget);
-  }
-
-  void clamp_input(Input& u) const {
-    const auto& v = config_.vehicle;
-    u[gen::kThrust] = clamp_to(u[gen::kThrust], v.thrust_min, v.thrust_max);
-    u[gen::kNozzle] = clamp_to(u[gen::kNozzle], -v.nozzle_max, v.nozzle_max);
   }
 
   // The QP returned a point and its last factorization needed no pivot replacement (the QP model is
