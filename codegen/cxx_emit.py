@@ -201,7 +201,9 @@ class Function:
         joined = "\n".join(used_text)
         for fn in ("abs", "cos", "pow", "sin", "sqrt"):
             if fn + "(" in joined:
-                pre.append("  using std::%s;" % fn)
+                # sin and cos: the firmware's own (firmware/common/trig.hpp), the same bits on every target
+                space = "::rocket::math" if fn in ("sin", "cos") else "std"
+                pre.append("  using %s::%s;" % (space, fn))
         for n in inputs:
             if not any(n + "[" in t for t in used_text):
                 pre.append("  static_cast<void>(%s);  // structurally unused" % n)
@@ -604,6 +606,8 @@ def emit_dynamics(source_label, input_hash):
         "//   alpha'' = -(r/I) F sin(theta) + d_alpha,  r = L/2, I = m L^2 / 12",
         "",
         "#include <cmath>",
+        "",
+        '#include "firmware/common/trig.hpp"',
         "",
         "namespace rocket::gen {",
         "",

@@ -8,6 +8,10 @@ target_compile_features(rocket_firmware INTERFACE cxx_std_17)
 # rocketsim); the cross-compiled images leave it out.
 if(NOT CMAKE_CROSSCOMPILING)
   target_compile_definitions(rocket_firmware INTERFACE ROCKET_FAULT_INJECTION=1)
+else()
+  # Flight images take the firmware's own sin/cos (firmware/common/trig.hpp): the same bits as their host
+  # twin (rocket_pil_twin), whatever the target's C library does.
+  target_compile_definitions(rocket_firmware INTERFACE ROCKET_PORTABLE_TRIG=1)
 endif()
 # Optimized builds force the QP's per-stage kernels and Eigen's small fixed-size kernels inline: the
 # IPM's fused stage loops are large functions in which GCC otherwise leaves many of them as calls

@@ -104,15 +104,16 @@ set_source_files_properties(pil/native_twin.cpp PROPERTIES COMPILE_OPTIONS "-ffp
 target_sources(rocketsim PRIVATE pil/child_process_link.cpp)
 # The PIL run's native twin (docs/targets.md, "Agreement"): the Linux flight loop of firmware/targets/linux
 # built for this host with the Cortex-M7 image's arithmetic: scalar (no auto-vectorization, Eigen's own
-# vectorization off, so the same order of sums), no FMA contraction, the x86-64 baseline instruction set;
-# what is left between it and the target is the C library's sin and cos (glibc here, picolibc there).
-# rocketsim pil runs it beside itself over pipes.
+# vectorization off, so the same order of sums), no FMA contraction, the x86-64 baseline instruction set,
+# and the firmware's own sin and cos (ROCKET_PORTABLE_TRIG, as in the flight images): a difference between
+# the two is a bug, never round-off. rocketsim pil runs it beside itself over pipes.
 add_executable(rocket_pil_twin ${PROJECT_SOURCE_DIR}/firmware/targets/linux/flight_main.cpp
                                ${PROJECT_SOURCE_DIR}/firmware/targets/common/target_controller.cpp)
 target_include_directories(rocket_pil_twin PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(rocket_pil_twin PRIVATE Eigen3::Eigen rocket_warnings)
 target_compile_features(rocket_pil_twin PRIVATE cxx_std_17)
-target_compile_definitions(rocket_pil_twin PRIVATE ROCKET_TARGET_BOARD_LINUX EIGEN_DONT_VECTORIZE ROCKET_STACK_BUDGET=16384U)
+target_compile_definitions(rocket_pil_twin PRIVATE ROCKET_TARGET_BOARD_LINUX EIGEN_DONT_VECTORIZE ROCKET_PORTABLE_TRIG=1
+                                                   ROCKET_STACK_BUDGET=16384U)
 target_compile_options(rocket_pil_twin PRIVATE -march=x86-64 -mtune=generic -fno-tree-vectorize -fno-tree-slp-vectorize
                                                -ffp-contract=off -fno-math-errno -fno-exceptions -fno-rtti)
 add_dependencies(rocketsim rocket_pil_twin)

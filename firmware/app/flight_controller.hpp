@@ -38,7 +38,7 @@ struct Telemetry {
   int qp_iterations = 0;
   T kkt = T(0);                     // scaled KKT residual reported by the SQP
   T cost = T(0);                    // NLP objective of the plan
-  model::State<T> predicted_next{}; // model prediction of the state one tick ahead under the command
+  model::State<T> predicted_next{}; // model prediction of the state one tick ahead under the command (prepare())
   std::uint64_t feedback_ns = 0;    // [ns] measurement -> command
   std::uint64_t prepare_ns = 0;     // [ns] preparation for the next tick, after the command (step() only)
   std::uint64_t total_ns = 0;       // [ns] feedback + preparation (step() only; else feedback_ns)
@@ -50,19 +50,25 @@ struct Telemetry {
   int consecutive_failures = 0;     // ticks in a row without a usable solve
   int consecutive_rejected = 0;     // ticks in a row without an accepted measurement
   // Navigation filter (settings.estimator.enabled; zero otherwise).
-  nav::NavEstimate<T> estimate{};   // after this tick's command: the state expected at the next tick, d, mass
+  nav::NavEstimate<T> estimate{};   // after this tick's command: the state expected at the next tick, d, mass (prepare())
   T nis = T(0);                     // normalized innovation squared of this tick's measurement (0: none used)
   int nis_rows = 0;                 // its degrees of freedom (0: no measurement corrected the filter this tick)
-  bool mass_excited = false;        // the thrust varied enough for the mass to be estimated
+  bool mass_excited = false;        // the thrust varied enough for the mass to be estimated (prepare())
 };
 
-// What the preparation phase of a tick did.
+// What the preparation phase of a tick did. It starts with the prediction of the next tick's state under the
+// command just sent (the filter's, or the model's), off the measurement-to-command path.
+template <typename T>
 struct PrepareReport {
   mpc::SqpStatus sqp_status = mpc::SqpStatus::NotPrepared;  // prepared QP, or the re-initialization's solve
   int qp_iterations = 0;            // IPM iterations of the preparation
   std::uint64_t prepare_ns = 0;     // [ns]
   bool reinitializing = false;      // still re-initializing after this preparation
   bool overrun = false;             // feedback + preparation took longer than the tick period
+  bool predicted = false;           // this preparation made the prediction below (it followed a feedback)
+  model::State<T> predicted_next{}; // the state expected at the next tick under the command sent
+  nav::NavEstimate<T> estimate{};   // the filter's estimate for the next tick (settings.estimator.enabled)
+  bool mass_excited = false;        // the thrust varied enough for the mass to be estimated
 };
 
 template <typename T>
@@ -123,6 +129,7 @@ class FlightController {
     reinit_started_ = false;
     reinit_ticks_ = 0;
     pending_prepare_ = false;
+    pending_prediction_ = false;
   }
 
   // Test-only (firmware/common/fault_hook.hpp; an empty type in flight images): faults injected into the QPs.
@@ -146,12 +153,20 @@ class FlightController {
 
   // The second half of a tick, after the command went out: the plan moves one tick forward and is prepared
   // for the next measurement (advanced step: the QP at the predicted state), or the re-initialization takes
-  // its next iterations; all from what the tick's budget has left. Does nothing without a feedback before it.
-  ROCKET_NOINLINE PrepareReport prepare() {
-    PrepareReport r;
+  // its next iterations; all from what the tick's budget has left. It begins with the prediction of the next
+  // tick's state under the command sent. Does nothing without a feedback before it.
+  ROCKET_NOINLINE PrepareReport<T> prepare() {
+    PrepareReport<T> r;
     if (!pending_prepare_) return r;
     pending_prepare_ = false;
     const std::uint64_t t0 = clock_.now();
+    predict_after_command();
+    r.predicted = true;
+    r.predicted_next = prediction_;
+    if (filtering()) {
+      r.estimate = nav_.estimate();
+      r.mass_excited = nav_.mass_excited();
+    }
     const int qp_before = budget_.qp_iterations;
     advance_plan();
     const bool budget_left = budget_.qp_iterations > 0 && !budget_.deadline.expired();
@@ -183,6 +198,7 @@ class FlightController {
   static constexpr int kMaxCoastTicks = 25;
   ROCKET_NOINLINE void coast(int ticks) {
     if (ticks <= 0) return;
+    predict_after_command();  // a feedback whose prepare() did not run: its own tick's prediction first
     if (ticks > kMaxCoastTicks) {
       nav_.reset();
       first_fix_ = true;
@@ -401,9 +417,11 @@ class FlightController {
     return st;
   }
 
-  // Opens a tick: its start time and its work budget.
+  // Opens a tick: its start time and its work budget. A loop that skipped the last tick's prepare() gets its
+  // prediction here (on this tick's measurement-to-command path: the cost of not preparing).
   std::uint64_t begin_tick() {
     const std::uint64_t t_start = clock_.now();
+    predict_after_command();
     budget_ = mpc::WorkBudget{};
     budget_.qp_iterations = settings_.tick_qp_iterations;
     budget_.sqp_iterations = settings_.tick_sqp_iterations;
@@ -414,7 +432,12 @@ class FlightController {
   }
 
   ControlOutput<T> with_preparation(ControlOutput<T> out) {
-    const PrepareReport r = prepare();
+    const PrepareReport<T> r = prepare();
+    if (r.predicted) {
+      out.telemetry.predicted_next = r.predicted_next;
+      out.telemetry.estimate = r.estimate;
+      out.telemetry.mass_excited = r.mass_excited;
+    }
     out.telemetry.prepare_ns = r.prepare_ns;
     out.telemetry.tick_qp_iterations = settings_.tick_qp_iterations - budget_.qp_iterations;
     out.telemetry.tick_sqp_iterations = settings_.tick_sqp_iterations - budget_.sqp_iterations;
@@ -454,7 +477,8 @@ class FlightController {
     ++plan_age_;
   }
 
-  // Clamp to the actuator box (a NaN becomes the hover command), fill telemetry.
+  // Clamp to the actuator box (a NaN becomes the hover command), fill telemetry. The prediction of the next
+  // tick's state from (x, u) waits for prepare(): it is not on the measurement-to-command path.
   void finish(ControlOutput<T>& out, Input u, const State& x, std::uint64_t t_start, std::uint64_t t_feedback) {
     if (!u.allFinite()) u << ocp_.hover_thrust(), T(0);
     mpc::clamp_to_actuators(u, ocp_.vehicle);
@@ -469,17 +493,24 @@ class FlightController {
     out.telemetry.cost = stats.objective;
     out.telemetry.consecutive_failures = failures_;
     out.telemetry.consecutive_rejected = rejected_;
-    if (filtering()) {
-      predict_with_filter(u);
-      out.telemetry.estimate = nav_.estimate();
-      out.telemetry.mass_excited = nav_.mass_excited();
-    } else {
-      prediction_ = model::rk4_step<1>(x, u, params_, settings_.tick);
-    }
-    out.telemetry.predicted_next = prediction_;
+    fed_back_state_ = x;
+    pending_prediction_ = true;
     out.telemetry.feedback_ns = elapsed(t_start, t_feedback);
     out.telemetry.total_ns = out.telemetry.feedback_ns;
     out.telemetry.overrun = out.telemetry.feedback_ns > tick_ns();
+  }
+
+  // The state expected at the next tick under the command just sent (last_command_): the filter flies it one
+  // tick forward and the MPC's model takes its estimates, or the model flies the state the command was
+  // computed from. Once per feedback.
+  void predict_after_command() {
+    if (!pending_prediction_) return;
+    pending_prediction_ = false;
+    if (filtering()) {
+      predict_with_filter(last_command_);
+    } else {
+      prediction_ = model::rk4_step<1>(fed_back_state_, last_command_, params_, settings_.tick);
+    }
     have_prediction_ = prediction_.allFinite();
   }
 
@@ -519,6 +550,8 @@ class FlightController {
   Input last_command_ = Input::Zero();  // [N, rad] the last command returned (held by the actuators)
   State last_valid_ = State::Zero();
   State prediction_ = State::Zero();  // model prediction of this tick's state, from the last tick and its command
+  State fed_back_state_ = State::Zero();  // the state the last command was computed from
+  bool pending_prediction_ = false;   // a command went out; its prediction (predict_after_command) has not run
   bool have_prediction_ = false;
   bool have_last_valid_ = false;
   int rejected_ = 0;                  // ticks in a row without an accepted measurement

@@ -2,7 +2,7 @@
 // Generated from codegen/missions/reference.toml by codegen/generate.py. DO NOT EDIT.
 // To change it, edit the mission file or codegen/*.py and run
 // `cmake --build <build> --target regenerate` (docs/adding-a-vehicle.md).
-// inputs-sha256: f56ee70588a6f7b24de34ac75ac994dff76b7fa3999d47c420d9c5ae189b707b
+// inputs-sha256: 7c0adfac4d345917801e06afca1ef71d9dbfc98f143bfe799743aa821f310399
 // (SHA-256 over the mission file bytes and the generator sources codegen/*.py)
 #pragma once
 
@@ -16,6 +16,8 @@
 //   alpha'' = -(r/I) F sin(theta) + d_alpha,  r = L/2, I = m L^2 / 12
 
 #include <cmath>
+
+#include "firmware/common/trig.hpp"
 
 namespace rocket::gen {
 
@@ -35,8 +37,8 @@ inline T moment_of_inertia(const T* p) {
 // s[6] state, u[2] input, p[6] parameters -> f[6] [m/s, m/s, rad/s, m/s^2, m/s^2, rad/s^2].
 template <typename T>
 inline void dynamics(const T* s, const T* u, const T* p, T* f) {
-  using std::cos;
-  using std::sin;
+  using ::rocket::math::cos;
+  using ::rocket::math::sin;
   const T c0 = s[2] + u[1];
   const T c1 = u[0] / p[0];
   f[0] = s[3];
@@ -51,8 +53,8 @@ inline void dynamics(const T* s, const T* u, const T* p, T* f) {
 // column-major: A[j * 6 + i] = df_i / ds_j, B[j * 6 + i] = df_i / du_j.
 template <typename T>
 inline void dynamics_jacobian(const T* s, const T* u, const T* p, T* f, T* A, T* B) {
-  using std::cos;
-  using std::sin;
+  using ::rocket::math::cos;
+  using ::rocket::math::sin;
   const T c0 = s[2] + u[1];
   const T c1 = u[0] / p[0];
   const T c2 = sin(c0);
@@ -94,8 +96,8 @@ inline void dynamics_jacobian(const T* s, const T* u, const T* p, T* f, T* A, T*
 // navigation filter needs for the mass and the disturbance accelerations.
 template <typename T>
 inline void dynamics_parameter_jacobian(const T* s, const T* u, const T* p, T* P) {
-  using std::cos;
-  using std::sin;
+  using ::rocket::math::cos;
+  using ::rocket::math::sin;
   const T c0 = s[2] + u[1];
   const T c1 = u[0] / (p[0] * p[0]);
   const T c2 = T(6) * sin(u[1]);
@@ -116,8 +118,8 @@ inline void dynamics_parameter_jacobian(const T* s, const T* u, const T* p, T* P
 // lambda[6] weights of the components of f.
 template <typename T>
 inline void dynamics_hessian(const T* s, const T* u, const T* p, const T* lambda, T* H) {
-  using std::cos;
-  using std::sin;
+  using ::rocket::math::cos;
+  using ::rocket::math::sin;
   const T c0 = s[2] + u[1];
   const T c1 = sin(c0);
   const T c2 = (T(1) / p[0]);
@@ -156,8 +158,8 @@ inline void dynamics_forward_sensitivity(
     const T* S,
     T* f,
     T* dS) {
-  using std::cos;
-  using std::sin;
+  using ::rocket::math::cos;
+  using ::rocket::math::sin;
   const T c0 = s[2] + u[1];
   const T c1 = u[0] / p[0];
   const T c2 = sin(c0);
@@ -233,7 +235,7 @@ inline constexpr int kDynamicsHeldTerms = 2;
 // writes w[kDynamicsHeldTerms], once per interval of constant input.
 template <typename T>
 inline void dynamics_held_terms(const T* u, const T* p, T* w) {
-  using std::sin;
+  using ::rocket::math::sin;
   w[0] = u[0] / p[0];
   w[1] = sin(u[1]);
 }
@@ -242,8 +244,8 @@ inline void dynamics_held_terms(const T* u, const T* p, T* w) {
 // dynamics_held_terms(u, p, w) for this u and p.
 template <typename T>
 inline void dynamics_held(const T* s, const T* u, const T* p, const T* w, T* f) {
-  using std::cos;
-  using std::sin;
+  using ::rocket::math::cos;
+  using ::rocket::math::sin;
   const T c0 = s[2] + u[1];
   const T c2 = sin(c0);
   const T c4 = cos(c0);
@@ -262,8 +264,8 @@ inline constexpr int kForwardSensitivityHeldTerms = 5;
 // writes w[kForwardSensitivityHeldTerms], once per interval of constant input.
 template <typename T>
 inline void dynamics_forward_sensitivity_held_terms(const T* u, const T* p, T* w) {
-  using std::cos;
-  using std::sin;
+  using ::rocket::math::cos;
+  using ::rocket::math::sin;
   w[0] = u[0] / p[0];
   w[1] = sin(u[1]);
   w[2] = (T(1) / p[0]);
@@ -282,8 +284,8 @@ inline void dynamics_forward_sensitivity_held(
     const T* S,
     T* f,
     T* dS) {
-  using std::cos;
-  using std::sin;
+  using ::rocket::math::cos;
+  using ::rocket::math::sin;
   const T c0 = s[2] + u[1];
   const T c2 = sin(c0);
   const T c4 = cos(c0);

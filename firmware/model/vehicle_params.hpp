@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "firmware/common/trig.hpp"
 #include "firmware/generated/mission_constants.hpp"
 #include "firmware/generated/rocket_dims.hpp"
 #include "firmware/generated/rocket_dynamics.hpp"
@@ -75,8 +76,8 @@ T moment_of_inertia(const VehicleParams<T>& v) {
 template <typename T>
 T lowest_point_height(const State<T>& s, const VehicleParams<T>& v) {
   using std::abs;
-  using std::cos;
-  using std::sin;
+  using ::rocket::math::cos;
+  using ::rocket::math::sin;
   const T alpha = s[gen::kAlpha];
   return s[gen::kY] + T(0.5) * v.length * (T(1) - cos(alpha)) - T(0.5) * v.width * abs(sin(alpha));
 }

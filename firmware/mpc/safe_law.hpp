@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "firmware/common/trig.hpp"
 #include "firmware/generated/rocket_dims.hpp"
 #include "firmware/model/model_types.hpp"
 #include "firmware/model/vehicle_params.hpp"
@@ -40,7 +41,7 @@ void clamp_to_actuators(model::Input<T>& u, const model::VehicleParams<T>& v) {
 template <typename T>
 model::Input<T> safe_law(const model::State<T>& s, const model::VehicleParams<T>& v, T pad_x,
                          const SafeLawGains<T>& g) {
-  using std::cos;
+  using ::rocket::math::cos;
   const T alpha_cmd = clamp_to(g.lateral_gain * (pad_x - s[gen::kX]) - g.lateral_rate_gain * s[gen::kVx],
                                -g.max_attitude_command, g.max_attitude_command);
   const T vy_cmd = -clamp_to(g.descent_gain * s[gen::kY] + g.descent_min, T(0), g.max_descent_rate);

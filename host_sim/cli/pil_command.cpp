@@ -98,9 +98,10 @@ class ShadowedTarget final : public Controller {
     ++tick_;
     return out;
   }
-  bool prepare(double t) override {
-    (void)shadow_.prepare(t);
-    return target_.prepare(t);  // the target prepares on its own after each command
+  bool prepare(double t, ControllerOutput& out) override {
+    ControllerOutput shadow_out;
+    (void)shadow_.prepare(t, shadow_out);
+    return target_.prepare(t, out);  // the target prepares on its own after each command
   }
   std::string name() const override { return target_.name(); }
   double max_thrust_diff() const { return max_thrust_diff_; }  // [N]

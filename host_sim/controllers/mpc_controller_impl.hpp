@@ -64,7 +64,18 @@ class MpcController final : public Controller {
     return output(fc_->feedback_without_measurement());
   }
 
-  bool prepare(double /*t*/) override { return fc_->prepare().overrun; }
+  bool prepare(double /*t*/, ControllerOutput& out) override {
+    const app::PrepareReport<T> r = fc_->prepare();
+    if (r.predicted) {
+      out.predicted_next = r.predicted_next.template cast<double>();
+      if (out.estimator) {
+        out.estimator->disturbance = r.estimate.disturbance.template cast<double>();
+        out.estimator->mass = static_cast<double>(r.estimate.mass);
+        out.estimator->mass_excited = r.mass_excited;
+      }
+    }
+    return r.overrun;
+  }
 
   std::string name() const override { return name_; }
 
@@ -91,19 +102,15 @@ class MpcController final : public Controller {
     out.status = app::to_string(o.status);
     out.iterations = o.telemetry.qp_iterations;
     out.solve_us = static_cast<double>(o.telemetry.feedback_ns) * 1e-3;
-    out.predicted_next = o.telemetry.predicted_next.template cast<double>();
     out.cost = static_cast<double>(o.telemetry.cost);
     out.kkt = static_cast<double>(o.telemetry.kkt);
     out.overrun = o.telemetry.overrun;
     out.feedback_fallback = o.telemetry.feedback_qp;
     if (fc_->settings().estimator.enabled) {
       EstimatorTelemetry e;
-      e.disturbance = o.telemetry.estimate.disturbance.template cast<double>();
-      e.mass = static_cast<double>(o.telemetry.estimate.mass);
       e.nis = static_cast<double>(o.telemetry.nis);
       e.nis_rows = o.telemetry.nis_rows;
-      e.mass_excited = o.telemetry.mass_excited;
-      out.estimator = e;
+      out.estimator = e;  // the estimates for the next tick: prepare()
     }
     return out;
   }

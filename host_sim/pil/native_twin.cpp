@@ -36,7 +36,7 @@ class NativeTwin final : public Controller {
     return out;
   }
 
-  bool prepare(double /*t*/) override { return fc_->prepare().overrun; }
+  bool prepare(double /*t*/, ControllerOutput& /*out*/) override { return fc_->prepare().overrun; }
 
   std::string name() const override { return "native-target-formulation"; }
 

@@ -9,7 +9,7 @@ namespace rocket::sim {
 Controller::~Controller() = default;
 
 std::optional<ControllerOutput> Controller::step_without_measurement(double /*t*/) { return std::nullopt; }
-bool Controller::prepare(double /*t*/) { return false; }
+bool Controller::prepare(double /*t*/, ControllerOutput& /*out*/) { return false; }
 
 void ControllerRegistry::add(const std::string& name, const std::string& description, ControllerFactory factory) {
   for (Entry& e : entries_) {

@@ -52,9 +52,10 @@ class Controller {
   // the simulator holds the last command (status "measurement_missing").
   virtual std::optional<ControllerOutput> step_without_measurement(double t);
   // After the command of the tick at t went out: the controller's preparation for the next tick (default:
-  // none). The simulator times it apart from step(). True: the controller's own clock says the whole tick
-  // (step + prepare) took longer than its period.
-  virtual bool prepare(double t);
+  // none). The simulator times it apart from step(). It completes `out`, that tick's output, with what the
+  // preparation computed (predicted_next, the estimator's view). True: the controller's own clock says the
+  // whole tick (step + prepare) took longer than its period.
+  virtual bool prepare(double t, ControllerOutput& out);
   virtual std::string name() const = 0;
 };
 

@@ -108,7 +108,8 @@ SimulationResult simulate(const Scenario& scenario, Controller& controller, Plan
     std::optional<ControllerOutput> maybe_out =
         received ? std::optional<ControllerOutput>(controller.step(t, *received)) : controller.step_without_measurement(t);
     const auto t1 = Clock::now();
-    const bool prepare_late = controller.prepare(t);  // after the command went out
+    ControllerOutput held_out;  // the output when the controller had no path for a missing measurement
+    const bool prepare_late = controller.prepare(t, maybe_out ? *maybe_out : held_out);  // after the command went out
     const auto t2 = Clock::now();
     if (!maybe_out) {  // no measurement, and the controller has no path for that: hold the last command
       maybe_out.emplace();

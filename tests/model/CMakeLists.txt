@@ -4,7 +4,8 @@ rocket_add_test(model_tests
     test_continuous_derivatives.cpp
     test_rk4.cpp
     test_physics.cpp
-    test_float_double.cpp)
+    test_float_double.cpp
+    test_trig.cpp)
 
 # Speed of the discrete model (reported, never asserted): build and run
 #   cmake --build <build> --target model_bench && <build>/tests/model/model_bench
