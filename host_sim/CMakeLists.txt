@@ -101,7 +101,7 @@ target_sources(rocketsim PRIVATE cli/pil_command.cpp pil/tcp_link.cpp pil/qemu_p
                pil/native_twin.cpp)
 target_compile_definitions(rocketsim PRIVATE ROCKET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_source_files_properties(pil/native_twin.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
-target_sources(rocketsim PRIVATE pil/child_process_link.cpp)
+target_sources(rocketsim PRIVATE pil/child_process_link.cpp pil/target_fault_scenarios.cpp)
 # The PIL run's native twin (docs/targets.md, "Agreement"): the Linux flight loop of firmware/targets/linux
 # built for this host with the Cortex-M7 image's arithmetic: scalar (no auto-vectorization, Eigen's own
 # vectorization off, so the same order of sums), no FMA contraction, the x86-64 baseline instruction set,

@@ -59,16 +59,19 @@ run_pil() {
     "$rocketsim" pil --json > "$out" || return 1
     # Acceptance (docs/targets.md, docs/tick-contract.md): landed like the native twin; a clean link; every
     # tick within ROCKET_PIL_TICK_MAX instructions (default 4e6, the tick contract: 62.5 % of the 20 ms period
-    # at 480 MHz and CPI 1.5; the cold start is the pre-flight solve, before the first tick) and so the
-    # median (ROCKET_PIL_INSTRUCTION_BUDGET, default the same); the closed-loop trajectories agree within
-    # ROCKET_PIL_STATE_DIFF [m or rad] (default 1.0: the twin executable has the target's arithmetic but
-    # glibc's sin/cos, not picolibc's; docs/targets.md, "Agreement").
-    /usr/bin/python3 - "$out" "${ROCKET_PIL_INSTRUCTION_BUDGET:-4e6}" "${ROCKET_PIL_STATE_DIFF:-1.0}" \
-      "${ROCKET_PIL_TICK_MAX:-4e6}" <<'PY'
+    # at 480 MHz and CPI 1.5; the cold start is the pre-flight solve, before the first tick), the median
+    # within ROCKET_PIL_INSTRUCTION_BUDGET (default 2.5e6), every feedback (measurement to command) within
+    # ROCKET_PIL_FEEDBACK_MAX (default 2e4); the closed-loop trajectories agree within ROCKET_PIL_STATE_DIFF
+    # [m or rad] (default 0: the twin executable has the target's arithmetic and the firmware's own sin/cos,
+    # so the two are bit-identical, and so are the commands of the same-input shadow; docs/targets.md,
+    # "Agreement").
+    /usr/bin/python3 - "$out" "${ROCKET_PIL_INSTRUCTION_BUDGET:-2.5e6}" "${ROCKET_PIL_STATE_DIFF:-0}" \
+      "${ROCKET_PIL_TICK_MAX:-4e6}" "${ROCKET_PIL_FEEDBACK_MAX:-2e4}" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))
-budget, tick_max = float(sys.argv[2]), float(sys.argv[4])
+budget, tick_max, feedback_max = float(sys.argv[2]), float(sys.argv[4]), float(sys.argv[5])
 diff_limit = float(sys.argv[3])
+shadow = r["same_input_command_diff"]
 checks = {
     "landed": r["outcome"] == "landed",
     "native twin landed with the same tick count": r["native"]["outcome"] == "landed"
@@ -76,7 +79,11 @@ checks = {
     "instructions_per_tick.median <= %g" % budget: r["instructions_per_tick"]["median"] <= budget,
     "instructions_per_tick.max <= %g" % tick_max: r["instructions_per_tick"]["max"] <= tick_max,
     "pre-flight solve usable": r["preflight"]["usable"],
+    "instructions_per_feedback.max <= %g" % feedback_max: r["instructions_per_feedback"]["max"] <= feedback_max,
+    "native twin is the twin executable": r["native"].get("twin") == "process",
     "max_state_diff_vs_native <= %g" % diff_limit: r["max_state_diff_vs_native"] <= diff_limit,
+    "same-input commands within %g (thrust, nozzle), same statuses" % diff_limit:
+        shadow["thrust_N"] <= diff_limit and shadow["nozzle_rad"] <= diff_limit and shadow["status_mismatches"] == 0,
     "no link errors": all(v == 0 for k, v in r["link_errors"]["target"].items() if k != "frames_ok")
                       and all(v == 0 for v in r["link_errors"]["host"].values()),
 }

@@ -13,9 +13,9 @@ enum class HessianMode : unsigned char {
 };
 
 // QP settings for the SQP: the IPM defaults, with a warm-start complementarity floor of 100 x the cost
-// gradient scale. A shifted primal-dual warm start is often wrong about which constraints are active
-// (early in the descent, every tick); starting that far from the boundary keeps the IPM robust and
-// costs fewer iterations than a tight floor (reference landing: median 7 per tick against 10 at 1e-2).
+// gradient scale (the full mode's QPs; the real-time iteration chooses its own warm start, see
+// SqpSettings::rti_close_start_after). Between full-SQP iterations the active set moves; starting far from
+// the boundary keeps those QPs robust.
 template <typename T>
 qp::OcpQpSettings<T> sqp_qp_settings() {
   qp::OcpQpSettings<T> s;
@@ -58,6 +58,17 @@ struct SqpSettings {
   int rti_qp_max_iterations = 20;                       // RTI: cap of one warm-started QP (the tick's own
                                                         // ... budget, mpc::WorkBudget, bounds all of them)
   T rti_qp_tolerance = is_double ? T(1e-6) : T(1e-5);   // RTI: all four QP tolerances (<= 0: settings.qp's)
+  // RTI warm start of the IPM (replacing settings.qp's warm_start_floor / warm_start_mu): a start near the
+  // boundary converges in few iterations when the active set carries over from the last tick, and stalls
+  // when it changes. So: near (close_*) after an RTI QP that was solved within rti_close_start_after IPM
+  // iterations (its warm start was good, so the plan's active set is settled), else far (far_*); < 0:
+  // always far. Reference landing (N = 100): median 4 IPM iterations per tick, mean 7.5, one at the cap of
+  // 20; always far 8, 8.4 and 1; the earlier single start (1e-2, 100 x) 8, 9.7 and 69 (docs/qp-solver.md).
+  int rti_close_start_after = 6;                        // [IPM iterations] of the last RTI QP
+  T rti_close_start_floor = T(1e-3);                    // near: slacks t, s >= this
+  T rti_close_start_mu = T(0.03);                       // near: every lam t, nu s >= this * data scale
+  T rti_far_start_floor = T(1e-2);                      // far: slacks t, s >= this
+  T rti_far_start_mu = T(0.1);                          // far: every lam t, nu s >= this * data scale
   int cold_qp_max_iterations = 200;                     // cap of a cold-started QP (within the budget)
   // Advanced-step feedback: the first-order correction is trusted while every |x_i - x_predicted_i| is
   // within this [m, m, rad, m/s, m/s, rad/s]; beyond, feedback solves the QP at x (a fallback).

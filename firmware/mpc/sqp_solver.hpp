@@ -75,6 +75,7 @@ class SqpSolver {
     set_constant_terms<T, Dims>(config_, data_);
     exact_in_data_ = false;
     has_duals_ = false;
+    last_rti_qp_solved_ = false;
     prepared_ = false;
     correction_pending_ = false;
   }
@@ -93,6 +94,7 @@ class SqpSolver {
     }
     qp_sol_.set_zero();
     has_duals_ = false;
+    last_rti_qp_solved_ = false;
     prepared_ = false;
     correction_pending_ = false;
   }
@@ -381,7 +383,14 @@ class SqpSolver {
   // budget; a full step.
   SqpStatus rti_qp(const State& x0, WorkBudget& budget) {
     const int cap = has_duals_ ? settings_.rti_qp_max_iterations : settings_.cold_qp_max_iterations;
-    const qp::QpStatus qs = solve_qp(x0, cap, settings_.rti_qp_tolerance, budget);
+    const bool close = last_rti_qp_solved_ && last_rti_qp_iterations_ <= settings_.rti_close_start_after;
+    qp::OcpQpSettings<T> warm = settings_.qp;
+    warm.warm_start_floor = close ? settings_.rti_close_start_floor : settings_.rti_far_start_floor;
+    warm.warm_start_mu = close ? settings_.rti_close_start_mu : settings_.rti_far_start_mu;
+    const int before = stats_.qp_iterations;
+    const qp::QpStatus qs = solve_qp(x0, cap, settings_.rti_qp_tolerance, budget, true, T(0), &warm);
+    last_rti_qp_solved_ = qs == qp::QpStatus::Solved && stats_.qp_iterations - before == qp_sol_.iterations;
+    last_rti_qp_iterations_ = qp_sol_.iterations;
     stats_.step = T(1);
     if (!qp_usable(qs)) return SqpStatus::QpFailed;
     for (std::size_t k = 0; k <= Ns; ++k) x_[k] = qp_sol_.x[k];
@@ -477,11 +486,12 @@ class SqpSolver {
   // iterations are taken from the budget. cold_retry: a failed warm-started QP is solved once more from a
   // cold start, from what the budget has left. inertia_shift: the IPM's own inertia correction
   // (qp::OcpQpSettings::inertia_shift).
+  // base: the QP settings to start from (default settings.qp).
   qp::QpStatus solve_qp(const State& x0, int max_iterations, T tolerance, WorkBudget& budget, bool cold_retry = true,
-                        T inertia_shift = T(0)) {
+                        T inertia_shift = T(0), const qp::OcpQpSettings<T>* base = nullptr) {
     data_.x0 = x0;
     load_qp_start(x0);
-    qp::OcpQpSettings<T> qs = settings_.qp;
+    qp::OcpQpSettings<T> qs = base != nullptr ? *base : settings_.qp;
     qs.max_iterations = budget.qp_cap(max_iterations);
     if (qs.max_iterations < 0) qs.max_iterations = 0;
     qs.warm_start = has_duals_;
@@ -605,6 +615,8 @@ class SqpSolver {
   SqpStats<T> stats_{};
   T last_shift_ = T(0);       // full mode: the last diagonal shift that made the exact-Hessian QP convex
   bool has_duals_ = false;    // qp_sol_ holds multipliers usable as a warm start
+  bool last_rti_qp_solved_ = false;  // the last RTI QP converged from its warm start (no cold retry)
+  int last_rti_qp_iterations_ = 0;   // its IPM iterations (settings.rti_close_start_after)
   bool prepared_ = false;     // prepare() ran since the last iterate change
   SqpStatus prepared_status_ = SqpStatus::NotPrepared;  // what the prepared QP returned
   State x_predicted_ = State::Zero();  // [state units] advanced step: x0 of the prepared QP

@@ -202,6 +202,10 @@ int main(int argc, char** argv) {
   std::string pil_firmware;
   pil->add_option("--firmware", pil_firmware, "target image (default: build/cortex-m7/firmware/targets/rocket_pil_mps2)")
       ->type_name("FILE");
+  std::string pil_faults_firmware;
+  pil->add_option("--faults-firmware", pil_faults_firmware,
+                  "fault-scenario image (default: target_faults beside the target image; 'none': skip)")
+      ->type_name("FILE");
 
   try {
     app.parse(argc, argv);
@@ -239,7 +243,7 @@ int main(int argc, char** argv) {
       return rocket::sim::cli::run_montecarlo(mc);
     }
     if (pil->parsed()) {
-      return rocket::sim::cli::run_pil({pil_target, pil_scenario, pil_firmware, pil_json, pil_plant});
+      return rocket::sim::cli::run_pil({pil_target, pil_scenario, pil_firmware, pil_json, pil_plant, pil_faults_firmware});
     }
     return report_error(json_requested, ExitCode::kExitBadInput, "a subcommand is required");
   } catch (const CommandError& e) {

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -19,6 +20,7 @@
 #include "host_sim/pil/native_twin.hpp"
 #include "host_sim/pil/pil_controller.hpp"
 #include "host_sim/pil/qemu_process.hpp"
+#include "host_sim/pil/target_fault_scenarios.hpp"
 #include "host_sim/pil/tcp_link.hpp"
 #include "host_sim/plant/plant_factory.hpp"
 #include "host_sim/scenario/scenario_loader.hpp"
@@ -38,6 +40,24 @@ constexpr int kReplyTimeoutMs = 30000;    // per tick (the emulator is slow, not
 std::string default_firmware() {
   if (const char* env = std::getenv("ROCKET_PIL_FIRMWARE")) return env;
   return std::string(ROCKET_SOURCE_DIR) + "/build/cortex-m7/firmware/targets/rocket_pil_mps2";
+}
+
+// The fault-scenario image: --faults-firmware, $ROCKET_PIL_FAULTS_FIRMWARE, else target_faults beside the PIL
+// image. Empty: not run ("none", or the default image is not built).
+std::string faults_firmware(const PilOptions& opt, const std::string& elf) {
+  std::string path = opt.faults_firmware;
+  if (path.empty()) {
+    if (const char* env = std::getenv("ROCKET_PIL_FAULTS_FIRMWARE")) path = env;
+  }
+  if (path == "none") return "";
+  if (!path.empty()) {
+    if (!std::ifstream(path).good()) {
+      throw CommandError(kExitBadInput, "--faults-firmware: no image at '" + path + "'");
+    }
+    return path;
+  }
+  const std::string beside = elf.substr(0, elf.find_last_of('/') + 1) + "target_faults";
+  return std::ifstream(beside).good() ? beside : "";
 }
 
 // The native twin executable (host_sim/CMakeLists.txt: rocket_pil_twin, the Linux flight loop with the
@@ -224,6 +244,28 @@ int run_pil(const PilOptions& opt) {
                                 {"bad_type", target.host_errors().bad_type},
                                 {"bad_sequence", target.host_errors().bad_sequence}}}};
   j["target_replies"] = {{"missed", target.missed_replies()}, {"link_lost", target.link_lost()}};
+  // The tick contract's fault scenarios on the same emulated core (the target_faults image).
+  const std::string faults_elf = faults_firmware(opt, elf);
+  if (faults_elf.empty()) {
+    j["fault_scenarios"] = nullptr;
+  } else {
+    std::cerr << "rocketsim pil: fault scenarios (" << faults_elf << ")\n";
+    pil::TargetFaultRun faults;
+    try {
+      faults = pil::run_target_fault_scenarios("mps2-an500", faults_elf);
+    } catch (const std::runtime_error& e) {
+      throw CommandError(kExitRuntimeError, e.what());
+    }
+    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+    std::uint64_t worst = 0;
+    for (const auto& s : faults.scenarios) {
+      rows.push_back({{"name", s.name}, {"worst_tick", s.worst_tick}, {"worst_instructions", s.worst_instructions},
+                      {"reinit_ticks", s.reinit_ticks}, {"recovered", s.recovered}});
+      worst = std::max(worst, s.worst_instructions);
+    }
+    j["fault_scenarios"] = {{"image", faults_elf}, {"passed", faults.exit_status == 0},
+                            {"worst_instructions", worst}, {"scenarios", rows}};
+  }
   if (opt.json) {
     std::cout << j.dump(2) << std::endl;
   } else {

@@ -5,3 +5,6 @@ target_compile_definitions(test_pil_link_faults PRIVATE ROCKET_TARGET_BOARD_LINU
 # The host end of PIL against a scripted target: missing replies, a lost link (host_sim/pil/pil_controller.cpp).
 rocket_add_test(test_pil_host_replies SOURCES test_pil_host_replies.cpp
                 ${PROJECT_SOURCE_DIR}/host_sim/pil/pil_controller.cpp LIBS rocket_sim)
+# The host end of the target's fault-scenario report, against a stand-in emulator.
+rocket_add_test(test_target_fault_scenarios SOURCES test_target_fault_scenarios.cpp
+                ${PROJECT_SOURCE_DIR}/host_sim/pil/target_fault_scenarios.cpp)

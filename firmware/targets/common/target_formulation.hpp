@@ -56,6 +56,11 @@ mpc::OcpConfig<T> target_landing_config() {
 //   ~0.39 M instructions on the M7, the rest of a tick ~0.5 M, so the worst tick is ~4.4 M instructions
 //   and the median (7 iterations) 3.3 M; with the defaults 3.7 M median, 8.5 M worst. The reference
 //   landing and 14 of 16 envelope starts land the same either way (docs/targets.md, "The tick budget").
+// - the far RTI warm start is that re-centring; the near one (the defaults) follows every RTI QP solved
+//   within the tick's budget B = 7. From the far start a QP needs about 7 iterations, so with the host's
+//   rule (near after at most 6) the controller, once it had to start far, stayed far: the reference landing
+//   spent its last 5 s at the budget. With this rule it converges in 3-4 iterations there (median 4 per tick
+//   over the landing, 7 while the active set changes in the first 8 s).
 // The tick budget of the flight computer (docs/tick-contract.md): a Cortex-M7 at 480 MHz and ~1.5 cycles
 // per instruction (double-precision FPv5 arithmetic is mostly single-issue) may spend kTickComputeShare of
 // each period on the controller's computation; the rest of a period is the I/O's and the margin's. The
@@ -91,6 +96,9 @@ mpc::SqpSettings<T> target_sqp_settings() {
   mpc::SqpSettings<T> s;
   s.qp.warm_start_floor = T(0.3);
   s.qp.warm_start_mu = T(10);
+  s.rti_far_start_floor = s.qp.warm_start_floor;
+  s.rti_far_start_mu = s.qp.warm_start_mu;
+  s.rti_close_start_after = 7;  // the tick's budget B: any RTI QP solved within it
   s.rti_qp_tolerance = T(1e-5);
   s.rti_qp_max_iterations = 10;
   return s;
