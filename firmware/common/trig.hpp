@@ -27,31 +27,44 @@ constexpr double kTwoOverPi = 0x1.45f306dc9c883p-1;
 // Beyond this |x| the reduction loses accuracy; the result stays in [-1, 1].
 constexpr double kReductionLimit = 1.0e5;
 
-// sin(r) and cos(r) for |r| <= pi/4 (Taylor series to r^17 and r^18; truncation < 1e-19 relative).
+// Taylor coefficients, highest order first: sin(r) = r + r r2 P_sin(r2), cos(r) = 1 - r2/2 + r2^2 P_cos(r2)
+// for |r| <= pi/4 (to r^17 and r^18; truncation < 1e-19 relative).
+constexpr double kSinCoefficients[8] = {
+    0x1.952c77030ad4ap-49,   // +1/17!
+    -0x1.ae7f3e733b81fp-41,  // -1/15!
+    0x1.6124613a86d09p-33,   // +1/13!
+    -0x1.ae64567f544e4p-26,  // -1/11!
+    0x1.71de3a556c734p-19,   // +1/9!
+    -0x1.a01a01a01a01ap-13,  // -1/7!
+    0x1.1111111111111p-7,    // +1/5!
+    -0x1.5555555555555p-3,   // -1/3!
+};
+constexpr double kCosCoefficients[8] = {
+    -0x1.6827863b97d97p-53,  // -1/18!
+    0x1.ae7f3e733b81fp-45,   // +1/16!
+    -0x1.93974a8c07c9dp-37,  // -1/14!
+    0x1.1eed8eff8d898p-29,   // +1/12!
+    -0x1.27e4fb7789f5cp-22,  // -1/10!
+    0x1.a01a01a01a01ap-16,   // +1/8!
+    -0x1.6c16c16c16c17p-10,  // -1/6!
+    0x1.5555555555555p-5,    // +1/4!
+};
+
+inline double horner(const double (&c)[8], double r2) {
+  double p = c[0];
+  for (int i = 1; i < 8; ++i) p = p * r2 + c[i];
+  return p;
+}
+
 inline double sin_kernel(double r) {
   if (std::fabs(r) < 0x1p-27) return r;  // r^3/6 is below half an ulp of r (and the sign of a zero is kept)
   const double r2 = r * r;
-  double p = 0x1.952c77030ad4ap-49;   // +1/17!
-  p = p * r2 - 0x1.ae7f3e733b81fp-41; // -1/15!
-  p = p * r2 + 0x1.6124613a86d09p-33; // +1/13!
-  p = p * r2 - 0x1.ae64567f544e4p-26; // -1/11!
-  p = p * r2 + 0x1.71de3a556c734p-19; // +1/9!
-  p = p * r2 - 0x1.a01a01a01a01ap-13; // -1/7!
-  p = p * r2 + 0x1.1111111111111p-7;  // +1/5!
-  p = p * r2 - 0x1.5555555555555p-3;  // -1/3!
-  return r + r * (r2 * p);
+  return r + r * (r2 * horner(kSinCoefficients, r2));
 }
 
 inline double cos_kernel(double r) {
   const double r2 = r * r;
-  double p = -0x1.6827863b97d97p-53;  // -1/18!
-  p = p * r2 + 0x1.ae7f3e733b81fp-45; // +1/16!
-  p = p * r2 - 0x1.93974a8c07c9dp-37; // -1/14!
-  p = p * r2 + 0x1.1eed8eff8d898p-29; // +1/12!
-  p = p * r2 - 0x1.27e4fb7789f5cp-22; // -1/10!
-  p = p * r2 + 0x1.a01a01a01a01ap-16; // +1/8!
-  p = p * r2 - 0x1.6c16c16c16c17p-10; // -1/6!
-  p = p * r2 + 0x1.5555555555555p-5;  // +1/4!
+  const double p = horner(kCosCoefficients, r2);
   // 1 - r2/2 + r2^2 p, the large terms last so the rounding error stays below an ulp of the result
   const double half = 0.5 * r2;
   const double w = 1.0 - half;
@@ -68,40 +81,35 @@ inline double reduce(double x, int& quadrant) {
   return ((x - kd * kPio2Hi) - kd * kPio2Mid) - kd * kPio2Lo;
 }
 
+// sin(x + q pi/2) from the reduced argument: quadrant q of sin, cos, -sin, -cos.
+inline double quadrant_sin(double r, int q) {
+  switch (q & 3) {
+    case 0: return sin_kernel(r);
+    case 1: return cos_kernel(r);
+    case 2: return -sin_kernel(r);
+    default: return -cos_kernel(r);
+  }
+}
+
+// sin(x + offset pi/2) for the two functions below.
+inline double shifted_sin(double x, int offset) {
+  if (!(std::fabs(x) <= kReductionLimit)) {
+    if (!std::isfinite(x)) return x - x;  // NaN
+    x = std::fmod(x, 8.0 * kPio2Hi);  // exact; accuracy degrades beyond the limit
+  }
+  int q = 0;
+  const double r = reduce(x, q);
+  return quadrant_sin(r, q + offset);
+}
+
 }  // namespace detail
 
 // sin(x) [rad]: within 2 ulp of the exact value for |x| <= 100 and 3 ulp for |x| <= 1e5
 // (tests/model/test_trig.cpp); exactly odd; NaN for a non-finite x.
-inline double portable_sin(double x) {
-  if (!(std::fabs(x) <= detail::kReductionLimit)) {
-    if (!std::isfinite(x)) return x - x;  // NaN
-    x = std::fmod(x, 8.0 * detail::kPio2Hi);  // exact; accuracy degrades beyond the limit
-  }
-  int q = 0;
-  const double r = detail::reduce(x, q);
-  switch (q) {
-    case 0: return detail::sin_kernel(r);
-    case 1: return detail::cos_kernel(r);
-    case 2: return -detail::sin_kernel(r);
-    default: return -detail::cos_kernel(r);
-  }
-}
+inline double portable_sin(double x) { return detail::shifted_sin(x, 0); }
 
 // cos(x) [rad]: as portable_sin, exactly even.
-inline double portable_cos(double x) {
-  if (!(std::fabs(x) <= detail::kReductionLimit)) {
-    if (!std::isfinite(x)) return x - x;
-    x = std::fmod(x, 8.0 * detail::kPio2Hi);
-  }
-  int q = 0;
-  const double r = detail::reduce(x, q);
-  switch (q) {
-    case 0: return detail::cos_kernel(r);
-    case 1: return -detail::sin_kernel(r);
-    case 2: return -detail::cos_kernel(r);
-    default: return detail::sin_kernel(r);
-  }
-}
+inline double portable_cos(double x) { return detail::shifted_sin(x, 1); }
 
 inline double sin(double x) {
 #if ROCKET_PORTABLE_TRIG
