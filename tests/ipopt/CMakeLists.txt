@@ -1,6 +1,12 @@
 # Ipopt reference solution and `rocketsim verify` (host only; built only when pkg-config finds Ipopt).
 if(NOT TARGET rocket_verify)
   message(STATUS "tests/ipopt: Ipopt not found, the Ipopt reference tests are not built")
+  # Not silently missing: CTest reports them as "Skipped" (CI requires Ipopt: ROCKET_REQUIRE_IPOPT).
+  foreach(name ipopt_reference_tests ipopt_cli_tests)
+    add_test(NAME ${name} COMMAND "${CMAKE_COMMAND}" -E echo
+             "SKIPPED: Ipopt not found at configure time (apt-get install coinor-libipopt-dev)")
+    set_tests_properties(${name} PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
+  endforeach()
   return()
 endif()
 

@@ -102,7 +102,16 @@ TEST_F(FullSqp, ColdAndWarmStartsReachTheSameSolution) {
     ASSERT_EQ(cold->solve(s.x, 50), SqpStatus::Solved) << "t = " << s.t;
     warm->configure(cfg, tight);
     warm->set_iterate(s.xs, s.us);
-    if (warm->solve(s.x, 200) != SqpStatus::Solved) continue;  // reported by the next test's figures
+    const SqpStatus warm_status = warm->solve(s.x, 200);
+    if (s.t == 22) {
+      // Known defect of the full-mode SQP (issue "a solver that converges everywhere"): from the RTI plan at
+      // 22 s it stalls at KKT ~1e-6 within 200 iterations. Checked, so that a fix shows here: then compare
+      // this sample too.
+      EXPECT_NE(warm_status, SqpStatus::Solved) << "t = 22 converges now: remove this exception";
+      EXPECT_LT(warm->stats().kkt, 1e-5) << "t = 22";
+      continue;
+    }
+    ASSERT_EQ(warm_status, SqpStatus::Solved) << "t = " << s.t << ": kkt " << warm->stats().kkt;
     for (std::size_t k = 0; k < static_cast<std::size_t>(Dims::horizon); ++k) {
       EXPECT_LE(input_difference(cold->inputs()[k], warm->inputs()[k], cfg), 1e-6) << "t = " << s.t << ", k = " << k;
     }
@@ -127,8 +136,11 @@ TEST(FullSqpEarlyDescent, ConvergesFromTheRtiPlanWithTheExactHessian) {
   }
 }
 
-// One QP per tick tracks the converged solution: the RTI command differs from the converged one by
-// well under 1 % of the input range once the descent has settled (measured: <= 1.6e-3 at 10 s, ~1e-6 later).
+// One QP per tick tracks the converged solution. While the solution still moves fast (the sample at 10 s, in
+// the descent) the real-time iterate lags it by one Gauss-Newton step per tick:
+// half a percent of the input range is allowed (measured <= 1.6e-3 at 10 s). Once it has settled, the RTI
+// iterate has contracted onto the solution, up to its QP tolerance (1e-6): 100 times that is allowed
+// (measured ~1e-6).
 TEST_F(FullSqp, RealTimeIterationTracksTheConvergedSolution) {
   const OcpConfig<T> cfg = landing_config<T>();
   auto full = std::make_unique<Solver>();
@@ -137,7 +149,8 @@ TEST_F(FullSqp, RealTimeIterationTracksTheConvergedSolution) {
     full->cold_start(s.x);
     ASSERT_EQ(full->solve(s.x, 50), SqpStatus::Solved) << "t = " << s.t;
     const T du = input_difference(s.u_rti, full->inputs()[0], cfg);
-    EXPECT_LE(du, s.t < 12 ? 5e-3 : 1e-4) << "t = " << s.t;
+    const bool settled = s.t >= 12.0;  // [s]
+    EXPECT_LE(du, settled ? 100 * SqpSettings<T>{}.rti_qp_tolerance : 5e-3) << "t = " << s.t;
   }
 }
 
@@ -146,7 +159,7 @@ TEST_F(FullSqp, RealTimeIterationTracksTheConvergedSolution) {
 // tolerance. Measured 2026-12-15 (Release and sanitizer builds, identical): 2 to 183 iterations
 // (random_1: 183). Before the IPM's inertia correction and the Gauss-Newton retry 8 of the 13 converged,
 // before the cost-scaled shift 5. On a wider set the full mode still fails at some starts
-// (tests/mpc/full_sqp_cold_starts: 44 of 53; docs/design.md, "The SQP").
+// (bench/full_sqp_cold_starts: 44 of 53; docs/design.md, "The SQP").
 TEST(FullSqpEnvelope, ColdStartsReachTheKktToleranceAtEveryEnvelopeStart) {
   std::vector<test::EnvelopeStart> starts = test::envelope_starts();
   starts.push_back({"reference", test::envelope_state(100, 600, 1.04, 0, 0, 0)});

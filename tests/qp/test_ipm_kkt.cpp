@@ -174,7 +174,11 @@ TEST(QpIpm, OverflowingDataNeverReportsSuccess) {
   Solver<Dims> s;
   const QpStatus st = s.solve(d, default_settings<double>());
   EXPECT_TRUE(all_finite(*s.sol)) << to_string(st);  // whatever the status
-  if (st != QpStatus::Solved) {
+  if (st == QpStatus::Solved) {
+    // Success only if it is one: the independent KKT check of the returned point (finite and small).
+    const KktErrors e = kkt_errors(d, *s.sol);
+    EXPECT_TRUE(std::isfinite(e.max()) && e.max() < 1e-6) << "reported solved, KKT error " << e.max();
+  } else {
     EXPECT_TRUE(st == QpStatus::NonFinite || st == QpStatus::MinStep || st == QpStatus::MaxIterations ||
                 st == QpStatus::Infeasible)
         << to_string(st);

@@ -147,8 +147,9 @@ TEST(BenchCli, JsonHasTheContractFields) {
   }
   EXPECT_GT(j["solve_us"]["min"].get<double>(), 0.0);
   ASSERT_TRUE(j["deadline_misses"].is_number_integer());
+  // A count of ticks: how many miss their deadline on a shared machine is a figure, not a test.
   EXPECT_GE(j["deadline_misses"].get<long>(), 0);
-  EXPECT_LE(j["deadline_misses"].get<long>(), 20);
+  EXPECT_LE(j["deadline_misses"].get<long>(), j["ticks"].get<long>());
   long statuses = 0;
   for (const auto& [name, n] : j["status_counts"].items()) statuses += n.get<long>();
   EXPECT_EQ(statuses, 20);
