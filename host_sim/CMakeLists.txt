@@ -15,6 +15,7 @@ add_library(rocket_sim STATIC
   scenario/scenario_json.cpp
   scenario/scenario_loader.cpp
   scenario/scenario_reference.cpp
+  scenario/landing_envelope.cpp
   scenario/scenario_toml.cpp
   plant/aerodynamics.cpp
   plant/chipmunk_plant.cpp

@@ -19,25 +19,38 @@ import random
 import subprocess
 import sys
 import tempfile
+import tomllib
 
-BOX_LOW = (0.0, -1.05, -20.0, -40.0, -0.2)    # x, alpha, vx, vy, alpha_rate (SI)
-BOX_HIGH = (800.0, 1.05, 20.0, 10.0, 0.2)
-FIXED = [  # x, alpha, vx, vy, alpha_rate
-    (0, 1.05, 20, -40, 0.2), (800, -1.05, -20, -40, -0.2), (0, -1.05, -20, 10, 0.2), (800, 1.05, 20, 10, -0.2),
-    (0, 1.05, -20, -40, -0.2), (800, 1.05, 20, 10, 0.2), (400, 0, 0, -15, 0), (0, -1.05, -20, -40, -0.2),
-    (800, 1.05, 20, -40, 0.2), (100, 1.04, 0, 0, 0),
-]
+# The fixed starts as corners of the landing envelope's x, alpha, vx, vy, alpha_rate box ("l" the low end,
+# "h" the high end, "m" the middle), and the reference start's x, alpha.
+CORNERS = ["lhhlh", "hllll", "lllhh", "hhhhl", "lhlll", "hhhhh", "mmmmm", "lllll", "hhhlh"]
+REFERENCE_START = (100, 1.04, 0, 0, 0)
 RANDOM_PER_HEIGHT = 6
 
 
-def starts(heights):
+def envelope_box(rocketsim):
+    """The landing envelope's x, alpha, vx, vy, alpha_rate ranges, from its one definition (the built-in
+    campaign `nominal` of rocketsim, host_sim/scenario/landing_envelope.hpp)."""
+    p = subprocess.run([rocketsim, "montecarlo", "--campaign", "nominal", "--print-campaign"],
+                       capture_output=True, text=True)
+    if p.returncode != 0:
+        sys.exit("stretch-envelope: rocketsim failed (exit %d): %s" % (p.returncode, p.stderr.strip()[-400:]))
+    initial = tomllib.loads(p.stdout)["initial"]
+    keys = ("x", "alpha", "vx", "vy", "alpha_rate")
+    return tuple(initial[k][0] for k in keys), tuple(initial[k][1] for k in keys)
+
+
+def starts(heights, box):
+    low, high = box
+    ends = {"l": lambda i: low[i], "h": lambda i: high[i], "m": lambda i: 0.5 * (low[i] + high[i])}
+    fixed_box = [tuple(ends[c](i) for i, c in enumerate(corner)) for corner in CORNERS] + [REFERENCE_START]
     rng = random.Random(5)
     for y0 in heights:
-        fixed = [(s[0], y0) + s[1:] for s in FIXED]
+        fixed = [(s[0], y0) + s[1:] for s in fixed_box]
         rand = []
         for _ in range(RANDOM_PER_HEIGHT):
-            x = rng.uniform(BOX_LOW[0], BOX_HIGH[0])
-            rest = tuple(rng.uniform(BOX_LOW[i], BOX_HIGH[i]) for i in range(1, 5))
+            x = rng.uniform(low[0], high[0])
+            rest = tuple(rng.uniform(low[i], high[i]) for i in range(1, 5))
             rand.append((x, y0) + rest)
         yield y0, fixed + rand
 
@@ -63,7 +76,7 @@ def main():
     a = ap.parse_args()
     summary = []
     with tempfile.TemporaryDirectory() as work:
-        for y0, group in starts(a.heights):
+        for y0, group in starts(a.heights, envelope_box(a.rocketsim)):
             landed = 0
             for s in group:
                 d = fly(a.rocketsim, s, a.formulation, work)

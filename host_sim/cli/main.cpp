@@ -162,6 +162,8 @@ int main(int argc, char** argv) {
           ->type_name("I")
           ->check(CLI::NonNegativeNumber);
   montecarlo->add_flag("--quiet", mc.quiet, "no progress on stderr");
+  montecarlo->add_flag("--print-campaign", mc.print_campaign,
+                       "print the campaign file (a built-in's text: a start for one's own) and exit");
   montecarlo->add_option("--shard", mc.shard, "run shard I of K (0 <= I < K): the runs i with i % K == I")
       ->type_name("I/K")
       ->check(CLI::Validator(

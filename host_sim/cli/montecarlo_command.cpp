@@ -205,6 +205,10 @@ int replay(const MonteCarloOptions& opt, const mc::Campaign& campaign) {
 
 int run_montecarlo(const MonteCarloOptions& opt) {
   const mc::Campaign campaign = mc::load_campaign(opt.campaign);
+  if (opt.print_campaign) {
+    std::cout << campaign.text;
+    return kExitOk;
+  }
   // Unknown or unavailable controller / plant: fail before any run starts.
   (void)make_plant(opt.plant, campaign.base);
   (void)make_controller(opt.controller, campaign.base);

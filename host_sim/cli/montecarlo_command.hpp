@@ -20,6 +20,7 @@ struct MonteCarloOptions {
   std::optional<std::int64_t> replay;  // run index to fly alone (needs out_dir)
   bool json = false;
   bool quiet = false;
+  bool print_campaign = false;  // print the campaign file's text (a built-in's, to start one's own from) and stop
 };
 
 struct MergeOptions {

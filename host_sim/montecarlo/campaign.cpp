@@ -9,139 +9,90 @@
 #include <sstream>
 
 #include "host_sim/montecarlo/sampler.hpp"
+#include "host_sim/scenario/landing_envelope.hpp"
 #include "host_sim/scenario/scenario_error.hpp"
 #include "host_sim/scenario/scenario_table.hpp"
 
 namespace rocket::sim::mc {
 namespace {
 
-// The built-in campaigns. The landing envelope is docs/cli.md's (touchdown by 35 s).
-constexpr const char* kNominal = R"(name = "nominal"
-description = "the landing envelope, true state, exact model"
-runs = 1000
-[scenario]
-touchdown.t_max = 35.0
-[initial]
-x = [0.0, 800.0]
-y = [700.0, 1000.0]
-alpha = [-1.05, 1.05]
-vx = [-20.0, 20.0]
-vy = [-40.0, 10.0]
-alpha_rate = [-0.2, 0.2]
-)";
-
-constexpr const char* kStretch = R"(name = "stretch"
-description = "the stretch envelope: the landing envelope with y0 from 300 m"
-runs = 1000
-[scenario]
-touchdown.t_max = 35.0
-[initial]
-x = [0.0, 800.0]
-y = [300.0, 700.0]
-alpha = [-1.05, 1.05]
-vx = [-20.0, 20.0]
-vy = [-40.0, 10.0]
-alpha_rate = [-0.2, 0.2]
-)";
+// The built-in campaigns, composed around the contract's envelopes (host_sim/scenario/landing_envelope.hpp).
+std::string touchdown_by(double t) { return "touchdown.t_max = " + toml_float(t) + "\n"; }
 
 // The dispersed flights of docs/robustness.md: the contract's landing envelope, touchdown by 40 s within the
 // dispersed tolerances (|x - pad| <= 1 m, |vx| <= 0.2 m/s, |vy| <= 1 m/s, |alpha| <= 0.05 rad, |alpha_rate| <=
 // 0.1 rad/s), the flight configuration's navigation filter.
-#define ROCKET_DISPERSED_BASE \
-  "[scenario]\n" \
-  "touchdown.t_max = 40.0\n" \
-  "touchdown.x_err = 1.0\n" \
-  "touchdown.vx = 0.2\n" \
-  "touchdown.vy = 1.0\n" \
-  "touchdown.alpha = 0.05\n" \
-  "touchdown.alpha_rate = 0.1\n"
+constexpr const char* kDispersedBase =
+    "[scenario]\n"
+    "touchdown.t_max = 40.0\n"
+    "touchdown.x_err = 1.0\n"
+    "touchdown.vx = 0.2\n"
+    "touchdown.vy = 1.0\n"
+    "touchdown.alpha = 0.05\n"
+    "touchdown.alpha_rate = 0.1\n";
 // Wind through the drag model: 0.1 m^2 across the body (12.8 m/s of side wind load it with 10 N, 20.2 m/s
 // with 25 N), a little along it, the centre of pressure 0.5 m above the centre of mass.
-#define ROCKET_DRAG_BODY \
-  "disturbance.drag_area_normal = 0.1\n" \
-  "disturbance.drag_area_axial = 0.01\n" \
-  "disturbance.cp_offset = 0.5\n"
-#define ROCKET_FUEL_BURN \
-  "plant.isp = 200.0\n" \
-  "plant.dry_mass = 20.0\n" \
-  "estimator.isp = 200.0\n"
-#define ROCKET_ENVELOPE \
-  "[initial]\n" \
-  "x = [0.0, 800.0]\n" \
-  "y = [700.0, 1000.0]\n" \
-  "alpha = [-1.05, 1.05]\n" \
-  "vx = [-20.0, 20.0]\n" \
-  "vy = [-40.0, 10.0]\n" \
-  "alpha_rate = [-0.2, 0.2]\n"
-#define ROCKET_SENSOR_NOISE "noise_std = [0.5, 0.5, 0.005, 0.05, 0.05, 0.005]\nnoise_scale = 1.0\n"
-#define ROCKET_WIND \
-  "wind_speed_x = [-12.8, 12.8]\n" \
-  "gust_speed_x = [-7.4, 7.4]\n" \
-  "gust_start = [0.0, 20.0]\n" \
-  "gust_duration = [1.0, 5.0]\n"
+constexpr const char* kDragBody =
+    "disturbance.drag_area_normal = 0.1\n"
+    "disturbance.drag_area_axial = 0.01\n"
+    "disturbance.cp_offset = 0.5\n";
+constexpr const char* kFuelBurn =
+    "plant.isp = 200.0\n"
+    "plant.dry_mass = 20.0\n"
+    "estimator.isp = 200.0\n";
+constexpr const char* kSensorNoise = "noise_std = [0.5, 0.5, 0.005, 0.05, 0.05, 0.005]\nnoise_scale = 1.0\n";
+constexpr const char* kWind =
+    "wind_speed_x = [-12.8, 12.8]\n"
+    "gust_speed_x = [-7.4, 7.4]\n"
+    "gust_start = [0.0, 20.0]\n"
+    "gust_duration = [1.0, 5.0]\n";
+constexpr const char* kFaultWindows =
+    "faults.measurement_nan = [3.0, 3.3]\n"
+    "faults.measurement_inf = [4.0, 4.1]\n"
+    "faults.measurement_frozen = [5.0, 5.5]\n"
+    "faults.measurement_missing = [7.0, 7.4]\n"
+    "faults.measurement_outlier = [9.0, 9.2]\n"
+    "faults.outlier_offset = [0.0, 40.0, 0.0, 0.0, 0.0, 0.0]\n"
+    "faults.qp_failure = [11.0, 11.3]\n"
+    "faults.qp_iteration_cap = [13.0, 13.5]\n"
+    "faults.qp_nonfinite = [15.0, 15.06]\n"
+    "faults.overrun = [17.0, 17.2]\n"
+    "faults.overrun_delay = 0.05\n"
+    "faults.clock_jump_time = 19.0\n"
+    "faults.clock_jump = -2.0\n";
 
-constexpr const char* kNoise = "name = \"noise\"\n"
-                               "description = \"the landing envelope with the sensor noise of docs/robustness.md\"\n"
-                               "runs = 200\n" ROCKET_DISPERSED_BASE ROCKET_ENVELOPE "[dispersion]\n" ROCKET_SENSOR_NOISE;
+std::string header(const char* name, const char* description, int runs) {
+  return std::string("name = \"") + name + "\"\ndescription = \"" + description + "\"\nruns = " + std::to_string(runs) +
+         "\n";
+}
 
-constexpr const char* kWind = "name = \"wind\"\n"
-                              "description = \"the landing envelope in a side wind of up to 10 N plus gusts, 25 N at most\"\n"
-                              "runs = 200\n" ROCKET_DISPERSED_BASE ROCKET_DRAG_BODY ROCKET_ENVELOPE "[dispersion]\n" ROCKET_WIND;
+std::map<std::string, std::string> make_builtins() {
+  const std::string envelope = initial_table(kLandingEnvelope);
+  const std::string by = touchdown_by(kEnvelopeTouchdownBy);
+  std::map<std::string, std::string> t;
+  t["nominal"] = header("nominal", "the landing envelope, true state, exact model", 1000) + "[scenario]\n" + by + envelope;
+  t["stretch"] = header("stretch", "the stretch envelope: the landing envelope with y0 from 300 m", 1000) +
+                 "[scenario]\n" + by + initial_table(kStretchEnvelope);
+  t["noise"] = header("noise", "the landing envelope with the sensor noise of docs/robustness.md", 200) + kDispersedBase +
+               envelope + "[dispersion]\n" + kSensorNoise;
+  t["wind"] = header("wind", "the landing envelope in a side wind of up to 10 N plus gusts, 25 N at most", 200) +
+              kDispersedBase + kDragBody + envelope + "[dispersion]\n" + kWind;
+  t["mass"] = header("mass", "the landing envelope with the plant mass +-10 % and fuel burn", 200) + kDispersedBase +
+              kFuelBurn + envelope + "[dispersion]\nplant_mass_scale = [0.9, 1.1]\n";
+  t["dispersed"] = header("dispersed", "the landing envelope with all of noise, wind, mass, fuel burn and actuator errors",
+                          200) +
+                   kDispersedBase + kDragBody + kFuelBurn + envelope + "[dispersion]\n" + kSensorNoise + kWind +
+                   "plant_mass_scale = [0.9, 1.1]\n"
+                   "thrust_scale = [0.95, 1.05]\n"
+                   "nozzle_bias = [-0.01, 0.01]\n"
+                   "delay_ticks = [0, 2]\n";
+  t["faults"] = header("faults", "the landing envelope through every fault class of [faults], one window each", 200) +
+                "[scenario]\n" + by + kFaultWindows + envelope;
+  return t;
+}
 
-constexpr const char* kMass = "name = \"mass\"\n"
-                              "description = \"the landing envelope with the plant mass +-10 % and fuel burn\"\n"
-                              "runs = 200\n" ROCKET_DISPERSED_BASE ROCKET_FUEL_BURN ROCKET_ENVELOPE
-                              "[dispersion]\n"
-                              "plant_mass_scale = [0.9, 1.1]\n";
-
-constexpr const char* kDispersed =
-    "name = \"dispersed\"\n"
-    "description = \"the landing envelope with all of noise, wind, mass, fuel burn and actuator errors\"\n"
-    "runs = 200\n" ROCKET_DISPERSED_BASE ROCKET_DRAG_BODY ROCKET_FUEL_BURN ROCKET_ENVELOPE "[dispersion]\n"
-    ROCKET_SENSOR_NOISE ROCKET_WIND
-    "plant_mass_scale = [0.9, 1.1]\n"
-    "thrust_scale = [0.95, 1.05]\n"
-    "nozzle_bias = [-0.01, 0.01]\n"
-    "delay_ticks = [0, 2]\n";
-
-#undef ROCKET_DISPERSED_BASE
-#undef ROCKET_DRAG_BODY
-#undef ROCKET_FUEL_BURN
-#undef ROCKET_ENVELOPE
-#undef ROCKET_SENSOR_NOISE
-#undef ROCKET_WIND
-
-constexpr const char* kFaults = R"(name = "faults"
-description = "the landing envelope through every fault class of [faults], one window each"
-runs = 200
-[scenario]
-touchdown.t_max = 35.0
-faults.measurement_nan = [3.0, 3.3]
-faults.measurement_inf = [4.0, 4.1]
-faults.measurement_frozen = [5.0, 5.5]
-faults.measurement_missing = [7.0, 7.4]
-faults.measurement_outlier = [9.0, 9.2]
-faults.outlier_offset = [0.0, 40.0, 0.0, 0.0, 0.0, 0.0]
-faults.qp_failure = [11.0, 11.3]
-faults.qp_iteration_cap = [13.0, 13.5]
-faults.qp_nonfinite = [15.0, 15.06]
-faults.overrun = [17.0, 17.2]
-faults.overrun_delay = 0.05
-faults.clock_jump_time = 19.0
-faults.clock_jump = -2.0
-[initial]
-x = [0.0, 800.0]
-y = [700.0, 1000.0]
-alpha = [-1.05, 1.05]
-vx = [-20.0, 20.0]
-vy = [-40.0, 10.0]
-alpha_rate = [-0.2, 0.2]
-)";
-
-const std::map<std::string, const char*>& builtins() {
-  static const std::map<std::string, const char*> table = {
-      {"nominal", kNominal}, {"stretch", kStretch}, {"noise", kNoise},   {"wind", kWind},
-      {"mass", kMass},       {"dispersed", kDispersed}, {"faults", kFaults}};
+const std::map<std::string, std::string>& builtins() {
+  static const std::map<std::string, std::string> table = make_builtins();
   return table;
 }
 

@@ -17,6 +17,7 @@
 #include "host_sim/controllers/registry.hpp"
 #include "host_sim/instances/landing_f64.hpp"
 #include "host_sim/plant/plant_factory.hpp"
+#include "host_sim/scenario/landing_envelope.hpp"
 #include "host_sim/sim/simulator.hpp"
 
 namespace rocket::verify {
@@ -236,14 +237,16 @@ double median(std::vector<double> v) { return sim::compute_stats(std::move(v)).m
 }  // namespace
 
 std::vector<std::pair<std::string, Vec6>> envelope_points(const VerifyOptions& options) {
-  // docs/cli.md landing envelope: x0, y0, alpha0, vx0, vy0, alpha_rate0
-  const double lo[6] = {0.0, 700.0, -1.05, -20.0, -40.0, -0.2};
-  const double hi[6] = {800.0, 1000.0, 1.05, 20.0, 10.0, 0.2};
+  const auto& lo = sim::kLandingEnvelope.low;  // x0, y0, alpha0, vx0, vy0, alpha_rate0
+  const auto& hi = sim::kLandingEnvelope.high;
   std::vector<std::pair<std::string, Vec6>> pts;
   if (options.envelope_corners) {
     for (int c = 0; c < 64; ++c) {
       Vec6 x;
-      for (int i = 0; i < 6; ++i) x[i] = ((c >> i) & 1) != 0 ? hi[i] : lo[i];
+      for (int i = 0; i < 6; ++i) {
+        const auto j = static_cast<std::size_t>(i);
+        x[i] = ((c >> i) & 1) != 0 ? hi[j] : lo[j];
+      }
       pts.emplace_back("corner " + std::to_string(c), x);
     }
   }
@@ -251,7 +254,10 @@ std::vector<std::pair<std::string, Vec6>> envelope_points(const VerifyOptions& o
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (int j = 0; j < options.envelope_random; ++j) {
     Vec6 x;
-    for (int i = 0; i < 6; ++i) x[i] = lo[i] + (hi[i] - lo[i]) * unit(rng);
+    for (int i = 0; i < 6; ++i) {
+      const auto c = static_cast<std::size_t>(i);
+      x[i] = lo[c] + (hi[c] - lo[c]) * unit(rng);
+    }
     pts.emplace_back("random " + std::to_string(j), x);
   }
   return pts;

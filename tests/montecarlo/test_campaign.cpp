@@ -11,6 +11,7 @@
 #include "host_sim/montecarlo/campaign_summary.hpp"
 #include "host_sim/montecarlo/run_row.hpp"
 #include "host_sim/montecarlo/sampler.hpp"
+#include "host_sim/scenario/landing_envelope.hpp"
 #include "host_sim/scenario/scenario_error.hpp"
 #include "host_sim/scenario/scenario_loader.hpp"
 #include "host_sim/scenario/scenario_toml.hpp"
@@ -81,6 +82,15 @@ TEST(Campaign, BuiltinsLoad) {
     EXPECT_TRUE(c.base.estimator.enabled) << name;  // the flight configuration
   }
   EXPECT_EQ(builtin_campaign_names().size(), 7U);
+  // Their start box: the contract's envelope (host_sim/scenario/landing_envelope.hpp), the stretch one for stretch.
+  for (const std::string& name : builtin_campaign_names()) {
+    const StartBox& box = name == "stretch" ? kStretchEnvelope : kLandingEnvelope;
+    const Campaign c = load_campaign(name);
+    for (std::size_t i = 0; i < 6; ++i) {
+      EXPECT_EQ(c.initial.state[i].lo, box.low[i]) << name << " " << i;
+      EXPECT_EQ(c.initial.state[i].hi, box.high[i]) << name << " " << i;
+    }
+  }
   EXPECT_EQ(load_campaign("stretch").initial.state[1].lo, 300.0);
   EXPECT_TRUE(load_campaign("dispersed").dispersion.plant_mass_scale.dispersed());
   EXPECT_FALSE(load_campaign("nominal").dispersion.plant_mass_scale.dispersed());

@@ -12,6 +12,7 @@
 
 #include "host_sim/controllers/registry.hpp"
 #include "host_sim/plant/plant_factory.hpp"
+#include "host_sim/scenario/landing_envelope.hpp"
 #include "host_sim/scenario/scenario.hpp"
 #include "host_sim/sim/simulator.hpp"
 #include "tests/support/envelope_starts.hpp"
@@ -19,7 +20,6 @@
 namespace rocket::sim {
 namespace {
 
-constexpr double kEnvelopeTouchdownBy = 35.0;  // [s]
 
 using test::envelope_starts;
 using test::Lcg;

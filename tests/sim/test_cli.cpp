@@ -195,6 +195,18 @@ TEST(SimCli, MonteCarloCampaignErrorsAreOneLine) {
   EXPECT_NE(replay.err.find("--replay"), std::string::npos) << replay.err;
 }
 
+TEST(SimCli, PrintCampaignGivesAFileThatLoadsAsTheSameCampaign) {
+  const CliRun r = rocketsim("montecarlo --campaign stretch --print-campaign");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("name = \"stretch\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("[initial]"), std::string::npos) << r.out;
+  // The printed text, as a campaign file of one's own, flies: one run from it.
+  const fs::path file = write_scenario("printed_stretch.toml", r.out);
+  const CliRun run = rocketsim("montecarlo --campaign " + file.string() + " --runs 1 --json --quiet");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(nlohmann::json::parse(run.out).at("campaign"), "stretch");
+}
+
 TEST(SimCli, MissingScenarioFileIsNamed) {
   const CliRun r = rocketsim("simulate --controller pd --scenario /nonexistent/none.toml");
   EXPECT_EQ(r.exit_code, 2);

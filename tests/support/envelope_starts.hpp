@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "firmware/model/model_types.hpp"
+#include "host_sim/scenario/landing_envelope.hpp"
 
 namespace rocket::test {
 
@@ -24,9 +25,9 @@ struct EnvelopeStart {
 // bytes, padding included.
 inline void PrintTo(const EnvelopeStart& s, std::ostream* os) { *os << s.name; }
 
-// Envelope box: lower and upper bounds (SI).
-inline constexpr std::array<double, 6> kEnvelopeLow = {0.0, 700.0, -1.05, -20.0, -40.0, -0.2};
-inline constexpr std::array<double, 6> kEnvelopeHigh = {800.0, 1000.0, 1.05, 20.0, 10.0, 0.2};
+// Envelope box: lower and upper bounds (SI), the contract's (host_sim/scenario/landing_envelope.hpp).
+inline constexpr std::array<double, 6> kEnvelopeLow = sim::kLandingEnvelope.low;
+inline constexpr std::array<double, 6> kEnvelopeHigh = sim::kLandingEnvelope.high;
 
 inline EnvelopeState envelope_state(double x, double y, double a, double vx, double vy, double w) {
   EnvelopeState s;
@@ -55,16 +56,26 @@ inline EnvelopeState random_envelope_state(Lcg& rng) {
   return s;
 }
 
+// A point of the envelope box by its ends: per component 'l' (low), 'h' (high) or 'm' (the middle).
+inline EnvelopeState envelope_point(const char (&ends)[7]) {
+  EnvelopeState s;
+  for (std::size_t j = 0; j < 6; ++j) {
+    const double lo = kEnvelopeLow[j], hi = kEnvelopeHigh[j];
+    s[static_cast<Eigen::Index>(j)] = ends[j] == 'l' ? lo : ends[j] == 'h' ? hi : 0.5 * (lo + hi);
+  }
+  return s;
+}
+
 // Six corners, the centre and five random points (seed 20261213), in this order.
 inline std::vector<EnvelopeStart> envelope_starts() {
   std::vector<EnvelopeStart> v;
-  v.push_back({"corner_left_high_falling", envelope_state(0, 1000, 1.05, 20, -40, 0.2)});
-  v.push_back({"corner_right_high_falling", envelope_state(800, 1000, -1.05, -20, -40, -0.2)});
-  v.push_back({"corner_left_low_rising", envelope_state(0, 700, -1.05, -20, 10, 0.2)});
-  v.push_back({"corner_right_low_rising", envelope_state(800, 700, 1.05, 20, 10, -0.2)});
-  v.push_back({"corner_left_low_falling", envelope_state(0, 700, 1.05, -20, -40, -0.2)});
-  v.push_back({"corner_right_high_rising_away", envelope_state(800, 1000, 1.05, 20, 10, 0.2)});
-  v.push_back({"centre", envelope_state(400, 850, 0, 0, -15, 0)});
+  v.push_back({"corner_left_high_falling", envelope_point("lhhhlh")});
+  v.push_back({"corner_right_high_falling", envelope_point("hhllll")});
+  v.push_back({"corner_left_low_rising", envelope_point("llllhh")});
+  v.push_back({"corner_right_low_rising", envelope_point("hlhhhl")});
+  v.push_back({"corner_left_low_falling", envelope_point("llhlll")});
+  v.push_back({"corner_right_high_rising_away", envelope_point("hhhhhh")});
+  v.push_back({"centre", envelope_point("mmmmmm")});
   Lcg rng(20261213);
   for (int i = 0; i < 5; ++i) v.push_back({"random_" + std::to_string(i), random_envelope_state(rng)});
   return v;
