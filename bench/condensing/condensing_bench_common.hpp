@@ -11,7 +11,7 @@
 #include <memory>
 #include <string>
 
-#include "tests/qp/condensing_bench_problem.hpp"
+#include "bench/condensing/condensing_bench_problem.hpp"
 
 namespace rocket::qp::bench {
 

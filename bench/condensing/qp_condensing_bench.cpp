@@ -8,7 +8,7 @@
 
 #include "firmware/qp/ipm.hpp"
 #include "host_sim/qp_condensing/partial_condensing.hpp"
-#include "tests/qp/condensing_bench_common.hpp"
+#include "bench/condensing/condensing_bench_common.hpp"
 
 namespace rocket::qp::bench {
 namespace {

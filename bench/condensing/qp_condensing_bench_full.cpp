@@ -4,7 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "host_sim/qp_condensing/full_condensing.hpp"
-#include "tests/qp/condensing_bench_common.hpp"
+#include "bench/condensing/condensing_bench_common.hpp"
 
 namespace rocket::qp::bench {
 namespace {

@@ -7,10 +7,3 @@ rocket_add_test(model_tests
     test_float_double.cpp
     test_trig.cpp)
 
-# Speed of the discrete model (reported, never asserted): build and run
-#   cmake --build <build> --target model_bench && <build>/tests/model/model_bench
-find_package(benchmark QUIET)
-if(benchmark_FOUND AND NOT ROCKET_SANITIZE)  # timings of a sanitizer build mean nothing
-  add_executable(model_bench bench_model.cpp)
-  target_link_libraries(model_bench PRIVATE rocket_warnings rocket_firmware benchmark::benchmark)
-endif()

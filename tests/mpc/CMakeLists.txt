@@ -10,8 +10,4 @@ rocket_add_test(test_full_sqp SOURCES test_full_sqp.cpp LIBS rocket_landing_f64 
 rocket_add_test(test_advanced_step SOURCES test_advanced_step.cpp LIBS rocket_landing_f64 COST 5)
 rocket_add_test(test_symmetric_eigen SOURCES test_symmetric_eigen.cpp)
 rocket_add_test(test_ocp_qp_builder SOURCES test_ocp_qp_builder.cpp)
-# Measurement, not a test: full-mode SQP cold starts across the envelope (docs/design.md, "The SQP").
-if(NOT ROCKET_SANITIZE)
-  add_executable(full_sqp_cold_starts full_sqp_cold_starts.cpp)
-  target_link_libraries(full_sqp_cold_starts PRIVATE rocket_warnings rocket_firmware)
-endif()
+

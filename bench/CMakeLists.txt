@@ -1,0 +1,35 @@
+# Measurement programs: they print figures (docs/performance.md, docs/qp-solver.md, docs/condensing.md,
+# docs/design.md), they test nothing. Not built with sanitizers: timings there mean nothing. The controller's
+# Google Benchmark kernels are host_sim/microbench/ (rocket_microbench), the instruction count per tick
+# host_sim/bench/callgrind_tick.cpp (rocket_callgrind_tick), both next to the code of `rocketsim bench`.
+if(ROCKET_SANITIZE)
+  return()
+endif()
+
+# The IPM and the Riccati recursion on the test problems of tests/qp (Release): the project flags, plus an
+# AVX2/FMA build for comparison with AVX2-tuned solvers.
+add_executable(qp_timing qp_timing_main.cpp)
+target_link_libraries(qp_timing PRIVATE rocket_warnings rocket_firmware)
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag("-mavx2 -mfma" ROCKET_QP_HAVE_AVX2)
+if(ROCKET_QP_HAVE_AVX2)
+  add_executable(qp_timing_avx2 qp_timing_main.cpp)
+  target_link_libraries(qp_timing_avx2 PRIVATE rocket_warnings rocket_firmware)
+  target_compile_options(qp_timing_avx2 PRIVATE -mavx2 -mfma)
+endif()
+
+# Full-mode SQP cold starts across the landing envelope (docs/design.md, "The SQP").
+add_executable(full_sqp_cold_starts full_sqp_cold_starts.cpp)
+target_link_libraries(full_sqp_cold_starts PRIVATE rocket_warnings rocket_firmware)
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  # Speed of the discrete model.
+  add_executable(model_bench model_bench.cpp)
+  target_link_libraries(model_bench PRIVATE rocket_warnings rocket_firmware benchmark::benchmark)
+  # The condensing QP solvers against the Riccati IPM (docs/condensing.md).
+  add_executable(qp_condensing_bench condensing/qp_condensing_bench.cpp condensing/qp_condensing_bench_full.cpp)
+  target_link_libraries(qp_condensing_bench PRIVATE rocket_warnings rocket_firmware benchmark::benchmark)
+else()
+  message(STATUS "bench: model_bench and qp_condensing_bench not built (needs Google Benchmark)")
+endif()
