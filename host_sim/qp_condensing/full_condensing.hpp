@@ -29,7 +29,7 @@
 #include "firmware/qp/qp_solution.hpp"
 #include "firmware/qp/qp_status.hpp"
 #include "host_sim/qp_condensing/dense_ipm.hpp"
-#include "host_sim/qp_condensing/partial_condensing.hpp"  // ocp_qp_objective
+#include "host_sim/qp_condensing/partial_condensing.hpp"  // ocp_qp_objective, stage_adjoint
 
 namespace rocket::qp {
 
@@ -135,14 +135,7 @@ class FullCondenser {
         }
       }
     }
-    // adjoints: pi_{k-1} = Q_k x_k + S_k'u_k + q_k + A_k'pi_k - C_k'(lam_lg - lam_ug) - J'(lam_lbx - lam_ubx)
-    for (std::size_t k = Ns; k >= 1; --k) {
-      Vec<NX> g = d.Q[k] * sol.x[k] + d.q[k];
-      if (k < Ns) g.noalias() += d.S[k].transpose() * sol.u[k] + d.A[k].transpose() * sol.pi[k];
-      if constexpr (NG > 0) g.noalias() -= d.C[k].transpose() * (sol.lam_lg[k] - sol.lam_ug[k]);
-      for (int i = 0; i < NBX; ++i) g(d.idxbx[static_cast<std::size_t>(i)]) -= sol.lam_lbx[k](i) - sol.lam_ubx[k](i);
-      sol.pi[k - 1] = g;
-    }
+    for (std::size_t k = Ns; k >= 1; --k) sol.pi[k - 1] = stage_adjoint(d, sol, k);  // the adjoint recursion
     sol.objective = ocp_qp_objective(d, sol);
     sol.iterations = ds.iterations;
     sol.res_stationarity = ds.res_stationarity;

@@ -84,6 +84,21 @@ T ocp_qp_objective(const OcpQpData<T, Dims>& d, const OcpQpSolution<T, Dims>& so
   return obj;
 }
 
+// The dynamics multiplier pi_{k-1} (nx) of a stage solution from its stationarity in x_k, k = 1..N (the
+// adjoint recursion of both condensers' expansion; the u_k and pi_k terms only for k < N):
+//   pi_{k-1} = Q_k x_k + q_k + S_k'u_k + A_k'pi_k - C_k'(lam_lg - lam_ug) - J'(lam_lbx - lam_ubx)
+template <typename T, typename Dims>
+Eigen::Matrix<T, Dims::nx, 1> stage_adjoint(const OcpQpData<T, Dims>& d, const OcpQpSolution<T, Dims>& sol,
+                                            std::size_t k) {
+  constexpr int NBX = Dims::nbx, NG = Dims::ng;
+  constexpr std::size_t Ns = static_cast<std::size_t>(Dims::horizon);
+  Eigen::Matrix<T, Dims::nx, 1> g = d.Q[k] * sol.x[k] + d.q[k];
+  if (k < Ns) g.noalias() += d.S[k].transpose() * sol.u[k] + d.A[k].transpose() * sol.pi[k];
+  if constexpr (NG > 0) g.noalias() -= d.C[k].transpose() * (sol.lam_lg[k] - sol.lam_ug[k]);
+  for (int i = 0; i < NBX; ++i) g(d.idxbx[static_cast<std::size_t>(i)]) -= sol.lam_lbx[k](i) - sol.lam_ubx[k](i);
+  return g;
+}
+
 template <typename T, typename Dims, int NB>
 class PartialCondenser {
  public:
@@ -162,17 +177,9 @@ class PartialCondenser {
           }
         }
       }
-      // adjoints: pi_{k0+NB-1} is the block multiplier; stationarity in x_k, k = k0+NB-1..k0+1:
-      //   pi_{k-1} = Q_k x_k + S_k'u_k + q_k + A_k'pi_k - C_k'(lam_lg - lam_ug) - J'(lam_lbx - lam_ubx)
+      // adjoints: pi_{k0+NB-1} is the block multiplier, the others inside the block from stationarity in x_k
       sol.pi[k0 + NBs - 1] = bs.pi[K];
-      for (std::size_t j = NBs - 1; j >= 1; --j) {
-        const std::size_t k = k0 + j;
-        Vec<NX> g = d.Q[k] * sol.x[k] + d.S[k].transpose() * sol.u[k] + d.q[k] + d.A[k].transpose() * sol.pi[k];
-        if constexpr (NG > 0) g.noalias() -= d.C[k].transpose() * (sol.lam_lg[k] - sol.lam_ug[k]);
-        for (int i = 0; i < NBX; ++i)
-          g(d.idxbx[static_cast<std::size_t>(i)]) -= sol.lam_lbx[k](i) - sol.lam_ubx[k](i);
-        sol.pi[k - 1] = g;
-      }
+      for (std::size_t j = NBs - 1; j >= 1; --j) sol.pi[k0 + j - 1] = stage_adjoint(d, sol, k0 + j);
     }
     sol.x[Ns] = bs.x[Nbs];
     if constexpr (NBX > 0) {
