@@ -23,7 +23,7 @@ struct OcpConfig {
   State state_weight;                  // diag(Q), stage state weights
   Input input_weight;                  // diag(R), stage input weights
   State terminal_state_weight;         // diag(Qf)
-  Input terminal_input_weight;         // diag(Rf) on the terminal input u_N (see docs/formulations.md)
+  Input terminal_input_weight;         // diag(Rf) on the terminal input u_N (docs/design.md: the paper formulation)
   State state_reference;               // [m, m, rad, m/s, m/s, rad/s] tracked state (pad x, y_ref, 0...)
   Input input_reference;               // [N, rad] tracked input (landing: hover thrust; paper: 0)
 
