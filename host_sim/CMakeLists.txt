@@ -67,6 +67,9 @@ target_link_libraries(rocket_sim_controllers PUBLIC rocket_sim rocket_landing_f6
 #   rocket_verify  the `rocketsim verify` harness (host_sim/verify/)
 if(TARGET PkgConfig::IPOPT)
   add_library(rocket_ipopt STATIC ipopt/landing_tnlp.cpp ipopt/ipopt_solver.cpp controllers/ipopt_controller.cpp)
+  # the fuel-optimal reference of `rocketsim optimal` (free final time)
+  target_sources(rocket_ipopt PRIVATE ipopt/fuel_optimal_problem.cpp ipopt/fuel_optimal_guess.cpp
+                 ipopt/fuel_optimal_tnlp.cpp ipopt/fuel_optimal_solver.cpp ipopt/fuel_optimal_report.cpp)
   target_link_libraries(rocket_ipopt PUBLIC rocket_sim rocket_landing_f64 PRIVATE PkgConfig::IPOPT rocket_warnings)
   add_library(rocket_verify STATIC verify/verify.cpp)
   target_link_libraries(rocket_verify PUBLIC rocket_ipopt rocket_sim_controllers PRIVATE rocket_warnings)
@@ -96,7 +99,7 @@ add_executable(rocketsim
   cli/simulate_command.cpp)
 target_link_libraries(rocketsim PRIVATE rocket_montecarlo rocket_sim_controllers CLI11::CLI11 rocket_warnings)
 target_compile_definitions(rocketsim PRIVATE ROCKET_VERSION="${PROJECT_VERSION}")
-target_sources(rocketsim PRIVATE cli/verify_command.cpp)
+target_sources(rocketsim PRIVATE cli/verify_command.cpp cli/optimal_command.cpp)
 # rocketsim pil: the controller on the emulated flight target (host_sim/pil/, docs/targets.md)
 target_sources(rocketsim PRIVATE cli/pil_command.cpp pil/tcp_link.cpp pil/qemu_process.cpp pil/pil_controller.cpp
                pil/native_twin.cpp)

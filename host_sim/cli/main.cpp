@@ -1,4 +1,4 @@
-// rocketsim: the host program (docs/cli.md). Subcommands simulate, verify, bench, montecarlo, pil.
+// rocketsim: the host program (docs/cli.md). Subcommands simulate, verify, optimal, bench, montecarlo, pil.
 // Every subcommand accepts --json (stdout = one JSON object; logs on stderr). Bad input exits non-zero with a
 // one-line error on stderr naming the option, file or key.
 #include <CLI/CLI.hpp>
@@ -13,6 +13,7 @@
 #include "host_sim/cli/bench_command.hpp"
 #include "host_sim/cli/commands.hpp"
 #include "host_sim/cli/montecarlo_command.hpp"
+#include "host_sim/cli/optimal_command.hpp"
 #include "host_sim/cli/pil_command.hpp"
 #include "host_sim/cli/verify_command.hpp"
 #include "host_sim/common/errors.hpp"
@@ -118,6 +119,20 @@ int main(int argc, char** argv) {
   verify->add_flag("--closed-loop", ver.closed_loop, "also fly the RTI and Ipopt-every-tick landings and compare");
   verify->add_flag("--require-agree", ver.require_agree, "exit 3 unless every sample agrees");
   verify->add_flag("--quiet", ver.quiet, "no per-sample progress on stderr");
+
+  // optimal (docs/cli.md): the fuel-optimal reference and the bare bound (Ipopt)
+  rocket::sim::cli::OptimalCommandOptions opt_cmd;
+  CLI::App* optimal = app.add_subcommand("optimal", "offline fuel-optimal landing (Ipopt, free final time) and the bare bound");
+  optimal->add_option("--scenario", opt_cmd.scenario_file, "scenario file (TOML); default: built-in reference")
+      ->type_name("FILE");
+  optimal->add_flag("--json", opt_cmd.json, "print the result as one JSON object on stdout");
+  optimal->add_option("--nodes", opt_cmd.nodes, "N intervals of T/N (default 100)")
+      ->type_name("N")
+      ->check(CLI::Range(rocket::sim::cli::kOptimalMinNodes, rocket::sim::cli::kOptimalMaxNodes));
+  optimal->add_option("--out", opt_cmd.out_dir, "write DIR/optimal.csv, DIR/bare.csv and DIR/summary.json")
+      ->type_name("DIR");
+  optimal->add_flag("--require-solved", opt_cmd.require_solved, "exit 3 unless both problems converged");
+  optimal->add_flag("--quiet", opt_cmd.quiet, "no progress messages on stderr");
 
   // bench (docs/cli.md, docs/performance.md); values are range-checked by the runner (bench_runner.cpp)
   rocket::sim::cli::BenchCommandOptions bench_opts;
@@ -227,6 +242,9 @@ int main(int argc, char** argv) {
     }
     if (verify->parsed()) {
       return rocket::sim::cli::run_verify_command(ver);
+    }
+    if (optimal->parsed()) {
+      return rocket::sim::cli::run_optimal_command(opt_cmd);
     }
     if (bench->parsed()) {
       bench_opts.run.lock_memory = !bench_no_mlock;
