@@ -24,6 +24,7 @@ add_library(rocket_sim STATIC
   plant/plant_factory.cpp
   plant/rk4_plant.cpp
   sim/actuator_model.cpp
+  sim/command_smoothness.cpp
   sim/controller.cpp
   sim/csv_log.cpp
   sim/fault_schedule.cpp

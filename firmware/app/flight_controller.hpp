@@ -45,6 +45,7 @@ struct Telemetry {
   bool overrun = false;             // the tick took longer than its period (step(); feedback() alone: so far)
   bool feedback_qp = false;         // advanced step: the command needed a QP at the measurement (a fallback)
   bool reinitializing = false;      // the safe law flies while the plan is re-initialized
+  int feedback_qp_iterations = 0;   // IPM iterations of the feedback (0 on the advanced-step correction)
   int tick_qp_iterations = 0;       // IPM iterations of the whole tick, feedback and preparation (step() only)
   int tick_sqp_iterations = 0;      // SQP iterations of the whole tick (step() only)
   int consecutive_failures = 0;     // ticks in a row without a usable solve
@@ -488,6 +489,7 @@ class FlightController {
     const auto& stats = solver_.stats();
     out.telemetry.sqp_iterations = stats.sqp_iterations;
     out.telemetry.qp_iterations = stats.qp_iterations;
+    out.telemetry.feedback_qp_iterations = settings_.tick_qp_iterations - budget_.qp_iterations;
     out.telemetry.qp_status = stats.qp_status;
     out.telemetry.kkt = stats.kkt;
     out.telemetry.cost = stats.objective;

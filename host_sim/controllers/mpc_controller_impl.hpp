@@ -66,6 +66,8 @@ class MpcController final : public Controller {
 
   bool prepare(double /*t*/, ControllerOutput& out) override {
     const app::PrepareReport<T> r = fc_->prepare();
+    out.iterations += r.qp_iterations;
+    out.qp_at_cap = out.qp_at_cap || stopped_at_cap(r.sqp_status);
     if (r.predicted) {
       out.predicted_next = r.predicted_next.template cast<double>();
       if (out.estimator) {
@@ -90,6 +92,10 @@ class MpcController final : public Controller {
     return me->tick_t_ < 0.0 ? QpFault::None : qp_fault_at(me->faults_, me->tick_t_);
   }
 
+  static bool stopped_at_cap(mpc::SqpStatus s) {
+    return s == mpc::SqpStatus::QpMaxIterations || s == mpc::SqpStatus::BudgetExhausted;
+  }
+
   void begin_tick(double t) {
     tick_t_ = t;
     fault_clock_.begin_tick(t);
@@ -100,12 +106,14 @@ class MpcController final : public Controller {
     out.thrust = static_cast<double>(o.command.thrust);
     out.nozzle = static_cast<double>(o.command.nozzle);
     out.status = app::to_string(o.status);
-    out.iterations = o.telemetry.qp_iterations;
+    out.iterations = o.telemetry.feedback_qp_iterations;  // prepare() adds the preparation's
     out.solve_us = static_cast<double>(o.telemetry.feedback_ns) * 1e-3;
     out.cost = static_cast<double>(o.telemetry.cost);
     out.kkt = static_cast<double>(o.telemetry.kkt);
     out.overrun = o.telemetry.overrun;
     out.feedback_fallback = o.telemetry.feedback_qp;
+    // On the tangential path the status is the prepared QP's, counted at its own preparation.
+    out.qp_at_cap = o.telemetry.feedback_qp && stopped_at_cap(o.telemetry.sqp_status);
     if (fc_->settings().estimator.enabled) {
       EstimatorTelemetry e;
       e.nis = static_cast<double>(o.telemetry.nis);

@@ -37,6 +37,7 @@ struct ControllerOutput {
   double kkt = std::numeric_limits<double>::quiet_NaN();   // KKT / optimality residual (NaN = n/a)
   bool overrun = false;  // the controller's own clock says the tick took longer than its period
   bool feedback_fallback = false;  // advanced-step RTI: the command needed a QP at the measurement
+  bool qp_at_cap = false;  // a QP of this tick (feedback or preparation) stopped at its iteration cap or budget
   std::optional<EstimatorTelemetry> estimator;  // empty: no navigation filter
 };
 

@@ -68,6 +68,10 @@ nlohmann::ordered_json to_json(const SimulationReport& r) {
   j["upright_after_contact"] =
       r.upright_after_contact ? nlohmann::ordered_json(*r.upright_after_contact) : nlohmann::ordered_json(nullptr);
   j["thrust_impulse"] = r.thrust_impulse;
+  j["fuel_impulse"] = r.thrust_impulse;
+  j["nozzle_reversals"] = r.nozzle_reversals;
+  j["nozzle_total_variation"] = r.nozzle_total_variation;
+  j["qp_cap_ticks"] = r.qp_cap_ticks;
   j["fuel_used"] = r.fuel_used ? nlohmann::ordered_json(*r.fuel_used) : nlohmann::ordered_json(nullptr);
   j["solve_us"] = stats_json(r.solve_us);
   j["feedback_us"] = stats_json(r.feedback_us);

@@ -72,6 +72,10 @@ struct SimulationReport {
   std::int64_t plant_clamps = 0;             // commands the plant clamped to its own ([plant]) actuator limits
   std::int64_t overruns = 0;                 // ticks the controller's own clock reported late
   double thrust_impulse = 0.0;               // [N s] integral of the thrust the plant applied, until touchdown
+                                             // (reported twice: thrust_impulse, and fuel_impulse)
+  std::int64_t nozzle_reversals = 0;         // direction changes of the nozzle command (CommandSmoothness)
+  double nozzle_total_variation = 0.0;       // [rad] sum over ticks of |nozzle command change|
+  std::int64_t qp_cap_ticks = 0;             // ticks with a QP stopped at its iteration cap or the tick budget
   std::optional<double> fuel_used;           // [kg] propellant burnt (empty: the plant burns none)
   std::optional<bool> upright_after_contact;  // stayed upright touchdown.upright_time after contact (chipmunk)
   SampleStats solve_us;                      // [us] wall time of a tick's computation: feedback + preparation

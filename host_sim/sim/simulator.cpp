@@ -1,5 +1,7 @@
 #include "host_sim/sim/simulator.hpp"
 
+#include "host_sim/sim/command_smoothness.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -81,6 +83,7 @@ SimulationResult simulate(const Scenario& scenario, Controller& controller, Plan
   std::vector<double> feedback_us;
   std::vector<double> prepare_us;
   std::vector<double> iterations;
+  CommandSmoothness nozzle_smoothness;  // of the commands the checks passed on (`held`), until touchdown
   std::optional<Vec6> pred_err;
   Vec6 pred_err_sq = Vec6::Zero();  // sum of squared one-tick prediction errors
   std::int64_t pred_count = 0;
@@ -148,6 +151,8 @@ SimulationResult simulate(const Scenario& scenario, Controller& controller, Plan
       sane = Vec2(std::clamp(F, veh.thrust_min, veh.thrust_max), std::clamp(theta, -veh.nozzle_max, veh.nozzle_max));
     }
     held = sane;
+    nozzle_smoothness.add(sane(gen::kNozzle));
+    rep.qp_cap_ticks += out.qp_at_cap ? 1 : 0;
     pipeline.push_back(sane);
     Vec2 actuator = pipeline.front();
     pipeline.pop_front();
@@ -221,6 +226,8 @@ SimulationResult simulate(const Scenario& scenario, Controller& controller, Plan
   rep.feedback_us = compute_stats(std::move(feedback_us));
   rep.prepare_us = compute_stats(std::move(prepare_us));
   rep.iterations = compute_stats(std::move(iterations));
+  rep.nozzle_reversals = nozzle_smoothness.reversals();
+  rep.nozzle_total_variation = nozzle_smoothness.total_variation();
   rep.t_end = plant.time();
   rep.fuel_used = plant.fuel_used();
   if (plant.touchdown()) rep.upright_after_contact = plant.touchdown()->upright;

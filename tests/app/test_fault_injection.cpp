@@ -104,7 +104,12 @@ struct Faults : ::testing::Test {
     return limit + 1;
   }
   void fly_nominal(int ticks) {
-    for (int i = 0; i < ticks; ++i) EXPECT_TRUE(on_own_solve(nominal().status));
+    for (int i = 0; i < ticks; ++i) {
+      const ControlOutput<T> o = nominal();
+      EXPECT_TRUE(on_own_solve(o.status)) << "tick " << i << ": " << to_string(o.status) << ", measurement "
+                                          << static_cast<int>(o.telemetry.measurement) << ", sqp "
+                                          << mpc::to_string(o.telemetry.sqp_status);
+    }
   }
 
   FakeClock fake;

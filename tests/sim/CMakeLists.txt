@@ -12,7 +12,7 @@ rocket_add_test(test_sim_chipmunk SOURCES test_chipmunk_plant.cpp LIBS rocket_si
 
 rocket_add_test(test_sim_aero SOURCES test_aerodynamics.cpp LIBS rocket_sim)
 
-rocket_add_test(test_sim_loop SOURCES test_simulator.cpp test_csv_log.cpp LIBS rocket_sim)
+rocket_add_test(test_sim_loop SOURCES test_simulator.cpp test_csv_log.cpp test_command_smoothness.cpp LIBS rocket_sim)
 
 rocket_add_test(test_sim_bench SOURCES test_bench.cpp LIBS rocket_bench)  # rocketsim bench (host_sim/bench/)
 target_compile_definitions(test_sim_bench PRIVATE ROCKETSIM_PATH="$<TARGET_FILE:rocketsim>")
