@@ -63,9 +63,10 @@ int main(int argc, char** argv) {
   std::vector<double> its, ms_all;
   for (const test::EnvelopeStart& start : starts) {
     solver->configure(cfg, mpc::SqpSettings<T>{});
-    solver->cold_start(start.state);
+    const Solver::State x0 = Solver::Model::augment(start.state, model::Input<T>::Zero());  // nothing in flight
+    solver->cold_start(x0);
     const auto t0 = std::chrono::steady_clock::now();
-    const mpc::SqpStatus status = solver->solve(start.state, static_cast<int>(iterations));
+    const mpc::SqpStatus status = solver->solve(x0, static_cast<int>(iterations));
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     const mpc::SqpStats<T>& st = solver->stats();
     const auto& x = start.state;

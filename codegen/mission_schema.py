@@ -176,6 +176,8 @@ FORMULATION_CONSTRAINT_KEYS = (
     "soft_l1",
     "soft_l2",
     "thrust_floor",
+    "input_rate_weight",
+    "fuel_weight",
 )
 
 FORMULATION = Table(
@@ -197,6 +199,8 @@ FORMULATION = Table(
         "soft_l1": NONNEG,
         "soft_l2": NONNEG,
         "thrust_floor": NONNEG,  # [N]
+        "input_rate_weight": Vector(2, NONNEG),  # [1/(N/s)^2, 1/(rad/s)^2]
+        "fuel_weight": NONNEG,  # [1/(N s)]
     },
     optional=FORMULATION_CONSTRAINT_KEYS,
 )
@@ -249,12 +253,13 @@ def _formulation_defaults(form):
     out["sink_rate_enabled"] = "sink_rate_gain" in form or "sink_rate_min" in form
     out["sink_rate_gain"] = form.get("sink_rate_gain", 0.0)
     out["sink_rate_min"] = form.get("sink_rate_min", 0.0)
-    out["glide_slope_enabled"] = form.get("glide_slope", 0.0) > 0.0
     out["glide_slope"] = form.get("glide_slope", 0.0)
     out["glide_offset"] = form.get("glide_offset", 0.0)
     out["soft_l1"] = form.get("soft_l1", DEFAULT_SOFT_WEIGHT)
     out["soft_l2"] = form.get("soft_l2", DEFAULT_SOFT_WEIGHT)
     out["thrust_floor"] = form.get("thrust_floor", 0.0)
+    out["input_rate_weight"] = form.get("input_rate_weight", [0.0, 0.0])
+    out["fuel_weight"] = form.get("fuel_weight", 0.0)
     return out
 
 

@@ -105,12 +105,12 @@ class FlightController {
     reset();
     if (check_measurement(x_expected, settings_) != MeasurementStatus::Valid) return mpc::SqpStatus::InvalidInput;
     if (estimating()) nav_.initialize(x_expected);  // the prior of the first fix
-    solver_.cold_start(x_expected);
-    const mpc::SqpStatus st = solver_.solve(x_expected, sqp_iterations);
+    solver_.cold_start(ocp_state(x_expected));
+    const mpc::SqpStatus st = solver_.solve(ocp_state(x_expected), sqp_iterations);
     init_stats_ = solver_.stats();
     initialized_ = mpc::usable(st) && command_finite();
     if (initialized_ && settings_.mode == SolverMode::RealTimeIteration) {
-      (void)solver_.prepare(x_expected);  // the first tick's feedback is already the first-order correction
+      (void)solver_.prepare(ocp_state(x_expected));  // the first tick's feedback is already the first-order correction
     }
     return st;
   }
@@ -175,7 +175,7 @@ class FlightController {
       // Nothing left for a QP this tick: nothing is prepared, and the next feedback solves at its measurement.
     } else if (initialized_) {
       if (settings_.mode == SolverMode::RealTimeIteration && have_prediction_) {
-        r.sqp_status = solver_.prepare(prediction_, budget_);
+        r.sqp_status = solver_.prepare(ocp_state(prediction_), budget_);
       }
     } else if (have_prediction_) {
       r.sqp_status = reinitialize_step();
@@ -228,6 +228,8 @@ class FlightController {
   }
 
   const Solver& solver() const { return solver_; }
+  // The OCP's state at vehicle state s: s and the command in flight, the last one returned (mpc/ocp_model.hpp).
+  typename Solver::State ocp_state(const State& s) const { return Solver::Model::augment(s, last_command_); }
   const mpc::SqpStats<T>& initialization_stats() const { return init_stats_; }  // initialize()'s solve
   const nav::NavigationFilter<T>& navigation() const { return nav_; }
   const ControllerSettings<T>& settings() const { return settings_; }
@@ -261,7 +263,7 @@ class FlightController {
   // unless max_rejected_ticks ticks in a row had none accepted (the prediction is then the stale one).
   bool consistent_with_prediction(const State& x) const {
     if (!have_prediction_ || rejected_ >= settings_.max_rejected_ticks) return true;
-    for (int i = 0; i < Dims::nx; ++i) {
+    for (int i = 0; i < model::kNx; ++i) {
       const T gate = settings_.innovation_gate[static_cast<std::size_t>(i)];
       if (gate > T(0) && !(std::fabs(x[i] - prediction_[i]) <= gate)) return false;
     }
@@ -344,15 +346,15 @@ class FlightController {
     if (settings_.mode == SolverMode::RealTimeIteration) {
       if (!solver_.prepared()) {
         // Nothing prepared (its preparation failed, or ticks were coasted): prepare at x, within the budget.
-        const mpc::SqpStatus p = solver_.prepare(x, budget_);
-        st = mpc::usable(p) ? solver_.feedback(x, budget_) : p;
+        const mpc::SqpStatus p = solver_.prepare(ocp_state(x), budget_);
+        st = mpc::usable(p) ? solver_.feedback(ocp_state(x), budget_) : p;
         out.telemetry.feedback_qp = true;
       } else {
-        st = solver_.feedback(x, budget_);
+        st = solver_.feedback(ocp_state(x), budget_);
         out.telemetry.feedback_qp = solver_.stats().feedback_qp;
       }
     } else {
-      st = solver_.solve(x, budget_);
+      st = solver_.solve(ocp_state(x), budget_);
     }
     const std::uint64_t t_feedback = clock_.now();
     out.telemetry.sqp_status = st;
@@ -398,13 +400,13 @@ class FlightController {
   // or after max_reinit_ticks ticks with a usable plan; the plan is then prepared with what is left.
   mpc::SqpStatus reinitialize_step() {
     if (!reinit_started_) {
-      solver_.cold_start(prediction_);
+      solver_.cold_start(ocp_state(prediction_));
       reinit_started_ = true;
       reinit_ticks_ = 0;
       plan_age_ = 0;
     }
     ++reinit_ticks_;
-    const mpc::SqpStatus st = solver_.solve(prediction_, budget_, settings_.reinit_sqp_iterations);
+    const mpc::SqpStatus st = solver_.solve(ocp_state(prediction_), budget_, settings_.reinit_sqp_iterations);
     const bool converged = st == mpc::SqpStatus::Solved ||
                            (solver_.has_duals() && solver_.stats().kkt <= settings_.reinit_kkt && reinit_ticks_ > 1);
     if (mpc::usable(st) && command_finite() && (converged || reinit_ticks_ >= settings_.max_reinit_ticks)) {
@@ -412,7 +414,7 @@ class FlightController {
       plan_age_ = 0;
       failures_ = 0;
       if (settings_.mode == SolverMode::RealTimeIteration && budget_.qp_iterations > 0 && !budget_.deadline.expired()) {
-        (void)solver_.prepare(prediction_, budget_);
+        (void)solver_.prepare(ocp_state(prediction_), budget_);
       }
     }
     return st;

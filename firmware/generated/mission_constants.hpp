@@ -2,7 +2,7 @@
 // Generated from codegen/missions/reference.toml by codegen/generate.py. DO NOT EDIT.
 // To change it, edit the mission file or codegen/*.py and run
 // `cmake --build <build> --target regenerate` (docs/adding-a-vehicle.md).
-// inputs-sha256: 7c0adfac4d345917801e06afca1ef71d9dbfc98f143bfe799743aa821f310399
+// inputs-sha256: ed0e9007800400c82ce699d21498398134d646914f499a163905bdc9d44858c6
 // (SHA-256 over the mission file bytes and the generator sources codegen/*.py)
 #pragma once
 
@@ -49,14 +49,15 @@ struct FormulationDefaults {
   bool alpha_bound_enabled;
   double alpha_max;  // [rad] soft bound |alpha| <= alpha_max
   bool sink_rate_enabled;
-  double sink_rate_gain;     // [1/s] soft bound vy >= -(sink_rate_gain * y + sink_rate_min)
-  double sink_rate_min;      // [m/s]
-  bool glide_slope_enabled;  // glide_slope > 0
-  double glide_slope;        // [-] soft cone |x - x_pad| <= glide_slope * y + glide_offset
-  double glide_offset;       // [m]
-  double soft_l1;            // L1 penalty on constraint slacks
-  double soft_l2;            // L2 penalty on constraint slacks
-  double thrust_floor;       // [N] lower thrust bound of the plan (the vehicle's thrust_min if larger)
+  double sink_rate_gain;        // [1/s] soft bound vy >= -(sink_rate_gain * y + sink_rate_min)
+  double sink_rate_min;         // [m/s]
+  double glide_slope;           // [-] soft cone |x - x_pad| <= glide_slope * y + glide_offset, if > 0
+  double glide_offset;          // [m]
+  double soft_l1;               // L1 penalty on constraint slacks
+  double soft_l2;               // L2 penalty on constraint slacks
+  double thrust_floor;          // [N] lower thrust bound of the plan (the vehicle's thrust_min if larger)
+  double input_rate_weight[2];  // [1/(N/s)^2, 1/(rad/s)^2] weights of |(u_k - u_{k-1}) / h|^2
+  double fuel_weight;           // [1/(N s)] weight of the thrust impulse h F_k
 };
 
 inline constexpr char kMissionName[] = "reference";
@@ -105,12 +106,13 @@ inline constexpr FormulationDefaults kPaperFormulation{
     false,                                                 // sink_rate_enabled
     0.0,                                                   // sink_rate_gain
     0.0,                                                   // sink_rate_min
-    false,                                                 // glide_slope_enabled
     0.0,                                                   // glide_slope
     0.0,                                                   // glide_offset
     1000.0,                                                // soft_l1
     1000.0,                                                // soft_l2
     0.0,                                                   // thrust_floor
+    {0.0, 0.0},                                            // input_rate_weight
+    0.0,                                                   // fuel_weight
 };
 
 inline constexpr FormulationDefaults kLandingFormulation{
@@ -127,12 +129,13 @@ inline constexpr FormulationDefaults kLandingFormulation{
     true,                                  // sink_rate_enabled
     0.6,                                   // sink_rate_gain
     0.3,                                   // sink_rate_min
-    true,                                  // glide_slope_enabled
     1.0,                                   // glide_slope
     0.3,                                   // glide_offset
     1000000.0,                             // soft_l1
     10000.0,                               // soft_l2
     10.0,                                  // thrust_floor
+    {0.0, 0.0},                            // input_rate_weight
+    0.0,                                   // fuel_weight
 };
 
 }  // namespace rocket::gen

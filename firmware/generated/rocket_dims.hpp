@@ -2,7 +2,7 @@
 // Generated from codegen/missions/reference.toml by codegen/generate.py. DO NOT EDIT.
 // To change it, edit the mission file or codegen/*.py and run
 // `cmake --build <build> --target regenerate` (docs/adding-a-vehicle.md).
-// inputs-sha256: 7c0adfac4d345917801e06afca1ef71d9dbfc98f143bfe799743aa821f310399
+// inputs-sha256: ed0e9007800400c82ce699d21498398134d646914f499a163905bdc9d44858c6
 // (SHA-256 over the mission file bytes and the generator sources codegen/*.py)
 #pragma once
 
@@ -56,6 +56,6 @@ struct LandingFormulationDims {
 
 // SHA-256 of the generator inputs (mission file bytes + codegen/*.py).
 inline constexpr char kInputHash[] =
-    "7c0adfac4d345917801e06afca1ef71d9dbfc98f143bfe799743aa821f310399";
+    "ed0e9007800400c82ce699d21498398134d646914f499a163905bdc9d44858c6";
 
 }  // namespace rocket::gen

@@ -6,11 +6,14 @@
 
 namespace rocket::mpc {
 
-// N intervals of M RK4 substeps each; NBX bounded state components; NG general rows per stage.
-template <int N, int M, int NBX, int NG>
+// N intervals of M RK4 substeps each; NBX bounded state components; NG general rows per stage; NR
+// previous-input states (mpc/ocp_model.hpp: the last NR inputs' values of the previous interval, whose
+// rates the cost penalises).
+template <int N, int M, int NBX, int NG, int NR = 0>
 struct OcpDims {
-  static constexpr int nx = gen::ModelDims::nx;  // state size
-  static constexpr int nu = gen::ModelDims::nu;  // input size
+  static constexpr int nr = NR;                       // previous-input states
+  static constexpr int nx = gen::ModelDims::nx + NR;  // OCP state size: vehicle state + previous inputs
+  static constexpr int nu = gen::ModelDims::nu;       // input size
   static constexpr int np = gen::ModelDims::np;  // model parameter count
   static constexpr int horizon = N;              // shooting intervals
   static constexpr int substeps = M;             // RK4 substeps per interval
@@ -18,13 +21,15 @@ struct OcpDims {
   static constexpr int ng = NG;                  // general constraint rows per stage
   using Qp = qp::OcpQpDims<nx, nu, N, NBX, NG>;
   static_assert(N >= 1 && M >= 1, "horizon and substeps must be positive");
+  static_assert(NR >= 0 && NR <= gen::ModelDims::nu, "at most one previous-input state per input");
 };
 
 // Landing: bounds on height and attitude, rows for sink rate and the two glide-slope half-planes.
 inline constexpr int kLandingStateBounds = 2;   // y >= floor, |alpha| <= alpha_max
 inline constexpr int kLandingGeneralRows = 3;   // sink rate, cone left, cone right
+inline constexpr int kLandingRateStates = 0;    // none yet (2: previous thrust and nozzle, input-rate costs on both)
 using LandingOcpDims = OcpDims<gen::LandingFormulationDims::horizon, gen::LandingFormulationDims::substeps,
-                               kLandingStateBounds, kLandingGeneralRows>;
+                               kLandingStateBounds, kLandingGeneralRows, kLandingRateStates>;
 
 // The seed paper: input bounds only.
 using PaperOcpDims = OcpDims<gen::PaperFormulationDims::horizon, gen::PaperFormulationDims::substeps, 0, 0>;

@@ -12,25 +12,41 @@
 #include "firmware/generated/rocket_dims.hpp"
 #include "firmware/model/rk4_integrator.hpp"
 #include "firmware/mpc/ocp_config.hpp"
+#include "firmware/mpc/ocp_model.hpp"
 #include "firmware/mpc/symmetric_eigen.hpp"
 #include "firmware/qp/qp_data.hpp"
 
 namespace rocket::mpc {
 
-// Cost J = sum_k (x_k - xr)'Q(x_k - xr) + (u_k - ur)'R(u_k - ur) + (x_N - xr)'Qf(x_N - xr),
-// written as 0.5 z'Hz + g'z (H = 2 diag(w)). Input bounds hard; state bounds and rows soft.
-// Stage cost of node k (no exact-Hessian terms): Q = 2 diag(w), q = -2 w .* x_ref (R, r likewise).
+// Cost J = sum_k (s_k - sr)'Q(s_k - sr) + (u_k - ur)'R(u_k - ur) + sum_j wr_j ((u_k,j - v_k,j) / h)^2
+//          + fuel_weight h F_k  +  (s_N - sr)'Qf(s_N - sr),
+// over the OCP state x = [s; v] (mpc/ocp_model.hpp: v = the previous interval's rate inputs), written as
+// 0.5 z'Hz + g'z. Input bounds hard; state bounds and rows soft.
+// Stage cost of node k (no exact-Hessian terms), rho_j = 2 wr_j / h^2 for rate input i = NU - NR + j:
+//   Q = blkdiag(2 diag(w), diag(rho)), R = 2 diag(R) + rho_j at (i, i), S(i, NS + j) = -rho_j,
+//   q = [-2 w .* sr; 0], r = -2 R .* ur + fuel_weight h e_thrust.
 template <typename T, typename Dims>
 void set_stage_cost(int k, const OcpConfig<T>& c, qp::OcpQpData<T, typename Dims::Qp>& d) {
-  constexpr int N = Dims::horizon;
+  using Model = OcpModel<T, Dims>;
+  constexpr int N = Dims::horizon, NS = Model::NS;
   const auto sk = static_cast<std::size_t>(k);
   const auto& w = (k == N) ? c.terminal_state_weight : c.state_weight;
-  d.Q[sk] = (T(2) * w).asDiagonal();
-  d.q[sk] = -T(2) * w.cwiseProduct(c.state_reference);
+  d.Q[sk].setZero();
+  d.Q[sk].template topLeftCorner<NS, NS>() = (T(2) * w).asDiagonal();
+  d.q[sk].setZero();
+  d.q[sk].template head<NS>() = -T(2) * w.cwiseProduct(c.state_reference);
   if (k < N) {
     d.R[sk] = (T(2) * c.input_weight).asDiagonal();
     d.r[sk] = -T(2) * c.input_weight.cwiseProduct(c.input_reference);
+    d.r[sk][gen::kThrust] += c.fuel_weight * c.interval;
     d.S[sk].setZero();
+    for (int j = 0; j < Model::NR; ++j) {
+      const int i = Model::kFirstRateInput + j;
+      const T rho = T(2) * c.input_rate_weight[i] / (c.interval * c.interval);
+      d.Q[sk](NS + j, NS + j) = rho;
+      d.R[sk](i, i) += rho;
+      d.S[sk](i, NS + j) = -rho;
+    }
   }
 }
 
@@ -83,8 +99,8 @@ void set_constant_terms(const OcpConfig<T>& c, qp::OcpQpData<T, typename Dims::Q
       d.C[sk](2, gen::kY) = -c.glide_slope;
       const bool active = k > 0;  // x_0 is data: no constraint can act on it
       d.lg[sk] << (active && c.sink_rate_enabled ? -c.sink_rate_min : -inf), -inf, -inf;
-      d.ug[sk] << inf, (active && c.glide_slope_enabled ? c.glide_offset + xp : inf),
-          (active && c.glide_slope_enabled ? c.glide_offset - xp : inf);
+      d.ug[sk] << inf, (active && c.glide_slope_enabled() ? c.glide_offset + xp : inf),
+          (active && c.glide_slope_enabled() ? c.glide_offset - xp : inf);
       d.Zl_g[sk].setConstant(c.soft_l2);
       d.Zu_g[sk].setConstant(c.soft_l2);
       d.zl_g[sk].setConstant(c.soft_l1);
@@ -95,13 +111,13 @@ void set_constant_terms(const OcpConfig<T>& c, qp::OcpQpData<T, typename Dims::Q
   }
 }
 
-// Linearizes the dynamics of interval k at (xbar, ubar); returns F(xbar, ubar) in s_next.
+// Linearizes the dynamics of interval k at (xbar, ubar) (OCP states); returns F(xbar, ubar) in s_next.
 template <typename T, typename Dims>
-void set_stage_dynamics(int k, const model::State<T>& xbar, const model::Input<T>& ubar,
+void set_stage_dynamics(int k, const typename OcpModel<T, Dims>::State& xbar, const model::Input<T>& ubar,
                         const model::ModelParams<T>& p, T h, qp::OcpQpData<T, typename Dims::Qp>& d,
-                        model::State<T>& s_next) {
+                        typename OcpModel<T, Dims>::State& s_next) {
   const auto sk = static_cast<std::size_t>(k);
-  model::rk4_step_with_sensitivities<Dims::substeps>(xbar, ubar, p, h, s_next, d.A[sk], d.B[sk]);
+  OcpModel<T, Dims>::template step_with_sensitivities<Dims::substeps>(xbar, ubar, p, h, s_next, d.A[sk], d.B[sk]);
   d.b[sk] = s_next - d.A[sk] * xbar - d.B[sk] * ubar;
 }
 
@@ -110,17 +126,20 @@ void set_stage_dynamics(int k, const model::State<T>& xbar, const model::Input<T
 // zbar = [xbar; ubar]. W = diag(|Q_ii|, |R_jj|) of the stage cost, floored at 1e-6 of its largest
 // entry: the inertia correction is a uniform shift in variables scaled to unit cost curvature, so it
 // distorts a thrust in N (weight 1e-4 per N^2) no more than an attitude in rad (weight 30):
-//   q = grad J(zbar) - M zbar.   H_dyn = Hessian of pi_k' F(x_k, u_k) (8 x 8, [x; u] order).
+//   q = grad J(zbar) - M zbar.   H_dyn = Hessian of pi_k' F(x_k, u_k) ((nx + nu) square, [x; u] order).
 template <typename T, typename Dims>
-void set_stage_exact_hessian(int k, const OcpConfig<T>& c, const model::State<T>& xbar, const model::Input<T>& ubar,
-                             const model::StateInputHessian<T>& H_dyn, T min_eigenvalue,
-                             qp::OcpQpData<T, typename Dims::Qp>& d, bool project = true, T shift = T(0)) {
+void set_stage_exact_hessian(int k, const OcpConfig<T>& c, const typename OcpModel<T, Dims>::State& xbar,
+                             const model::Input<T>& ubar, const typename OcpModel<T, Dims>::StateInputHessian& H_dyn,
+                             T min_eigenvalue, qp::OcpQpData<T, typename Dims::Qp>& d, bool project = true,
+                             T shift = T(0)) {
   constexpr int NX = Dims::nx, NU = Dims::nu;
   const auto sk = static_cast<std::size_t>(k);
   set_stage_cost<T, Dims>(k, c, d);
-  model::StateInputHessian<T> M = H_dyn;
+  typename OcpModel<T, Dims>::StateInputHessian M = H_dyn;
   M.template topLeftCorner<NX, NX>() += d.Q[sk];
   M.template bottomRightCorner<NU, NU>() += d.R[sk];
+  M.template bottomLeftCorner<NU, NX>() += d.S[sk];
+  M.template topRightCorner<NX, NU>() += d.S[sk].transpose();
   if (shift > T(0)) {
     Eigen::Matrix<T, NX + NU, 1> w;
     w << d.Q[sk].diagonal().cwiseAbs(), d.R[sk].diagonal().cwiseAbs();
@@ -128,7 +147,7 @@ void set_stage_exact_hessian(int k, const OcpConfig<T>& c, const model::State<T>
   }
   if (project) {
     Eigen::Matrix<T, NX + NU, 1> lambda;
-    model::StateInputHessian<T> V;
+    typename OcpModel<T, Dims>::StateInputHessian V;
     (void)symmetric_eigen<T, NX + NU>(M, lambda, V);
     const T floor = min_eigenvalue * std::fmax(T(1), lambda.cwiseAbs().maxCoeff());
     if (lambda.minCoeff() < floor) {
@@ -139,7 +158,7 @@ void set_stage_exact_hessian(int k, const OcpConfig<T>& c, const model::State<T>
   Eigen::Matrix<T, NX + NU, 1> z;
   z << xbar, ubar;
   Eigen::Matrix<T, NX + NU, 1> grad;
-  grad << d.Q[sk] * xbar + d.q[sk], d.R[sk] * ubar + d.r[sk];
+  grad << d.Q[sk] * xbar + d.S[sk].transpose() * ubar + d.q[sk], d.R[sk] * ubar + d.S[sk] * xbar + d.r[sk];
   const Eigen::Matrix<T, NX + NU, 1> lin = grad - M * z;
   d.Q[sk] = M.template topLeftCorner<NX, NX>();
   d.S[sk] = M.template bottomLeftCorner<NU, NX>();
@@ -192,23 +211,36 @@ T ocp_objective(const qp::OcpQpData<T, typename Dims::Qp>& d, const XArray& x, c
   return J + soft_penalties<T, Dims>(d, x, u);
 }
 
-// The formulation's objective J = sum_k |x_k - x_ref|^2_Q + |u_k - u_ref|^2_R + |x_N - x_ref|^2_Qf plus the
-// soft penalties (the paper's cost, with its constant terms; independent of the Hessian in the QP data).
+// The formulation's cost J (set_stage_cost's, with its constant terms), without the soft penalties.
+// x: OCP states (mpc/ocp_model.hpp).
 template <typename T, typename Dims, typename XArray, typename UArray>
-T nlp_objective(const OcpConfig<T>& c, const qp::OcpQpData<T, typename Dims::Qp>& d, const XArray& x,
-                const UArray& u) {
-  constexpr int N = Dims::horizon;
+T formulation_cost(const OcpConfig<T>& c, const XArray& x, const UArray& u) {
+  using Model = OcpModel<T, Dims>;
+  constexpr int N = Dims::horizon, NS = Model::NS;
   T J = T(0);
   for (int k = 0; k <= N; ++k) {
     const auto sk = static_cast<std::size_t>(k);
-    const model::State<T> e = x[sk] - c.state_reference;
+    const model::State<T> e = x[sk].template head<NS>() - c.state_reference;
     J += e.dot(((k == N) ? c.terminal_state_weight : c.state_weight).cwiseProduct(e));
     if (k < N) {
       const model::Input<T> v = u[sk] - c.input_reference;
-      J += v.dot(c.input_weight.cwiseProduct(v));
+      J += v.dot(c.input_weight.cwiseProduct(v)) + c.fuel_weight * c.interval * u[sk][gen::kThrust];
+      for (int j = 0; j < Model::NR; ++j) {
+        const int i = Model::kFirstRateInput + j;
+        const T rate = (u[sk][i] - x[sk][NS + j]) / c.interval;
+        J += c.input_rate_weight[i] * rate * rate;
+      }
     }
   }
-  return J + soft_penalties<T, Dims>(d, x, u);
+  return J;
+}
+
+// The NLP objective: the formulation's cost plus the soft penalties at their optimal slacks, independent of
+// the Hessian in the QP data.
+template <typename T, typename Dims, typename XArray, typename UArray>
+T nlp_objective(const OcpConfig<T>& c, const qp::OcpQpData<T, typename Dims::Qp>& d, const XArray& x,
+                const UArray& u) {
+  return formulation_cost<T, Dims>(c, x, u) + soft_penalties<T, Dims>(d, x, u);
 }
 
 }  // namespace rocket::mpc

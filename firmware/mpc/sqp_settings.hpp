@@ -69,6 +69,9 @@ struct SqpSettings {
   T rti_close_start_mu = T(0.03);                       // near: every lam t, nu s >= this * data scale
   T rti_far_start_floor = T(1e-2);                      // far: slacks t, s >= this
   T rti_far_start_mu = T(0.1);                          // far: every lam t, nu s >= this * data scale
+  // RTI: proximal (Levenberg-Marquardt) weights on the inputs [1/N^2, 1/rad^2]: each RTI QP also costs
+  // rho_i (u_k,i - ubar_k,i)^2, ubar the plan it is linearized at (0: off, the default; docs/design.md).
+  std::array<T, 2> rti_input_prox = {T(0), T(0)};
   int cold_qp_max_iterations = 200;                     // cap of a cold-started QP (within the budget)
   // Advanced-step feedback: the first-order correction is trusted while every |x_i - x_predicted_i| is
   // within this [m, m, rad, m/s, m/s, rad/s]; beyond, feedback solves the QP at x (a fallback).

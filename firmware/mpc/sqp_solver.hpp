@@ -29,6 +29,7 @@
 #include "firmware/model/rk4_integrator.hpp"
 #include "firmware/mpc/ocp_config.hpp"
 #include "firmware/mpc/ocp_kkt.hpp"
+#include "firmware/mpc/ocp_model.hpp"
 #include "firmware/mpc/ocp_qp_builder.hpp"
 #include "firmware/mpc/safe_law.hpp"
 #include "firmware/mpc/sqp_settings.hpp"
@@ -59,11 +60,12 @@ class SqpSolver {
   static constexpr int NU = Dims::nu;
   static constexpr std::size_t Ns = static_cast<std::size_t>(N);
   using QpDims = typename Dims::Qp;
-  using State = model::State<T>;
+  using Model = OcpModel<T, Dims>;
+  using State = typename Model::State;  // OCP state [s; v] (mpc/ocp_model.hpp; the vehicle's state when nr = 0)
   using Input = model::Input<T>;
   using QpData = qp::OcpQpData<T, QpDims>;
   using QpSolution = qp::OcpQpSolution<T, QpDims>;
-  using StateTrajectory = std::array<State, Ns + 1>;  // nx x (N+1), node k at t0 + k h
+  using StateTrajectory = std::array<State, Ns + 1>;  // nx x (N+1), node k at t0 + k h (OCP states)
   using InputTrajectory = std::array<Input, Ns>;      // nu x N, held over interval k
 
   // Sets the formulation; the next solve starts cold.
@@ -74,6 +76,7 @@ class SqpSolver {
     data_.reset();
     set_constant_terms<T, Dims>(config_, data_);
     exact_in_data_ = false;
+    prox_in_data_ = false;
     has_duals_ = false;
     last_rti_qp_solved_ = false;
     prepared_ = false;
@@ -89,8 +92,8 @@ class SqpSolver {
     g.descent_min = T(1);
     x_[0] = x0;
     for (std::size_t k = 0; k < Ns; ++k) {
-      u_[k] = safe_law(x_[k], config_.vehicle, config_.pad_x(), g);
-      x_[k + 1] = model::rk4_step<Dims::substeps>(x_[k], u_[k], params_, config_.interval);
+      u_[k] = safe_law(Model::vehicle(x_[k]), config_.vehicle, config_.pad_x(), g);
+      x_[k + 1] = Model::template step<Dims::substeps>(x_[k], u_[k], params_, config_.interval);
     }
     qp_sol_.set_zero();
     has_duals_ = false;
@@ -136,7 +139,7 @@ class SqpSolver {
   // Offset-free MPC: the prediction model's mass [kg] and disturbance accelerations d [m/s^2, m/s^2, rad/s^2]
   // (the navigation filter's estimates) and the references they imply. Takes effect at the next
   // linearization (prepare(), or the next full-mode iteration); the iterate and the duals are kept.
-  ROCKET_NOINLINE void set_model(T mass, const model::Disturbance<T>& d, const State& state_reference,
+  ROCKET_NOINLINE void set_model(T mass, const model::Disturbance<T>& d, const model::State<T>& state_reference,
                                  const Input& input_reference) {
     config_.vehicle.mass = mass;
     config_.state_reference = state_reference;
@@ -144,6 +147,7 @@ class SqpSolver {
     params_ = model::model_parameters(config_.vehicle, d);
     for (int k = 0; k <= N; ++k) set_stage_cost<T, Dims>(k, config_, data_);
     exact_in_data_ = false;
+    prox_in_data_ = false;
     prepared_ = false;
   }
 
@@ -388,6 +392,7 @@ class SqpSolver {
     warm.warm_start_floor = close ? settings_.rti_close_start_floor : settings_.rti_far_start_floor;
     warm.warm_start_mu = close ? settings_.rti_close_start_mu : settings_.rti_far_start_mu;
     const int before = stats_.qp_iterations;
+    add_rti_prox();
     const qp::QpStatus qs = solve_qp(x0, cap, settings_.rti_qp_tolerance, budget, true, T(0), &warm);
     last_rti_qp_solved_ = qs == qp::QpStatus::Solved && stats_.qp_iterations - before == qp_sol_.iterations;
     last_rti_qp_iterations_ = qp_sol_.iterations;
@@ -400,11 +405,37 @@ class SqpSolver {
     return qs == qp::QpStatus::BudgetExhausted ? SqpStatus::BudgetExhausted : SqpStatus::QpMaxIterations;
   }
 
+  // settings.rti_input_prox's rho_i (u_k,i - ubar_k,i)^2 in the QP's stage costs, ubar = the inputs of the
+  // linearization (u_ when it is added). It stays until the next linearization, so that a feedback QP at
+  // the measurement (the fallback) solves the prepared QP's problem at another x0.
+  void add_rti_prox() {
+    if (prox_in_data_) return;
+    prox_center_ = u_;
+    apply_rti_prox(T(1));
+    prox_in_data_ = true;
+  }
+  void remove_rti_prox() {
+    if (!prox_in_data_) return;
+    apply_rti_prox(T(-1));
+    prox_in_data_ = false;
+  }
+  void apply_rti_prox(T sign) {
+    for (int i = 0; i < NU; ++i) {
+      const T rho2 = sign * T(2) * settings_.rti_input_prox[static_cast<std::size_t>(i)];
+      if (rho2 == T(0)) continue;
+      for (std::size_t k = 0; k < Ns; ++k) {
+        data_.R[k](i, i) += rho2;
+        data_.r[k][i] -= rho2 * prox_center_[k][i];
+      }
+    }
+  }
+
   bool within_trust(const State& x) const { return within_trust_step(State(x - x_predicted_)); }
 
-  // Every |dx_i| within scale times settings.feedback_trust (false for a NaN).
+  // Every |dx_i| of the vehicle's state within scale times settings.feedback_trust (false for a NaN). The
+  // previous-input states are the command in flight: the same in the prediction and at the feedback.
   bool within_trust_step(const State& dx, T scale = T(1)) const {
-    for (int i = 0; i < NX; ++i) {
+    for (int i = 0; i < Model::NS; ++i) {
       if (!(std::fabs(dx[i]) <= scale * settings_.feedback_trust[static_cast<std::size_t>(i)])) return false;
     }
     return true;
@@ -432,6 +463,7 @@ class SqpSolver {
   // A, B, b of every interval and the defects F(x_k, u_k) - x_{k+1} at the current iterate; with
   // exact = true also the exact-Hessian stage costs from the current multipliers.
   bool linearize(bool exact) {
+    remove_rti_prox();
     restore_gauss_newton_costs();
     T max_defect = T(0);
     for (std::size_t k = 0; k < Ns; ++k) {
@@ -450,6 +482,7 @@ class SqpSolver {
     if (!exact_in_data_) return;
     for (int k = 0; k <= N; ++k) set_stage_cost<T, Dims>(k, config_, data_);
     exact_in_data_ = false;
+    prox_in_data_ = false;
   }
 
   // Multiplier iterate after a step of length alpha towards the QP's multipliers.
@@ -473,12 +506,13 @@ class SqpSolver {
   // true projected stage-wise onto the positive definite cone (eigenvalues >= the settings' floor).
   void add_exact_hessian(bool project = true, T shift = T(0)) {
     for (std::size_t k = 0; k < Ns; ++k) {
-      model::StateInputHessian<T> H;
-      model::rk4_step_lagrangian_hessian<Dims::substeps>(x_[k], u_[k], params_, config_.interval, multipliers_.pi[k], H);
+      typename Model::StateInputHessian H;
+      Model::template lagrangian_hessian<Dims::substeps>(x_[k], u_[k], params_, config_.interval, multipliers_.pi[k], H);
       set_stage_exact_hessian<T, Dims>(static_cast<int>(k), config_, x_[k], u_[k], H, settings_.hessian_min_eigenvalue,
                                        data_, project, shift);
     }
     exact_in_data_ = true;
+    prox_in_data_ = false;
   }
 
   // tolerance <= 0 keeps the QP settings' own tolerances. The QP's cap is max_iterations or what the budget
@@ -592,7 +626,7 @@ class SqpSolver {
   T trial_defects_l1() const {
     T s = T(0);
     for (std::size_t k = 0; k < Ns; ++k) {
-      const State next = model::rk4_step<Dims::substeps>(xt_[k], ut_[k], params_, config_.interval);
+      const State next = Model::template step<Dims::substeps>(xt_[k], ut_[k], params_, config_.interval);
       s += merit_weights_[k].dot((next - xt_[k + 1]).cwiseAbs());
     }
     return s;
@@ -609,6 +643,8 @@ class SqpSolver {
   std::array<State, Ns> merit_weights_{};  // full mode: L1 merit weight of each defect component
   QpData data_{};
   bool exact_in_data_ = false;  // data_ holds exact-Hessian stage costs
+  bool prox_in_data_ = false;   // data_ holds the RTI's proximal terms around prox_center_
+  InputTrajectory prox_center_{};  // [N, rad] the inputs of the linearization the prox is centred at
   QpSolution qp_sol_{};       // last QP solution (the warm start of the next QP)
   QpSolution multipliers_{};  // full mode: multiplier iterate (damped like the primal step)
   qp::OcpQpIpm<T, QpDims> qp_{};

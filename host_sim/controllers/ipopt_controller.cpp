@@ -42,18 +42,21 @@ class IpoptController final : public Controller {
     if (!cold_) cold_ = std::make_unique<Sqp>();
     cold_->configure(config_, mpc::SqpSettings<double>{});
     have_plan_ = false;
+    last_command_.setZero();  // as the flight controller: nothing commanded before the first tick
   }
 
   ControllerOutput step(double /*t*/, const Vec6& measurement) override {
+    // The OCP's state: the measurement and the command in flight (mpc/ocp_model.hpp).
+    const ipopt::State x0 = mpc::OcpModel<double, ipopt::Dims>::augment(measurement, last_command_);
     if (have_plan_) {
       shift_plan(config_.interval, tick_, x_, u_);
     } else {
-      cold_->cold_start(measurement);  // the same first guess the SQP gets
+      cold_->cold_start(x0);  // the same first guess the SQP gets
       x_ = cold_->states();
       u_ = cold_->inputs();
     }
-    x_[0] = measurement;
-    const ipopt::IpoptResult r = solver_->solve(measurement, x_, u_);
+    x_[0] = x0;
+    const ipopt::IpoptResult r = solver_->solve(x0, x_, u_);
     ControllerOutput out;
     out.status = r.status;
     out.iterations = r.iterations;
@@ -74,6 +77,7 @@ class IpoptController final : public Controller {
     u[1] = std::clamp(u[1], -v.nozzle_max, v.nozzle_max);
     out.thrust = u[0];
     out.nozzle = u[1];
+    last_command_ = u;
     out.predicted_next = model::rk4_step<1>(measurement, u, params_, tick_);
     return out;
   }
@@ -91,6 +95,7 @@ class IpoptController final : public Controller {
   bool have_plan_ = false;
   ipopt::StateTrajectory x_{};
   ipopt::InputTrajectory u_{};
+  Vec2 last_command_ = Vec2::Zero();  // [N, rad] the command in flight
 };
 
 }  // namespace

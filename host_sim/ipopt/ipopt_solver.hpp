@@ -20,6 +20,7 @@
 #include "firmware/model/model_types.hpp"
 #include "firmware/mpc/ocp_config.hpp"
 #include "firmware/mpc/ocp_dims.hpp"
+#include "firmware/mpc/ocp_model.hpp"
 #include "firmware/qp/qp_solution.hpp"
 
 namespace rocket::ipopt {
@@ -27,7 +28,7 @@ namespace rocket::ipopt {
 using Dims = mpc::LandingOcpDims;
 inline constexpr int kHorizon = Dims::horizon;
 inline constexpr std::size_t kNodes = static_cast<std::size_t>(kHorizon);
-using State = model::State<double>;
+using State = mpc::OcpModel<double, Dims>::State;  // OCP state [s; v] (mpc/ocp_model.hpp)
 using Input = model::Input<double>;
 using StateTrajectory = std::array<State, kNodes + 1>;  // nx x (N+1), node k at t0 + k h; [0] = x0
 using InputTrajectory = std::array<Input, kNodes>;      // nu x N, held over interval k

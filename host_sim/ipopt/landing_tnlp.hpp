@@ -22,6 +22,7 @@
 
 #include "firmware/model/rk4_integrator.hpp"
 #include "firmware/model/vehicle_params.hpp"
+#include "firmware/mpc/ocp_model.hpp"
 #include "firmware/mpc/ocp_qp_builder.hpp"
 #include "firmware/qp/qp_data.hpp"
 #include "host_sim/ipopt/ipopt_solver.hpp"
@@ -46,6 +47,8 @@ template <typename D>
 class OcpTnlp final : public Ipopt::TNLP {
  public:
   using QpData = qp::OcpQpData<double, typename D::Qp>;
+  using Model = mpc::OcpModel<double, D>;
+  using State = typename Model::State;  // OCP state (mpc/ocp_model.hpp)
   static constexpr int NX = D::nx;
   static constexpr int NU = D::nu;
   static constexpr int NZ = NX + NU;
@@ -101,7 +104,6 @@ class OcpTnlp final : public Ipopt::TNLP {
  private:
   State state_at(const Ipopt::Number* v, int k) const;  // x_k (k = 0: x0)
   Input input_at(const Ipopt::Number* v, int k) const;  // u_k
-  const State& weight_at(int k) const;                  // diag of the stage (k < N) or terminal state weight
   void add_side(int stage, bool lower, bool soft, double bound, double l1, double l2,
                 std::vector<std::pair<int, double>> terms, bool state_bound, int index);
 
@@ -205,18 +207,13 @@ void OcpTnlp<D>::set_problem(const State& x0, const StateTrajectory& x_guess, co
 }
 
 template <typename D>
-State OcpTnlp<D>::state_at(const Ipopt::Number* v, int k) const {
+typename OcpTnlp<D>::State OcpTnlp<D>::state_at(const Ipopt::Number* v, int k) const {
   if (k == 0) return x0_;
   return Eigen::Map<const State>(v + x_index(k));
 }
 
 template <typename D>
 Input OcpTnlp<D>::input_at(const Ipopt::Number* v, int k) const { return Eigen::Map<const Input>(v + u_index(k)); }
-
-template <typename D>
-const State& OcpTnlp<D>::weight_at(int k) const {
-  return k == N ? config_.terminal_state_weight : config_.state_weight;
-}
 
 template <typename D>
 double OcpTnlp<D>::objective_at(const StateTrajectory& x, const InputTrajectory& u) const {
@@ -289,15 +286,13 @@ bool OcpTnlp<D>::get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* 
 template <typename D>
 bool OcpTnlp<D>::eval_f(Ipopt::Index n, const Ipopt::Number* x, bool /*new_x*/, Ipopt::Number& obj_value) {
   if (n != this->n()) return false;
-  double J = 0.0;
+  StateTrajectory xs;
+  InputTrajectory us;
   for (int k = 0; k <= N; ++k) {
-    const State e = state_at(x, k) - config_.state_reference;
-    J += e.dot(weight_at(k).cwiseProduct(e));
-    if (k < N) {
-      const Input v = input_at(x, k) - config_.input_reference;
-      J += v.dot(config_.input_weight.cwiseProduct(v));
-    }
+    xs[tnlp_detail::idx(k)] = state_at(x, k);
+    if (k < N) us[tnlp_detail::idx(k)] = input_at(x, k);
   }
+  double J = mpc::formulation_cost<double, D>(config_, xs, us);
   for (const ConstraintSide& s : sides_) {
     if (!s.soft) continue;
     const double sl = x[s.slack];
@@ -310,11 +305,20 @@ bool OcpTnlp<D>::eval_f(Ipopt::Index n, const Ipopt::Number* x, bool /*new_x*/, 
 template <typename D>
 bool OcpTnlp<D>::eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool /*new_x*/, Ipopt::Number* grad_f) {
   if (n != this->n()) return false;
-  for (int k = 0; k < N; ++k) {
-    Eigen::Map<Input>(grad_f + u_index(k)) =
-        2.0 * config_.input_weight.cwiseProduct(input_at(x, k) - config_.input_reference);
-    Eigen::Map<State>(grad_f + x_index(k + 1)) =
-        2.0 * weight_at(k + 1).cwiseProduct(state_at(x, k + 1) - config_.state_reference);
+  // The cost is quadratic: its gradient is that of the QP data's stage costs (mpc::set_stage_cost).
+  const QpData& d = *data_;
+  for (int k = 0; k <= N; ++k) {
+    const std::size_t sk = tnlp_detail::idx(k);
+    const State xk = state_at(x, k);
+    if (k < N) {
+      const Input uk = input_at(x, k);
+      Eigen::Map<Input>(grad_f + u_index(k)) = d.R[sk] * uk + d.S[sk] * xk + d.r[sk];
+    }
+    if (k > 0) {
+      State gx = d.Q[sk] * xk + d.q[sk];
+      if (k < N) gx += d.S[sk].transpose() * input_at(x, k);
+      Eigen::Map<State>(grad_f + x_index(k)) = gx;
+    }
   }
   for (const ConstraintSide& s : sides_) {
     if (s.soft) grad_f[s.slack] = s.l1 + s.l2 * x[s.slack];
@@ -326,7 +330,7 @@ template <typename D>
 bool OcpTnlp<D>::eval_g(Ipopt::Index n, const Ipopt::Number* x, bool /*new_x*/, Ipopt::Index m, Ipopt::Number* g) {
   if (n != this->n() || m != this->m()) return false;
   for (int k = 0; k < N; ++k) {
-    const State next = model::rk4_step<D::substeps>(state_at(x, k), input_at(x, k), params_, config_.interval);
+    const State next = Model::template step<D::substeps>(state_at(x, k), input_at(x, k), params_, config_.interval);
     Eigen::Map<State>(g + NX * k) = next - state_at(x, k + 1);
   }
   for (std::size_t j = 0; j < sides_.size(); ++j) {
@@ -380,9 +384,12 @@ bool OcpTnlp<D>::eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool /*new_x
   }
   for (int k = 0; k < N; ++k) {
     State next;
-    model::StateInputJacobian<double> AB;  // nx x nz, d F / d[x_k; u_k]
-    model::rk4_step_with_sensitivities<D::substeps>(state_at(x, k), input_at(x, k), params_, config_.interval,
-                                                       next, AB);
+    Eigen::Matrix<double, NX, NZ> AB;  // nx x nz, d F / d[x_k; u_k]
+    typename Model::StateJacobian A;
+    typename Model::InputJacobian B;
+    Model::template step_with_sensitivities<D::substeps>(state_at(x, k), input_at(x, k), params_, config_.interval,
+                                                         next, A, B);
+    AB << A, B;
     const int first_col = k == 0 ? NX : 0;
     for (int c = first_col; c < NZ; ++c) {
       for (int r = 0; r < NX; ++r) values[e++] = AB(r, c);
@@ -432,26 +439,29 @@ bool OcpTnlp<D>::eval_h(Ipopt::Index n, const Ipopt::Number* x, bool /*new_x*/, 
     }
     return e == nnz_hess_;
   }
-  const Input two_r = 2.0 * config_.input_weight;
+  const QpData& d = *data_;
   for (int k = 0; k < N; ++k) {
-    // Hessian of lambda_k' F(x_k, u_k) over z = [x_k; u_k], plus the cost's diagonal.
+    // Hessian of lambda_k' F(x_k, u_k) over z = [x_k; u_k], plus the cost's (the QP data's stage cost).
+    const std::size_t sk = tnlp_detail::idx(k);
     const State mu = Eigen::Map<const State>(lambda + NX * k);
-    model::StateInputHessian<double> H;  // nz x nz
-    model::rk4_step_lagrangian_hessian<D::substeps>(state_at(x, k), input_at(x, k), params_, config_.interval, mu,
-                                                       H);
-    for (int j = 0; j < NU; ++j) H(NX + j, NX + j) += obj_factor * two_r[j];
+    typename Model::StateInputHessian H;  // nz x nz
+    Model::template lagrangian_hessian<D::substeps>(state_at(x, k), input_at(x, k), params_, config_.interval, mu, H);
+    H.template bottomRightCorner<NU, NU>() += obj_factor * d.R[sk];
     if (k == 0) {
       for (int r = 0; r < NU; ++r) {
         for (int c = 0; c <= r; ++c) values[e++] = H(NX + r, NX + c);
       }
       continue;
     }
-    for (int j = 0; j < NX; ++j) H(j, j) += obj_factor * 2.0 * weight_at(k)[j];
+    H.template topLeftCorner<NX, NX>() += obj_factor * d.Q[sk];
+    H.template bottomLeftCorner<NU, NX>() += obj_factor * d.S[sk];
+    H.template topRightCorner<NX, NU>() += obj_factor * d.S[sk].transpose();
     for (int r = 0; r < NZ; ++r) {
       for (int c = 0; c <= r; ++c) values[e++] = H(r, c);
     }
   }
-  for (int r = 0; r < NX; ++r) values[e++] = obj_factor * 2.0 * config_.terminal_state_weight[r];
+  // x_N: the terminal cost's Hessian is diagonal (no input, no cross term).
+  for (int r = 0; r < NX; ++r) values[e++] = obj_factor * d.Q[tnlp_detail::idx(N)](r, r);
   for (const ConstraintSide& s : sides_) {
     if (s.soft) values[e++] = obj_factor * s.l2;
   }

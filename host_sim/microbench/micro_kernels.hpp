@@ -89,7 +89,7 @@ const Sample<T, Dims>& sample_for(const benchmark::State& st) {
 template <typename T, typename Dims>
 void bm_model_eval(benchmark::State& st) {
   const auto& s = sample_for<T, Dims>(st);
-  model::State<T> x = s.x_next;
+  model::State<T> x = s.x_next.template head<model::kNx>();
   model::Input<T> u = s.solver->inputs()[0];
   const model::ModelParams<T> p = model::model_parameters(s.solver->config().vehicle);
   for (auto _ : st) {
@@ -103,7 +103,7 @@ void bm_model_eval(benchmark::State& st) {
 template <typename T, typename Dims>
 void bm_model_jacobian(benchmark::State& st) {
   const auto& s = sample_for<T, Dims>(st);
-  model::State<T> x = s.x_next;
+  model::State<T> x = s.x_next.template head<model::kNx>();
   model::Input<T> u = s.solver->inputs()[0];
   const model::ModelParams<T> p = model::model_parameters(s.solver->config().vehicle);
   model::State<T> f;
@@ -121,7 +121,7 @@ void bm_model_jacobian(benchmark::State& st) {
 template <typename T, typename Dims>
 void bm_rk4_sens(benchmark::State& st) {
   const auto& s = sample_for<T, Dims>(st);
-  model::State<T> x = s.x_next;
+  model::State<T> x = s.x_next.template head<model::kNx>();
   model::Input<T> u = s.solver->inputs()[0];
   const model::ModelParams<T> p = model::model_parameters(s.solver->config().vehicle);
   const T h = s.solver->config().interval;
@@ -146,7 +146,7 @@ struct RiccatiCase {
   std::array<Eigen::Matrix<T, QpDims::nx, 1>, Ns> c;
   std::array<Eigen::Matrix<T, QpDims::nz, 1>, Ns + 1> z;
   std::array<Eigen::Matrix<T, QpDims::nx, 1>, Ns> pi;
-  model::State<T> x0;
+  typename mpc::SqpSolver<T, Dims>::State x0;  // OCP state
   T pivot_min;
   explicit RiccatiCase(const Sample<T, Dims>& s) {
     QpCase<T, Dims> q(s);

@@ -5,7 +5,7 @@ namespace rocket::microbench {
 namespace {
 template <int N>
 using SweepDims = mpc::OcpDims<N, gen::LandingFormulationDims::substeps, mpc::kLandingStateBounds,
-                               mpc::kLandingGeneralRows>;
+                               mpc::kLandingGeneralRows, mpc::kLandingRateStates>;
 static_assert(std::is_same_v<SweepDims<100>, mpc::LandingOcpDims>, "the sweep varies only N");
 
 const bool registered = [] {

@@ -27,7 +27,7 @@ struct Sample {
   using Solver = mpc::SqpSolver<T, Dims>;
   double t = 0.0;                        // [s] tick time in the flight
   std::unique_ptr<Solver> solver;        // after the tick at t: shifted, prepared
-  model::State<T> x_next;                // measurement at t + 1 / kTickRateHz
+  typename Solver::State x_next;         // OCP state at t + 1 / kTickRateHz: the measurement, the command sent
   int qp_iterations = 0;                 // IPM iterations of the tick at t
   bool reached = false;                  // the flight reached t (false: captured at its last tick)
 };
@@ -56,7 +56,7 @@ std::vector<Sample<T, Dims>> fly_reference(const std::vector<double>& times) {
       Sample<T, Dims> s;
       s.t = t;
       s.solver = std::make_unique<mpc::SqpSolver<T, Dims>>(fc->solver());
-      s.x_next = plant->state().template cast<T>();
+      s.x_next = fc->ocp_state(plant->state().template cast<T>());
       s.qp_iterations = o.telemetry.qp_iterations;
       s.reached = !over || std::fabs(t - times[next]) < 0.5 * period;
       out.push_back(std::move(s));
@@ -66,7 +66,7 @@ std::vector<Sample<T, Dims>> fly_reference(const std::vector<double>& times) {
           Sample<T, Dims> r;
           r.t = t;
           r.solver = std::make_unique<mpc::SqpSolver<T, Dims>>(fc->solver());
-          r.x_next = plant->state().template cast<T>();
+          r.x_next = fc->ocp_state(plant->state().template cast<T>());
           r.qp_iterations = o.telemetry.qp_iterations;
           out.push_back(std::move(r));
           ++next;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "firmware/generated/rocket_dims.hpp"
+#include "firmware/mpc/ocp_dims.hpp"
 
 namespace rocket::sim {
 
@@ -9,6 +10,9 @@ inline constexpr int kCompiledPaperHorizon = gen::PaperFormulationDims::horizon;
 inline constexpr int kCompiledPaperSubsteps = gen::PaperFormulationDims::substeps;
 inline constexpr int kCompiledLandingHorizon = gen::LandingFormulationDims::horizon;
 inline constexpr int kCompiledLandingSubsteps = gen::LandingFormulationDims::substeps;
+// Previous-input states (the last nr inputs have an input-rate cost; mpc/ocp_model.hpp).
+inline constexpr int kCompiledPaperRateStates = mpc::PaperOcpDims::nr;
+inline constexpr int kCompiledLandingRateStates = mpc::LandingOcpDims::nr;
 
 // How to change a compile-time size (appended to the mismatch error).
 inline constexpr char kRegenerateHint[] =

@@ -182,6 +182,18 @@ void check_thrust_floor(const std::string& section, const FormulationConfig& f, 
   }
 }
 
+// Only the last `rate_states` inputs have a previous-input state: a rate weight on another is an error.
+void check_rate_weights(const std::string& section, const FormulationConfig& f, int rate_states) {
+  for (int i = 0; i < kInputSize - rate_states; ++i) {
+    if (f.input_rate_weight(i) != 0.0) {
+      fail(ScenarioErrorKind::OutOfRange, section + ".input_rate_weight",
+           section + ".input_rate_weight[" + std::to_string(i) + "] must be 0: this formulation has input-rate " +
+               "states for its last " + std::to_string(rate_states) + " of " + std::to_string(kInputSize) +
+               " inputs (got " + format_double(f.input_rate_weight(i)) + ")");
+    }
+  }
+}
+
 void check_compiled(const std::string& key, int value, int compiled, const char* what) {
   if (value != compiled) {
     fail(ScenarioErrorKind::CompileTimeMismatch, key,
@@ -237,6 +249,8 @@ void validate(const Scenario& s) {
   check_alpha_bound("formulation.landing", s.formulation.landing);
   check_thrust_floor("formulation.paper", s.formulation.paper, s.vehicle);
   check_thrust_floor("formulation.landing", s.formulation.landing, s.vehicle);
+  check_rate_weights("formulation.paper", s.formulation.paper, kCompiledPaperRateStates);
+  check_rate_weights("formulation.landing", s.formulation.landing, kCompiledLandingRateStates);
   check_compiled("formulation.paper.horizon", s.formulation.paper.horizon, kCompiledPaperHorizon, "horizon");
   check_compiled("formulation.paper.substeps", s.formulation.paper.substeps, kCompiledPaperSubsteps, "substeps");
   check_compiled("formulation.landing.horizon", s.formulation.landing.horizon, kCompiledLandingHorizon, "horizon");

@@ -63,15 +63,14 @@ struct FormulationConfig {
   bool sink_rate_enabled = false;     // soft limit vy >= -(sink_rate_gain * y + sink_rate_min)
   double sink_rate_gain = 0.0;        // [1/s]
   double sink_rate_min = 0.0;         // [m/s]
-  double glide_slope = 0.0;           // [-] soft cone |x - x_pad| <= glide_slope * y + glide_offset
+  double glide_slope = 0.0;           // [-] soft cone (active if > 0) |x - x_pad| <= glide_slope * y + glide_offset
   double glide_offset = 0.0;          // [m]
   double soft_l1 = 0.0;               // L1 penalty on constraint slacks
   double soft_l2 = 0.0;               // L2 penalty on constraint slacks
   double thrust_floor = 0.0;          // [N] lower thrust bound of the plan (vehicle thrust_min if larger)
+  Vec2 input_rate_weight = Vec2::Zero();  // [1/(N/s)^2, 1/(rad/s)^2] weights of |(u_k - u_{k-1}) / h|^2
+  double fuel_weight = 0.0;           // [1/(N s)] weight of the thrust impulse h F_k
 };
-
-// The glide-slope cone is active iff glide_slope > 0.
-inline bool glide_slope_enabled(const FormulationConfig& f) { return f.glide_slope > 0.0; }
 
 struct FormulationsConfig {
   FormulationConfig paper;    // the seed paper's formulation

@@ -23,6 +23,7 @@ FormulationConfig formulation_from(const gen::FormulationDefaults& f, int horizo
   for (int i = 0; i < kInputSize; ++i) {
     c.R(i) = f.R[i];
     c.Rf(i) = f.Rf[i];
+    c.input_rate_weight(i) = f.input_rate_weight[i];
   }
   c.y_ref = f.y_ref;
   c.ground_floor_enabled = f.ground_floor_enabled;
@@ -37,6 +38,7 @@ FormulationConfig formulation_from(const gen::FormulationDefaults& f, int horizo
   c.soft_l1 = f.soft_l1;
   c.soft_l2 = f.soft_l2;
   c.thrust_floor = f.thrust_floor;
+  c.fuel_weight = f.fuel_weight;
   return c;
 }
 

@@ -122,6 +122,8 @@ void visit_fields(Self& c, V&& v) {
   v("soft_l1", c.soft_l1, at_least(0.0));
   v("soft_l2", c.soft_l2, at_least(0.0));
   v("thrust_floor", c.thrust_floor, at_least(0.0));  // and < vehicle.thrust_max (checked in validate)
+  v("input_rate_weight", c.input_rate_weight, at_least(0.0));  // and 0 without rate states (validate)
+  v("fuel_weight", c.fuel_weight, at_least(0.0));
 }
 
 // A formulation's constraint value keys and the enable flag that giving them switches on.

@@ -27,7 +27,8 @@ namespace {
 using Sqp = mpc::SqpSolver<double, ipopt::Dims>;
 using Flight = app::FlightController<double, ipopt::Dims>;
 // Called at a sample tick with the sample state and a copy of the RTI solver holding its plan at that state.
-using SampleFn = std::function<void(double t, const Vec6& x, Sqp& plan, const std::string& rti_status)>;
+// x: the OCP's state at the sample (the measurement and the command in flight, mpc/ocp_model.hpp).
+using SampleFn = std::function<void(double t, const ipopt::State& x, Sqp& plan, const std::string& rti_status)>;
 
 std::uint64_t steady_ns(void*) {
   return static_cast<std::uint64_t>(
@@ -59,13 +60,14 @@ class SamplingRti final : public sim::Controller {
     if (next_ < times_.size() && t >= times_[next_] - 1e-9) {
       ++next_;
       auto plan = std::make_unique<Sqp>(fc_->solver());
-      mpc::SqpStatus st = plan->feedback(measurement);  // what the controller does at this tick
-      plan->apply_feedback_correction();                // the whole plan, not only its first input
+      const ipopt::State x = fc_->ocp_state(measurement);
+      mpc::SqpStatus st = plan->feedback(x);  // what the controller does at this tick
+      plan->apply_feedback_correction();      // the whole plan, not only its first input
       if (!mpc::usable(st)) {  // first tick (or no prepared plan): the controller's cold start
-        plan->cold_start(measurement);
-        st = plan->solve(measurement, init_iterations_);
+        plan->cold_start(x);
+        st = plan->solve(x, init_iterations_);
       }
-      on_sample_(t, measurement, *plan, mpc::to_string(st));
+      on_sample_(t, x, *plan, mpc::to_string(st));
     }
     const app::ControlOutput<double> o = fc_->step(measurement);
     sim::ControllerOutput out;
@@ -92,10 +94,10 @@ class SamplingRti final : public sim::Controller {
 };
 
 // Both solvers from the plan held by `plan` at x0.
-SampleResult compare(const mpc::OcpConfig<double>& config, ipopt::IpoptLandingSolver& reference, const Vec6& x0,
-                     Sqp& plan, const VerifyOptions& options) {
+SampleResult compare(const mpc::OcpConfig<double>& config, ipopt::IpoptLandingSolver& reference,
+                     const ipopt::State& x0, Sqp& plan, const VerifyOptions& options) {
   SampleResult r;
-  r.x0 = x0;
+  r.x0 = mpc::OcpModel<double, ipopt::Dims>::vehicle(x0);
   ipopt::StateTrajectory x_guess = plan.states();
   const ipopt::InputTrajectory u_guess = plan.inputs();
   x_guess[0] = x0;
@@ -133,8 +135,8 @@ SampleResult compare(const mpc::OcpConfig<double>& config, ipopt::IpoptLandingSo
   for (std::size_t k = 0; k <= ipopt::kNodes; ++k) r.dx_max = std::fmax(r.dx_max, (xs[k] - ip.x[k]).cwiseAbs().maxCoeff());
   const model::ModelParams<double> p = model::model_parameters(config.vehicle);
   for (std::size_t k = 0; k < ipopt::kNodes; ++k) {
-    const auto step = [&](const Vec6& xk, const Vec2& uk) {
-      return model::rk4_step<ipopt::Dims::substeps>(xk, uk, p, config.interval);
+    const auto step = [&](const ipopt::State& xk, const Vec2& uk) {
+      return mpc::OcpModel<double, ipopt::Dims>::step<ipopt::Dims::substeps>(xk, uk, p, config.interval);
     };
     r.sqp_defect = std::fmax(r.sqp_defect, (step(xs[k], us[k]) - xs[k + 1]).cwiseAbs().maxCoeff());
     r.ipopt_defect = std::fmax(r.ipopt_defect, (step(ip.x[k], ip.u[k]) - ip.x[k + 1]).cwiseAbs().maxCoeff());
@@ -188,7 +190,7 @@ std::vector<SampleResult> sample_run(const sim::Scenario& scenario, const std::v
                                      const std::string& kind, const std::string& label) {
   const mpc::OcpConfig<double> config = sim::ocp_config_from_scenario<double>(scenario, true);
   std::vector<SampleResult> out;
-  SamplingRti rti(times, [&](double t, const Vec6& x, Sqp& plan, const std::string& rti_status) {
+  SamplingRti rti(times, [&](double t, const ipopt::State& x, Sqp& plan, const std::string& rti_status) {
     SampleResult r = compare(config, reference, x, plan, options);
     r.kind = kind;
     char buf[64];
@@ -302,7 +304,7 @@ VerifyReport run_verify(const sim::Scenario& scenario, const VerifyOptions& opti
     // Landing ends before t_max: count the reached times with a plain run first.
     std::size_t reached = 0;
     {
-      SamplingRti probe(times, [&](double, const Vec6&, Sqp&, const std::string&) { ++reached; });
+      SamplingRti probe(times, [&](double, const ipopt::State&, Sqp&, const std::string&) { ++reached; });
       std::unique_ptr<sim::Plant> plant = sim::make_plant("rk4", scenario);
       sim::SimulationOptions so;
       so.record_log = false;

@@ -268,22 +268,21 @@ TEST_F(CodegenCli, AbsentOptionalConstraintKeysMeanDisabled) {
   EXPECT_TRUE(has_field(block, "false", "ground_floor_enabled")) << block;
   EXPECT_TRUE(has_field(block, "false", "alpha_bound_enabled")) << block;
   EXPECT_TRUE(has_field(block, "false", "sink_rate_enabled")) << block;
-  EXPECT_TRUE(has_field(block, "false", "glide_slope_enabled")) << block;
+  EXPECT_TRUE(has_field(block, "0.0", "glide_slope")) << block;
   EXPECT_TRUE(has_field(block, "1000.0", "soft_l1")) << block;
   EXPECT_TRUE(has_field(block, "1000.0", "soft_l2")) << block;
   EXPECT_TRUE(has_field(block, "0.0", "thrust_floor")) << block;
 }
 
-TEST_F(CodegenCli, PositiveGlideSlopeEnablesTheCone) {
+TEST_F(CodegenCli, GlideSlopeIsEmittedAsGiven) {
   GeneratorRun run = generate(with_value("formulation.landing", "glide_slope", "0.25"));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   std::string block = landing_block();
-  EXPECT_TRUE(has_field(block, "true", "glide_slope_enabled")) << block;
   EXPECT_TRUE(has_field(block, "0.25", "glide_slope")) << block;
   run = generate(with_value("formulation.landing", "glide_slope", "0.0"));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   block = landing_block();
-  EXPECT_TRUE(has_field(block, "false", "glide_slope_enabled")) << block;
+  EXPECT_TRUE(has_field(block, "0.0", "glide_slope")) << block;
 }
 
 TEST_F(CodegenCli, IntegersAreAcceptedForRealsAndPlantDefaultsToVehicle) {

@@ -20,9 +20,15 @@
 namespace {
 
 using rocket::ipopt::InputTrajectory;
-using rocket::ipopt::State;
+using rocket::ipopt::State;  // the OCP's state: the vehicle's and the command in flight (mpc/ocp_model.hpp)
 using rocket::ipopt::StateTrajectory;
 using Sqp = rocket::mpc::SqpSolver<double, rocket::ipopt::Dims>;
+using VehicleState = rocket::model::State<double>;
+
+// The OCP state of vehicle state [x, y, alpha, vx, vy, alpha_rate] with `in_flight` commanded.
+State ocp_state(const VehicleState& s, const rocket::ipopt::Input& in_flight) {
+  return rocket::mpc::OcpModel<double, rocket::ipopt::Dims>::augment(s, in_flight);
+}
 
 rocket::mpc::OcpConfig<double> reference_config() {
   return rocket::sim::ocp_config_from_scenario<double>(rocket::sim::reference_scenario(), true);
@@ -48,7 +54,7 @@ std::string log_path(const std::string& name) {
 // every third node 1e-3 past the sink-rate limit (slacks > 0).
 constexpr int kShortHorizon = 8;
 using ShortDims = rocket::mpc::OcpDims<kShortHorizon, rocket::ipopt::Dims::substeps, rocket::ipopt::Dims::nbx,
-                                       rocket::ipopt::Dims::ng>;
+                                       rocket::ipopt::Dims::ng, rocket::ipopt::Dims::nr>;
 using ShortTnlp = rocket::ipopt::OcpTnlp<ShortDims>;
 
 void expect_derivatives_pass(const State& x0, const std::string& name) {
@@ -59,7 +65,7 @@ void expect_derivatives_pass(const State& x0, const std::string& name) {
   for (std::size_t k = 0; k < x.size(); ++k) {
     const double t = static_cast<double>(k);
     x[k] = x0;
-    for (int i = 0; i < 6; ++i) x[k][i] += 0.05 * std::sin(0.3 * t + i);
+    for (int i = 0; i < State::RowsAtCompileTime; ++i) x[k][i] += 0.05 * std::sin(0.3 * t + i);
     if (k % 3 == 2) x[k][4] = -(c.sink_rate_gain * x[k][1] + c.sink_rate_min) - 1e-3;
   }
   for (std::size_t k = 0; k < u.size(); ++k) {
@@ -76,15 +82,15 @@ void expect_derivatives_pass(const State& x0, const std::string& name) {
 }
 
 TEST(IpoptReference, DerivativeTestSecondOrderFinalApproach) {
-  State x0;
-  x0 << 403.0, 12.0, 0.03, 0.4, -3.0, 0.01;
-  expect_derivatives_pass(x0, "deriv_final");
+  VehicleState s0;
+  s0 << 403.0, 12.0, 0.03, 0.4, -3.0, 0.01;
+  expect_derivatives_pass(ocp_state(s0, rocket::ipopt::Input(290.0, -0.05)), "deriv_final");
 }
 
 TEST(IpoptReference, DerivativeTestSecondOrderMidDescent) {
-  State x0;
-  x0 << 430.0, 60.0, -0.2, -3.0, -12.0, 0.05;
-  expect_derivatives_pass(x0, "deriv_mid");
+  VehicleState s0;
+  s0 << 430.0, 60.0, -0.2, -3.0, -12.0, 0.05;
+  expect_derivatives_pass(ocp_state(s0, rocket::ipopt::Input(320.0, 0.1)), "deriv_mid");
 }
 
 // The checker can fail: the same point passes, and a Hessian with one wrong entry (1 added to the cost's
@@ -133,8 +139,9 @@ class WrongHessianTnlp final : public Ipopt::TNLP {
 TEST(IpoptReference, DerivativeCheckerReportsAWrongHessianEntry) {
   const auto c = reference_config();
   Ipopt::SmartPtr<ShortTnlp> inner = new ShortTnlp(c);
-  State x0;
-  x0 << 430.0, 60.0, -0.2, -3.0, -12.0, 0.05;
+  VehicleState s0;
+  s0 << 430.0, 60.0, -0.2, -3.0, -12.0, 0.05;
+  const State x0 = ocp_state(s0, rocket::ipopt::Input(c.hover_thrust(), 0.05));
   ShortTnlp::StateTrajectory x;
   ShortTnlp::InputTrajectory u;
   x.fill(x0);
@@ -155,16 +162,18 @@ TEST(IpoptReference, ProblemSize) {
   const auto c = reference_config();
   rocket::ipopt::IpoptLandingSolver solver(c);
   constexpr int N = rocket::ipopt::kHorizon;
+  constexpr int NX = rocket::ipopt::Dims::nx, NU = rocket::ipopt::Dims::nu;
   // Soft sides per stage 1..N: y lower, alpha lower + upper, sink-rate lower, two cone uppers = 6.
-  EXPECT_EQ(solver.constraint_count(), N * 6 + N * 6);
-  EXPECT_EQ(solver.variable_count(), N * 8 + N * 6);
+  EXPECT_EQ(solver.constraint_count(), N * NX + N * 6);
+  EXPECT_EQ(solver.variable_count(), N * (NX + NU) + N * 6);
 }
 
 TEST(IpoptReference, ObjectiveIsTheNlpObjective) {
   const auto c = reference_config();
   rocket::ipopt::IpoptLandingSolver solver(c);
-  State x0;
-  x0 << 100.0, 600.0, 1.04, 0.0, 0.0, 0.0;
+  VehicleState s0;
+  s0 << 100.0, 600.0, 1.04, 0.0, 0.0, 0.0;
+  const State x0 = ocp_state(s0, rocket::ipopt::Input::Zero());
   StateTrajectory x;
   InputTrajectory u;
   cold_guess(c, x0, x, u);
@@ -179,7 +188,7 @@ TEST(IpoptReference, ObjectiveIsTheNlpObjective) {
 }
 
 // Fast subset of `rocketsim verify`: both solvers from the RTI plan at the state, compared to the tolerances.
-void expect_agree(const State& start, double lead, const std::string& label) {
+void expect_agree(const VehicleState& start, double lead, const std::string& label) {
   rocket::verify::VerifyOptions o;
   const rocket::verify::SampleResult r =
       rocket::verify::verify_from(rocket::sim::reference_scenario(), start, lead, o, "state", label);
@@ -191,7 +200,7 @@ void expect_agree(const State& start, double lead, const std::string& label) {
 }
 
 TEST(IpoptReference, AgreesWithSqpAlongReferenceLanding) {
-  State x0;
+  VehicleState x0;
   x0 << 100.0, 600.0, 1.04, 0.0, 0.0, 0.0;
   expect_agree(x0, 12.0, "reference t=12");
 }
@@ -201,7 +210,7 @@ TEST(IpoptReference, AgreesWithSqpAlongReferenceLanding) {
 // weights (docs/design.md, "The SQP") the SQP ends at du_rel 1.3e-8, cost_rel 1.2e-11. Its neighbours
 // t = 14 s and 17 s still differ by du_rel 2e-6 at equal cost (docs/verification.md).
 TEST(IpoptReference, AgreesWithSqpLateInTheReferenceLanding) {
-  State x0;
+  VehicleState x0;
   x0 << 100.0, 600.0, 1.04, 0.0, 0.0, 0.0;
   expect_agree(x0, 16.0, "reference t=16");
 }
@@ -209,7 +218,7 @@ TEST(IpoptReference, AgreesWithSqpLateInTheReferenceLanding) {
 // Inside the envelope both solvers converge, often to different local minima of the non-convex NLP from
 // the same guess. That they solve the same problem is shown by the cross-check: Ipopt's solution with its
 // multipliers satisfies the SQP's own KKT conditions, and the SQP started there stays there.
-void expect_same_problem(const State& start, double lead, const std::string& label) {
+void expect_same_problem(const VehicleState& start, double lead, const std::string& label) {
   rocket::verify::VerifyOptions o;
   const rocket::verify::SampleResult r =
       rocket::verify::verify_from(rocket::sim::reference_scenario(), start, lead, o, "state", label);
@@ -221,16 +230,16 @@ void expect_same_problem(const State& start, double lead, const std::string& lab
 }
 
 TEST(IpoptReference, SolvesTheSqpProblemInsideEnvelope) {
-  State a;
+  VehicleState a;
   a << 700.0, 900.0, -0.5, 10.0, -20.0, 0.1;
   expect_same_problem(a, 1.0, "envelope a");
-  State b;
+  VehicleState b;
   b << 50.0, 750.0, 0.8, -15.0, 5.0, -0.15;
   expect_same_problem(b, 1.0, "envelope b");
 }
 
 TEST(IpoptReference, SolvesTheSqpProblemEarlyInTheReferenceLanding) {
-  State x0;
+  VehicleState x0;
   x0 << 100.0, 600.0, 1.04, 0.0, 0.0, 0.0;
   expect_same_problem(x0, 1.0, "reference t=1");
 }

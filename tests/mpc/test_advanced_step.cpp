@@ -17,8 +17,15 @@ namespace {
 using T = double;
 using Dims = LandingOcpDims;
 using Solver = SqpSolver<T, Dims>;
-using State = model::State<T>;
+using State = Solver::State;  // OCP state: the vehicle's state and the command in flight (mpc/ocp_model.hpp)
 using Input = model::Input<T>;
+
+// The OCP state (or state difference) of a vehicle state (difference), with no command (change) in flight.
+State ocp(T x, T y, T alpha, T vx, T vy, T alpha_rate) {
+  model::State<T> s;
+  s << x, y, alpha, vx, vy, alpha_rate;
+  return Solver::Model::augment(s, Input::Zero());
+}
 
 // The converged plan at the reference start, shifted one tick and prepared at the plan's own next state.
 struct Prepared : ::testing::Test {
@@ -26,8 +33,7 @@ struct Prepared : ::testing::Test {
     static const std::unique_ptr<Solver> s = [] {
       auto p = std::make_unique<Solver>();
       p->configure(landing_config<T>(), SqpSettings<T>{});
-      State x0;
-      x0 << 100, 600, 1.04, 0, 0, 0;
+      const State x0 = ocp(100, 600, 1.04, 0, 0, 0);
       p->cold_start(x0);
       EXPECT_TRUE(usable(p->solve(x0, 30)));
       p->shift(0.02);
@@ -69,8 +75,7 @@ TEST_F(Prepared, FeedbackAtThePredictedStateIsThePreparedSolutionBitForBit) {
 
 TEST_F(Prepared, FeedbackIsTheQpSolutionToFirstOrder) {
   const State x_hat = prepared().predicted_state();
-  State direction;
-  direction << 0.4, -0.3, 0.004, 0.1, -0.1, 0.004;  // [m, m, rad, m/s, m/s, rad/s]
+  const State direction = ocp(0.4, -0.3, 0.004, 0.1, -0.1, 0.004);  // [m, m, rad, m/s, m/s, rad/s]
   const Input u_star = prepared().inputs()[0];
   const T change = input_distance(qp_at(x_hat + direction), u_star);
   ASSERT_GT(change, 1e-4);  // the perturbation moves the QP's solution
@@ -96,8 +101,7 @@ TEST_F(Prepared, OutsideTheTrustRegionFeedbackSolvesTheQpAtTheMeasurement) {
 
 TEST_F(Prepared, TheCorrectionOfTheWholePlanFollowsTheGainsAndKeepsTheInputsInTheBox) {
   const State x_hat = prepared().predicted_state();
-  State dx;
-  dx << 1.0, -1.0, 0.02, 0.5, -0.5, 0.05;
+  const State dx = ocp(1.0, -1.0, 0.02, 0.5, -0.5, 0.05);
   auto s = std::make_unique<Solver>(prepared());
   ASSERT_TRUE(usable(s->feedback(x_hat + dx)));
   s->apply_feedback_correction();
@@ -113,6 +117,29 @@ TEST_F(Prepared, TheCorrectionOfTheWholePlanFollowsTheGainsAndKeepsTheInputsInTh
   const Input du0 = s->inputs()[0] - prepared().inputs()[0];
   const State expected = prepared().states()[1] + d.A[0] * dx + d.B[0] * du0;
   EXPECT_LT((s->states()[1] - expected).cwiseAbs().maxCoeff(), 1e-6);
+}
+
+// With the RTI's proximal term (SqpSettings::rti_input_prox) the fallback QP at the measurement keeps the
+// prepared QP's term, centred at the plan it was linearized at: at the predicted state it returns the prepared
+// solution again (to the QP's tolerance). A term re-centred at the prepared solution moved it by ~1e-2.
+TEST(PreparedWithProx, TheFallbackQpSolvesThePreparedProblem) {
+  auto s = std::make_unique<Solver>();
+  SqpSettings<T> settings;
+  settings.rti_input_prox = {T(0), T(1e4)};
+  s->configure(landing_config<T>(), settings);
+  const State x0 = ocp(100, 600, 1.04, 0, 0, 0);
+  s->cold_start(x0);
+  ASSERT_TRUE(usable(s->solve(x0, 30)));
+  s->shift(0.02);
+  ASSERT_TRUE(usable(s->prepare(s->states()[0])));
+  const Input prepared_u0 = s->inputs()[0];
+  settings.feedback_trust.fill(T(-1));  // force the QP at the measurement (even at dx = 0)
+  s->set_settings(settings);
+  ASSERT_TRUE(usable(s->feedback(s->predicted_state())));
+  ASSERT_TRUE(s->stats().feedback_qp);
+  const auto& v = landing_config<T>().vehicle;
+  EXPECT_LE(std::fabs(s->inputs()[0][1] - prepared_u0[1]) / (2 * v.nozzle_max), 1e-4);
+  EXPECT_LE(std::fabs(s->inputs()[0][0] - prepared_u0[0]) / (v.thrust_max - v.thrust_min), 1e-4);
 }
 
 TEST_F(Prepared, TheQpTakesItsIterationsFromTheBudgetAndStopsWhenItIsEmpty) {

@@ -24,7 +24,7 @@ using Solver = SqpSolver<T, Dims>;
 
 struct Sample {
   T t;                   // [s] time along the reference descent
-  model::State<T> x;     // state at t
+  Solver::State x;       // OCP state at t: the vehicle's state and the command in flight (mpc/ocp_model.hpp)
   model::Input<T> u_rti; // RTI command at t
   Solver::StateTrajectory xs;  // RTI plan at t (warm start)
   Solver::InputTrajectory us;
@@ -36,22 +36,29 @@ std::vector<Sample> reference_descent(const std::vector<T>& times) {
   const OcpConfig<T> cfg = landing_config<T>();
   const auto p = model::model_parameters(cfg.vehicle);
   auto rti = std::make_unique<Solver>();
-  rti->configure(cfg, SqpSettings<T>{});
-  model::State<T> x;
-  x << 100, 600, 1.04, 0, 0, 0;
-  rti->cold_start(x);
-  (void)rti->solve(x, 30);
+  // The undamped real-time iteration (no proximal term, SqpSettings::rti_input_prox): the tracking test below
+  // measures its contraction onto the moving solution; the damping slows that contraction on purpose.
+  SqpSettings<T> undamped;
+  undamped.rti_input_prox.fill(T(0));
+  rti->configure(cfg, undamped);
+  model::State<T> s;
+  s << 100, 600, 1.04, 0, 0, 0;
+  model::Input<T> in_flight = model::Input<T>::Zero();  // nothing commanded before the first tick
+  rti->cold_start(Solver::Model::augment(s, in_flight));
+  (void)rti->solve(Solver::Model::augment(s, in_flight), 30);
   std::vector<Sample> out;
   const T dt = 0.02;
   for (int tick = 0; tick < 1500 && out.size() < times.size(); ++tick) {
     if (tick > 0) rti->shift(dt);
+    const Solver::State x = Solver::Model::augment(s, in_flight);
     EXPECT_TRUE(usable(rti->prepare(x)));
     EXPECT_TRUE(usable(rti->feedback(x)));
     const model::Input<T> u = rti->inputs()[0];
     if (std::fabs(static_cast<T>(tick) * dt - times[out.size()]) < 0.5 * dt) {
       out.push_back({static_cast<T>(tick) * dt, x, u, rti->states(), rti->inputs()});
     }
-    x = model::rk4_step<20>(x, u, p, dt);
+    s = model::rk4_step<20>(s, u, p, dt);
+    in_flight = u;
   }
   return out;
 }
@@ -167,8 +174,9 @@ TEST(FullSqpEnvelope, ColdStartsReachTheKktToleranceAtEveryEnvelopeStart) {
   auto full = std::make_unique<Solver>();
   for (const test::EnvelopeStart& start : starts) {
     full->configure(cfg, SqpSettings<T>{});
-    full->cold_start(start.state);
-    const SqpStatus status = full->solve(start.state, 200);
+    const Solver::State x0 = Solver::Model::augment(start.state, model::Input<T>::Zero());
+    full->cold_start(x0);
+    const SqpStatus status = full->solve(x0, 200);
     const SqpStats<T>& st = full->stats();
     std::printf("%-30s %-18s %3d iterations, KKT %.2e\n", start.name.c_str(), to_string(status), st.sqp_iterations,
                 static_cast<double>(st.kkt));

@@ -1,5 +1,8 @@
-// Constant QP terms of the landing formulation (firmware/mpc/ocp_qp_builder.hpp): the input bounds.
+// Constant QP terms of the landing formulation (firmware/mpc/ocp_qp_builder.hpp): the input bounds and
+// the glide-slope rows.
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "firmware/mpc/ocp_config.hpp"
 #include "firmware/mpc/ocp_dims.hpp"
@@ -35,6 +38,21 @@ TEST(OcpQpBuilder, ThrustFloorBoundsThePlanAboveTheVehicleMinimum) {
   c.thrust_floor = 2.0 * c.vehicle.thrust_max;  // inconsistent configuration: clamped, bounds stay ordered
   set_constant_terms<double, Dims>(c, d);
   expect_thrust_bounds(d, c.vehicle.thrust_max, c.vehicle.thrust_max);
+}
+
+TEST(OcpQpBuilder, GlideSlopeRowsActOnlyWhenTheSlopeIsPositive) {
+  OcpConfig<double> c = landing_config<double>();
+  static QpData d;
+  for (const double slope : {0.0, -0.5, 0.75}) {
+    c.glide_slope = slope;
+    set_constant_terms<double, Dims>(c, d);
+    for (int k = 1; k <= Dims::horizon; ++k) {  // x_0 is data: node 0 carries no row in either case
+      const auto sk = static_cast<std::size_t>(k);
+      EXPECT_EQ(std::isfinite(d.ug[sk][1]), slope > 0.0) << "slope " << slope << " node " << k;
+      EXPECT_EQ(std::isfinite(d.ug[sk][2]), slope > 0.0) << "slope " << slope << " node " << k;
+    }
+    EXPECT_FALSE(std::isfinite(d.ug[0][1]));
+  }
 }
 
 TEST(OcpQpBuilder, PaperFormulationHasNoThrustFloor) {

@@ -24,11 +24,13 @@ inline constexpr int kTargetHorizon = ROCKET_TARGET_HORIZON;    // N shooting in
 inline constexpr int kTargetSubsteps = ROCKET_TARGET_SUBSTEPS;  // M RK4 substeps per interval
 
 using TargetLandingDims =
-    mpc::OcpDims<kTargetHorizon, kTargetSubsteps, mpc::kLandingStateBounds, mpc::kLandingGeneralRows>;
+    mpc::OcpDims<kTargetHorizon, kTargetSubsteps, mpc::kLandingStateBounds, mpc::kLandingGeneralRows,
+                 mpc::kLandingRateStates>;
 
 // The mission's landing configuration with h = (N_mission h_mission) / N: same horizon length (or
 // ROCKET_TARGET_HORIZON_S); the stage
-// weights Q, R scale with h so that the summed stage cost approximates the same integral.
+// weights Q, R and the input-rate weights scale with h so that the summed stage cost approximates the same
+// integral.
 template <typename T>
 mpc::OcpConfig<T> target_landing_config() {
   mpc::OcpConfig<T> c = mpc::landing_config<T>();
@@ -39,6 +41,7 @@ mpc::OcpConfig<T> target_landing_config() {
   c.interval = h;
   c.state_weight *= scale;
   c.input_weight *= scale;
+  c.input_rate_weight *= scale;
   return c;
 }
 

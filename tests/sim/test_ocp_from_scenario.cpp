@@ -1,0 +1,74 @@
+// One formulation -> OcpConfig mapping (mpc::make_ocp_config): the scenario's path
+// (host_sim/controllers/ocp_from_scenario.hpp) and the firmware's built-in configurations agree, and a
+// scenario's values reach the configuration.
+#include <gtest/gtest.h>
+
+#include "firmware/mpc/ocp_config.hpp"
+#include "host_sim/controllers/ocp_from_scenario.hpp"
+#include "host_sim/scenario/scenario.hpp"
+
+namespace rocket::sim {
+namespace {
+
+void expect_same(const mpc::OcpConfig<double>& a, const mpc::OcpConfig<double>& b) {
+  EXPECT_EQ(a.interval, b.interval);
+  EXPECT_EQ(a.vehicle.mass, b.vehicle.mass);
+  EXPECT_EQ(a.vehicle.length, b.vehicle.length);
+  EXPECT_EQ(a.vehicle.width, b.vehicle.width);
+  EXPECT_EQ(a.vehicle.gravity, b.vehicle.gravity);
+  EXPECT_EQ(a.vehicle.thrust_min, b.vehicle.thrust_min);
+  EXPECT_EQ(a.vehicle.thrust_max, b.vehicle.thrust_max);
+  EXPECT_EQ(a.vehicle.nozzle_max, b.vehicle.nozzle_max);
+  EXPECT_EQ(a.state_weight, b.state_weight);
+  EXPECT_EQ(a.input_weight, b.input_weight);
+  EXPECT_EQ(a.terminal_state_weight, b.terminal_state_weight);
+  EXPECT_EQ(a.terminal_input_weight, b.terminal_input_weight);
+  EXPECT_EQ(a.state_reference, b.state_reference);
+  EXPECT_EQ(a.input_reference, b.input_reference);
+  EXPECT_EQ(a.ground_floor_enabled, b.ground_floor_enabled);
+  EXPECT_EQ(a.ground_floor, b.ground_floor);
+  EXPECT_EQ(a.alpha_bound_enabled, b.alpha_bound_enabled);
+  EXPECT_EQ(a.alpha_max, b.alpha_max);
+  EXPECT_EQ(a.sink_rate_enabled, b.sink_rate_enabled);
+  EXPECT_EQ(a.sink_rate_gain, b.sink_rate_gain);
+  EXPECT_EQ(a.sink_rate_min, b.sink_rate_min);
+  EXPECT_EQ(a.glide_slope, b.glide_slope);
+  EXPECT_EQ(a.glide_offset, b.glide_offset);
+  EXPECT_EQ(a.soft_l1, b.soft_l1);
+  EXPECT_EQ(a.soft_l2, b.soft_l2);
+  EXPECT_EQ(a.thrust_floor, b.thrust_floor);
+  EXPECT_EQ(a.input_rate_weight, b.input_rate_weight);
+  EXPECT_EQ(a.fuel_weight, b.fuel_weight);
+}
+
+TEST(OcpFromScenario, ReferenceScenarioGivesTheBuiltInConfigurations) {
+  const Scenario s = reference_scenario();
+  expect_same(ocp_config_from_scenario<double>(s, true), mpc::landing_config<double>());
+  expect_same(ocp_config_from_scenario<double>(s, false), mpc::paper_config<double>());
+  EXPECT_EQ(mpc::landing_config<double>().input_reference[gen::kThrust], mpc::landing_config<double>().hover_thrust());
+  EXPECT_EQ(mpc::paper_config<double>().input_reference[gen::kThrust], 0.0);
+}
+
+TEST(OcpFromScenario, ScenarioValuesReachTheConfiguration) {
+  Scenario s = reference_scenario();
+  s.vehicle.mass = 42.0;
+  s.target.x = 250.0;
+  s.formulation.landing.Q(gen::kVx) = 7.5;
+  s.formulation.landing.Rf(gen::kNozzle) = 3.25;
+  s.formulation.landing.glide_slope = 0.0;
+  s.formulation.landing.input_rate_weight(gen::kNozzle) = 12.5;
+  s.formulation.landing.fuel_weight = 0.02;
+  const mpc::OcpConfig<double> c = ocp_config_from_scenario<double>(s, true);
+  EXPECT_EQ(c.vehicle.mass, 42.0);
+  EXPECT_EQ(c.pad_x(), 250.0);
+  EXPECT_EQ(c.state_weight[gen::kVx], 7.5);
+  EXPECT_EQ(c.terminal_input_weight[gen::kNozzle], 3.25);
+  EXPECT_EQ(c.input_reference[gen::kThrust], 42.0 * c.vehicle.gravity);  // hover of the scenario's vehicle
+  EXPECT_EQ(c.input_rate_weight[gen::kNozzle], 12.5);
+  EXPECT_EQ(c.fuel_weight, 0.02);
+  EXPECT_FALSE(c.glide_slope_enabled());
+  EXPECT_TRUE(mpc::landing_config<double>().glide_slope_enabled());
+}
+
+}  // namespace
+}  // namespace rocket::sim
