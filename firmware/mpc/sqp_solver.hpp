@@ -409,7 +409,7 @@ class SqpSolver {
   // linearization (u_ when it is added). It stays until the next linearization, so that a feedback QP at
   // the measurement (the fallback) solves the prepared QP's problem at another x0.
   void add_rti_prox() {
-    if (prox_in_data_) return;
+    if (prox_in_data_ || !rti_prox_enabled()) return;
     prox_center_ = u_;
     apply_rti_prox(T(1));
     prox_in_data_ = true;
@@ -418,6 +418,11 @@ class SqpSolver {
     if (!prox_in_data_) return;
     apply_rti_prox(T(-1));
     prox_in_data_ = false;
+  }
+  bool rti_prox_enabled() const {
+    for (const T rho : settings_.rti_input_prox)
+      if (rho != T(0)) return true;
+    return false;
   }
   void apply_rti_prox(T sign) {
     for (int i = 0; i < NU; ++i) {
