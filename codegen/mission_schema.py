@@ -173,6 +173,8 @@ FORMULATION_CONSTRAINT_KEYS = (
     "sink_rate_min",
     "glide_slope",
     "glide_offset",
+    "lateral_speed_gain",
+    "lateral_speed_min",
     "soft_l1",
     "soft_l2",
     "thrust_floor",
@@ -196,6 +198,8 @@ FORMULATION = Table(
         "sink_rate_min": NONNEG,  # [m/s]
         "glide_slope": NONNEG,  # [-]
         "glide_offset": NONNEG,  # [m]
+        "lateral_speed_gain": NONNEG,  # [1/s]
+        "lateral_speed_min": NONNEG,  # [m/s]
         "soft_l1": NONNEG,
         "soft_l2": NONNEG,
         "thrust_floor": NONNEG,  # [N]
@@ -255,6 +259,8 @@ def _formulation_defaults(form):
     out["sink_rate_min"] = form.get("sink_rate_min", 0.0)
     out["glide_slope"] = form.get("glide_slope", 0.0)
     out["glide_offset"] = form.get("glide_offset", 0.0)
+    out["lateral_speed_gain"] = form.get("lateral_speed_gain", 0.0)
+    out["lateral_speed_min"] = form.get("lateral_speed_min", 0.0)
     out["soft_l1"] = form.get("soft_l1", DEFAULT_SOFT_WEIGHT)
     out["soft_l2"] = form.get("soft_l2", DEFAULT_SOFT_WEIGHT)
     out["thrust_floor"] = form.get("thrust_floor", 0.0)

@@ -2,7 +2,7 @@
 // Generated from codegen/missions/reference.toml by codegen/generate.py. DO NOT EDIT.
 // To change it, edit the mission file or codegen/*.py and run
 // `cmake --build <build> --target regenerate` (docs/adding-a-vehicle.md).
-// inputs-sha256: ed0e9007800400c82ce699d21498398134d646914f499a163905bdc9d44858c6
+// inputs-sha256: 8706d5ed8e5a049a1019b3abbe00276f914d6d307478a9ded56b30c6695e1c7f
 // (SHA-256 over the mission file bytes and the generator sources codegen/*.py)
 #pragma once
 
@@ -53,6 +53,8 @@ struct FormulationDefaults {
   double sink_rate_min;         // [m/s]
   double glide_slope;           // [-] soft cone |x - x_pad| <= glide_slope * y + glide_offset, if > 0
   double glide_offset;          // [m]
+  double lateral_speed_gain;    // [1/s] soft rows |vx| <= lateral_speed_gain * y + lateral_speed_min, if > 0
+  double lateral_speed_min;     // [m/s]
   double soft_l1;               // L1 penalty on constraint slacks
   double soft_l2;               // L2 penalty on constraint slacks
   double thrust_floor;          // [N] lower thrust bound of the plan (the vehicle's thrust_min if larger)
@@ -108,6 +110,8 @@ inline constexpr FormulationDefaults kPaperFormulation{
     0.0,                                                   // sink_rate_min
     0.0,                                                   // glide_slope
     0.0,                                                   // glide_offset
+    0.0,                                                   // lateral_speed_gain
+    0.0,                                                   // lateral_speed_min
     1000.0,                                                // soft_l1
     1000.0,                                                // soft_l2
     0.0,                                                   // thrust_floor
@@ -131,6 +135,8 @@ inline constexpr FormulationDefaults kLandingFormulation{
     0.3,                                   // sink_rate_min
     1.0,                                   // glide_slope
     0.3,                                   // glide_offset
+    0.0,                                   // lateral_speed_gain
+    0.05,                                  // lateral_speed_min
     1000000.0,                             // soft_l1
     10000.0,                               // soft_l2
     10.0,                                  // thrust_floor

@@ -2,7 +2,7 @@
 // Generated from codegen/missions/reference.toml by codegen/generate.py. DO NOT EDIT.
 // To change it, edit the mission file or codegen/*.py and run
 // `cmake --build <build> --target regenerate` (docs/adding-a-vehicle.md).
-// inputs-sha256: ed0e9007800400c82ce699d21498398134d646914f499a163905bdc9d44858c6
+// inputs-sha256: 8706d5ed8e5a049a1019b3abbe00276f914d6d307478a9ded56b30c6695e1c7f
 // (SHA-256 over the mission file bytes and the generator sources codegen/*.py)
 #pragma once
 

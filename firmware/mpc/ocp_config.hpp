@@ -34,6 +34,8 @@ struct OcpConfig {
   T sink_rate_min;                     // [m/s]
   T glide_slope;                       // [-] soft rows |x - x_pad| <= glide_slope * y + glide_offset, if > 0
   T glide_offset;                      // [m]
+  T lateral_speed_gain;                // [1/s] soft rows |vx| <= lateral_speed_gain * y + lateral_speed_min, if > 0
+  T lateral_speed_min;                 // [m/s] (the lateral speed the plan may touch down with)
   T soft_l1;                           // L1 weight on every constraint slack
   T soft_l2;                           // L2 weight on every constraint slack
   T thrust_floor;                      // [N] lower thrust bound of the plan (vehicle.thrust_min if larger)
@@ -43,6 +45,7 @@ struct OcpConfig {
 
   T pad_x() const { return state_reference[gen::kX]; }
   bool glide_slope_enabled() const { return glide_slope > T(0); }
+  bool lateral_speed_enabled() const { return lateral_speed_gain > T(0); }
   T hover_thrust() const { return vehicle.mass * vehicle.gravity; }  // [N]
 };
 
@@ -81,6 +84,8 @@ OcpConfig<T> make_ocp_config(const Formulation& f, const model::VehicleParams<T>
   c.sink_rate_min = static_cast<T>(f.sink_rate_min);
   c.glide_slope = static_cast<T>(f.glide_slope);
   c.glide_offset = static_cast<T>(f.glide_offset);
+  c.lateral_speed_gain = static_cast<T>(f.lateral_speed_gain);
+  c.lateral_speed_min = static_cast<T>(f.lateral_speed_min);
   c.soft_l1 = static_cast<T>(f.soft_l1);
   c.soft_l2 = static_cast<T>(f.soft_l2);
   c.thrust_floor = static_cast<T>(f.thrust_floor);

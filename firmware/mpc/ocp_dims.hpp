@@ -24,9 +24,10 @@ struct OcpDims {
   static_assert(NR >= 0 && NR <= gen::ModelDims::nu, "at most one previous-input state per input");
 };
 
-// Landing: bounds on height and attitude, rows for sink rate and the two glide-slope half-planes.
+// Landing: bounds on height and attitude; rows for the sink rate and the two glide-slope half-planes, and
+// with 5 rows also the two sides of the lateral-speed limit (OcpConfig::lateral_speed_enabled()).
 inline constexpr int kLandingStateBounds = 2;   // y >= floor, |alpha| <= alpha_max
-inline constexpr int kLandingGeneralRows = 3;   // sink rate, cone left, cone right
+inline constexpr int kLandingGeneralRows = 3;   // sink rate, cone left, cone right (5: and +vx, -vx)
 inline constexpr int kLandingRateStates = 0;    // none yet (2: previous thrust and nozzle, input-rate costs on both)
 using LandingOcpDims = OcpDims<gen::LandingFormulationDims::horizon, gen::LandingFormulationDims::substeps,
                                kLandingStateBounds, kLandingGeneralRows, kLandingRateStates>;

@@ -82,8 +82,8 @@ void set_constant_terms(const OcpConfig<T>& c, qp::OcpQpData<T, typename Dims::Q
     static_assert(Dims::nbx == 0, "unknown state-bound layout");
   }
 
-  if constexpr (Dims::ng == 3) {  // landing: sink rate, glide-slope cone (two half-planes)
-    d.soft_g = {true, true, true};
+  if constexpr (Dims::ng == 3 || Dims::ng == 5) {  // landing: sink rate, glide-slope cone; 5: lateral speed
+    for (int i = 0; i < Dims::ng; ++i) d.soft_g[static_cast<std::size_t>(i)] = true;
     const T xp = c.pad_x();
     for (int k = 0; k <= N; ++k) {
       const auto sk = static_cast<std::size_t>(k);
@@ -98,9 +98,22 @@ void set_constant_terms(const OcpConfig<T>& c, qp::OcpQpData<T, typename Dims::Q
       d.C[sk](2, gen::kX) = T(-1);
       d.C[sk](2, gen::kY) = -c.glide_slope;
       const bool active = k > 0;  // x_0 is data: no constraint can act on it
-      d.lg[sk] << (active && c.sink_rate_enabled ? -c.sink_rate_min : -inf), -inf, -inf;
-      d.ug[sk] << inf, (active && c.glide_slope_enabled() ? c.glide_offset + xp : inf),
-          (active && c.glide_slope_enabled() ? c.glide_offset - xp : inf);
+      const bool cone = active && c.glide_slope_enabled();
+      d.lg[sk].setConstant(-inf);
+      d.ug[sk].setConstant(inf);
+      if (active && c.sink_rate_enabled) d.lg[sk][0] = -c.sink_rate_min;
+      if (cone) {
+        d.ug[sk][1] = c.glide_offset + xp;
+        d.ug[sk][2] = c.glide_offset - xp;
+      }
+      if constexpr (Dims::ng == 5) {
+        // rows 3, 4: +-vx - gain * y <= lateral_speed_min
+        d.C[sk](3, gen::kVx) = T(1);
+        d.C[sk](3, gen::kY) = -c.lateral_speed_gain;
+        d.C[sk](4, gen::kVx) = T(-1);
+        d.C[sk](4, gen::kY) = -c.lateral_speed_gain;
+        if (active && c.lateral_speed_enabled()) d.ug[sk][3] = d.ug[sk][4] = c.lateral_speed_min;
+      }
       d.Zl_g[sk].setConstant(c.soft_l2);
       d.Zu_g[sk].setConstant(c.soft_l2);
       d.zl_g[sk].setConstant(c.soft_l1);

@@ -13,6 +13,8 @@ inline constexpr int kCompiledLandingSubsteps = gen::LandingFormulationDims::sub
 // Previous-input states (the last nr inputs have an input-rate cost; mpc/ocp_model.hpp).
 inline constexpr int kCompiledPaperRateStates = mpc::PaperOcpDims::nr;
 inline constexpr int kCompiledLandingRateStates = mpc::LandingOcpDims::nr;
+inline constexpr int kCompiledPaperRows = mpc::PaperOcpDims::ng;      // general rows per stage (mpc/ocp_dims.hpp)
+inline constexpr int kCompiledLandingRows = mpc::LandingOcpDims::ng;
 
 // How to change a compile-time size (appended to the mismatch error).
 inline constexpr char kRegenerateHint[] =

@@ -194,6 +194,15 @@ void check_rate_weights(const std::string& section, const FormulationConfig& f, 
   }
 }
 
+// The lateral-speed rows exist in a formulation compiled with 5 general rows (mpc/ocp_dims.hpp).
+void check_lateral_rows(const std::string& section, const FormulationConfig& f, int rows) {
+  if (f.lateral_speed_gain > 0.0 && rows < 5) {
+    fail(ScenarioErrorKind::OutOfRange, section + ".lateral_speed_gain",
+         section + ".lateral_speed_gain must be 0: this formulation is compiled with " + std::to_string(rows) +
+             " general rows, without the lateral-speed rows (got " + format_double(f.lateral_speed_gain) + ")");
+  }
+}
+
 void check_compiled(const std::string& key, int value, int compiled, const char* what) {
   if (value != compiled) {
     fail(ScenarioErrorKind::CompileTimeMismatch, key,
@@ -251,6 +260,8 @@ void validate(const Scenario& s) {
   check_thrust_floor("formulation.landing", s.formulation.landing, s.vehicle);
   check_rate_weights("formulation.paper", s.formulation.paper, kCompiledPaperRateStates);
   check_rate_weights("formulation.landing", s.formulation.landing, kCompiledLandingRateStates);
+  check_lateral_rows("formulation.paper", s.formulation.paper, kCompiledPaperRows);
+  check_lateral_rows("formulation.landing", s.formulation.landing, kCompiledLandingRows);
   check_compiled("formulation.paper.horizon", s.formulation.paper.horizon, kCompiledPaperHorizon, "horizon");
   check_compiled("formulation.paper.substeps", s.formulation.paper.substeps, kCompiledPaperSubsteps, "substeps");
   check_compiled("formulation.landing.horizon", s.formulation.landing.horizon, kCompiledLandingHorizon, "horizon");

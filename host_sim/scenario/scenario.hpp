@@ -46,7 +46,8 @@ struct TouchdownConfig {
 
 // One MPC formulation (weights are diagonals). horizon and substeps are compile-time sizes of the firmware.
 // Soft constraints have an enable flag; in a scenario file, giving a constraint's value key enables it
-// unless its *_enabled key is given too. The glide-slope cone is enabled iff glide_slope > 0.
+// unless its *_enabled key is given too. The glide-slope cone is enabled iff glide_slope > 0,
+// the lateral-speed limit iff lateral_speed_gain > 0.
 struct FormulationConfig {
   int horizon = 0;                    // N shooting intervals (compile-time)
   double interval = 0.0;              // [s] h, length of one shooting interval
@@ -65,6 +66,8 @@ struct FormulationConfig {
   double sink_rate_min = 0.0;         // [m/s]
   double glide_slope = 0.0;           // [-] soft cone (active if > 0) |x - x_pad| <= glide_slope * y + glide_offset
   double glide_offset = 0.0;          // [m]
+  double lateral_speed_gain = 0.0;    // [1/s] soft limit (active if > 0) |vx| <= lateral_speed_gain * y + lateral_speed_min
+  double lateral_speed_min = 0.0;     // [m/s]
   double soft_l1 = 0.0;               // L1 penalty on constraint slacks
   double soft_l2 = 0.0;               // L2 penalty on constraint slacks
   double thrust_floor = 0.0;          // [N] lower thrust bound of the plan (vehicle thrust_min if larger)

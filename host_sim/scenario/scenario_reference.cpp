@@ -35,6 +35,8 @@ FormulationConfig formulation_from(const gen::FormulationDefaults& f, int horizo
   c.sink_rate_min = f.sink_rate_min;
   c.glide_slope = f.glide_slope;
   c.glide_offset = f.glide_offset;
+  c.lateral_speed_gain = f.lateral_speed_gain;
+  c.lateral_speed_min = f.lateral_speed_min;
   c.soft_l1 = f.soft_l1;
   c.soft_l2 = f.soft_l2;
   c.thrust_floor = f.thrust_floor;

@@ -1,5 +1,5 @@
 // Constant QP terms of the landing formulation (firmware/mpc/ocp_qp_builder.hpp): the input bounds and
-// the glide-slope rows.
+// the glide-slope and lateral-speed rows.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -52,6 +52,39 @@ TEST(OcpQpBuilder, GlideSlopeRowsActOnlyWhenTheSlopeIsPositive) {
       EXPECT_EQ(std::isfinite(d.ug[sk][2]), slope > 0.0) << "slope " << slope << " node " << k;
     }
     EXPECT_FALSE(std::isfinite(d.ug[0][1]));
+  }
+}
+
+// The landing formulation compiled with the lateral-speed rows (5 general rows).
+using LateralDims = OcpDims<Dims::horizon, Dims::substeps, kLandingStateBounds, 5>;
+using LateralQpData = qp::OcpQpData<double, LateralDims::Qp>;
+
+TEST(OcpQpBuilder, LateralSpeedRowsBoundVxByHeight) {
+  OcpConfig<double> c = landing_config<double>();
+  c.lateral_speed_gain = 0.25;
+  c.lateral_speed_min = 0.03;
+  static LateralQpData d;
+  set_constant_terms<double, LateralDims>(c, d);
+  // At node k the rows read +-vx - gain y <= min: at y = 2 m, |vx| <= 0.53 m/s.
+  Eigen::Matrix<double, LateralDims::nx, 1> x = Eigen::Matrix<double, LateralDims::nx, 1>::Zero();
+  x[gen::kY] = 2.0;
+  for (const double vx : {0.52, -0.52, 0.54, -0.54}) {
+    x[gen::kVx] = vx;
+    const auto rows = (d.C[5] * x).eval();
+    const bool inside = rows[3] <= d.ug[5][3] && rows[4] <= d.ug[5][4];
+    EXPECT_EQ(inside, std::fabs(vx) <= 0.53) << "vx " << vx;
+  }
+  EXPECT_FALSE(std::isfinite(d.ug[0][3])) << "x_0 is data: no row";
+  for (int k = 1; k <= LateralDims::horizon; ++k) {  // the other rows as in the 3-row layout
+    const auto sk = static_cast<std::size_t>(k);
+    EXPECT_EQ(d.lg[sk][0], -c.sink_rate_min) << "node " << k;
+    EXPECT_EQ(d.ug[sk][1], c.glide_offset + c.pad_x()) << "node " << k;
+  }
+  c.lateral_speed_gain = 0.0;  // off
+  set_constant_terms<double, LateralDims>(c, d);
+  for (int k = 0; k <= LateralDims::horizon; ++k) {
+    const auto sk = static_cast<std::size_t>(k);
+    EXPECT_FALSE(std::isfinite(d.ug[sk][3]) || std::isfinite(d.ug[sk][4])) << "node " << k;
   }
 }
 

@@ -5,7 +5,9 @@
 
 #include "firmware/mpc/ocp_config.hpp"
 #include "host_sim/controllers/ocp_from_scenario.hpp"
+#include "firmware/mpc/ocp_dims.hpp"
 #include "host_sim/scenario/scenario.hpp"
+#include "host_sim/scenario/scenario_error.hpp"
 
 namespace rocket::sim {
 namespace {
@@ -34,6 +36,8 @@ void expect_same(const mpc::OcpConfig<double>& a, const mpc::OcpConfig<double>& 
   EXPECT_EQ(a.sink_rate_min, b.sink_rate_min);
   EXPECT_EQ(a.glide_slope, b.glide_slope);
   EXPECT_EQ(a.glide_offset, b.glide_offset);
+  EXPECT_EQ(a.lateral_speed_gain, b.lateral_speed_gain);
+  EXPECT_EQ(a.lateral_speed_min, b.lateral_speed_min);
   EXPECT_EQ(a.soft_l1, b.soft_l1);
   EXPECT_EQ(a.soft_l2, b.soft_l2);
   EXPECT_EQ(a.thrust_floor, b.thrust_floor);
@@ -58,6 +62,8 @@ TEST(OcpFromScenario, ScenarioValuesReachTheConfiguration) {
   s.formulation.landing.glide_slope = 0.0;
   s.formulation.landing.input_rate_weight(gen::kNozzle) = 12.5;
   s.formulation.landing.fuel_weight = 0.02;
+  s.formulation.landing.lateral_speed_gain = 0.3;  // mapped even where the compiled rows cannot hold it
+  s.formulation.landing.lateral_speed_min = 0.07;
   const mpc::OcpConfig<double> c = ocp_config_from_scenario<double>(s, true);
   EXPECT_EQ(c.vehicle.mass, 42.0);
   EXPECT_EQ(c.pad_x(), 250.0);
@@ -66,8 +72,22 @@ TEST(OcpFromScenario, ScenarioValuesReachTheConfiguration) {
   EXPECT_EQ(c.input_reference[gen::kThrust], 42.0 * c.vehicle.gravity);  // hover of the scenario's vehicle
   EXPECT_EQ(c.input_rate_weight[gen::kNozzle], 12.5);
   EXPECT_EQ(c.fuel_weight, 0.02);
+  EXPECT_EQ(c.lateral_speed_gain, 0.3);
+  EXPECT_EQ(c.lateral_speed_min, 0.07);
   EXPECT_FALSE(c.glide_slope_enabled());
   EXPECT_TRUE(mpc::landing_config<double>().glide_slope_enabled());
+}
+
+TEST(OcpFromScenario, LateralSpeedLimitNeedsTheRowsCompiledIn) {
+  Scenario s = reference_scenario();
+  s.formulation.landing.lateral_speed_gain = 0.25;
+  if (mpc::LandingOcpDims::ng >= 5) {
+    EXPECT_NO_THROW(validate(s));
+  } else {
+    EXPECT_THROW(validate(s), ScenarioError);
+  }
+  s.formulation.landing.lateral_speed_gain = 0.0;
+  EXPECT_NO_THROW(validate(s));
 }
 
 }  // namespace
