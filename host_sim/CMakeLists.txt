@@ -67,8 +67,8 @@ target_link_libraries(rocket_sim_controllers PUBLIC rocket_sim rocket_landing_f6
 #   rocket_ipopt   the landing TNLP, its solver wrapper and the "ipopt" controller (host_sim/ipopt/)
 #   rocket_verify  the `rocketsim verify` harness (host_sim/verify/)
 if(TARGET PkgConfig::IPOPT)
-  add_library(rocket_ipopt STATIC ipopt/ipopt_options.cpp ipopt/landing_tnlp.cpp ipopt/ipopt_solver.cpp
-              controllers/ipopt_controller.cpp)
+  add_library(rocket_ipopt STATIC ipopt/ipopt_options.cpp ipopt/nlp_error.cpp ipopt/landing_tnlp.cpp
+              ipopt/ipopt_solver.cpp controllers/ipopt_controller.cpp)
   # the fuel-optimal reference of `rocketsim optimal` (free final time)
   target_sources(rocket_ipopt PRIVATE ipopt/fuel_optimal_problem.cpp ipopt/fuel_optimal_guess.cpp
                  ipopt/fuel_optimal_tnlp.cpp ipopt/fuel_optimal_solver.cpp ipopt/fuel_optimal_report.cpp)

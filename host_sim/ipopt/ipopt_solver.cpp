@@ -8,6 +8,7 @@
 #include "host_sim/ipopt/derivative_check.hpp"
 #include "host_sim/ipopt/ipopt_options.hpp"
 #include "host_sim/ipopt/landing_tnlp.hpp"
+#include "host_sim/ipopt/nlp_error.hpp"
 
 namespace rocket::ipopt {
 
@@ -90,6 +91,13 @@ IpoptResult IpoptLandingSolver::solve(const State& x0, const StateTrajectory& x_
     r.solved = false;
   }
   return r;
+}
+
+NlpError IpoptLandingSolver::nlp_error_at(const StateTrajectory& x, const InputTrajectory& u,
+                                          const qp::OcpQpSolution<double, Dims::Qp>& m) {
+  TnlpPoint p;
+  impl_->tnlp->point_from(x, u, m, p);
+  return nlp_error(*impl_->tnlp, p, impl_->options);
 }
 
 DerivativeTestResult IpoptLandingSolver::derivative_test(const State& x0, const StateTrajectory& x_guess,

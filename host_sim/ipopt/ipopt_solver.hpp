@@ -70,6 +70,17 @@ struct IpoptResult {
   std::shared_ptr<const qp::OcpQpSolution<double, Dims::Qp>> multipliers;
 };
 
+// Ipopt's optimality test at a point (host_sim/ipopt/nlp_error.hpp has the definitions).
+struct NlpError {
+  double dual_inf = 0.0;         // unscaled dual infeasibility (max norm)
+  double constr_viol = 0.0;      // unscaled constraint violation
+  double complementarity = 0.0;  // unscaled complementarity
+  double s_d = 1.0;              // Ipopt's multiplier scaling of the dual infeasibility (>= 1; s_max = 100)
+  double s_c = 1.0;              // ... of the complementarity
+  double error = 0.0;            // Ipopt's scaled NLP error (the quantity `tol` bounds)
+  bool passed = false;           // error <= tol and the three unscaled within their *_tol options
+};
+
 struct DerivativeTestResult {
   bool ran = false;
   int errors = -1;     // entries the checker flagged (-1: its summary line was not found)
@@ -87,6 +98,14 @@ class IpoptLandingSolver {
   // Solves from the initial guess (x_guess[0] is ignored: x0 is data). Slacks start at the guess's optimal
   // slacks max(0, violation).
   IpoptResult solve(const State& x0, const StateTrajectory& x_guess, const InputTrajectory& u_guess);
+
+  // Ipopt's termination test (nlp_error.hpp) at the primal point (x, u) with the multipliers m in the
+  // firmware QP's convention (qp_solution.hpp; e.g. the SQP's), for the problem instance of the last solve:
+  // its x0 (x[0] is not a variable) and the NLP scaling Ipopt computed at its starting point. The soft
+  // sides' slacks are the point's optimal slacks max(0, violation), their bound multipliers
+  // z + Z s - lambda (the QP's, from the slack's stationarity). Does not change the stored problem.
+  NlpError nlp_error_at(const StateTrajectory& x, const InputTrajectory& u,
+                        const qp::OcpQpSolution<double, Dims::Qp>& m);
 
   // Ipopt's derivative checker (derivative_test = second-order, all entries) at the guess, no iterations.
   // relative_tol: derivative_test_tol; the log is written to `log_file` (required) and read back.

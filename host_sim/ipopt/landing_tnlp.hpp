@@ -26,6 +26,7 @@
 #include "firmware/mpc/ocp_qp_builder.hpp"
 #include "firmware/qp/qp_data.hpp"
 #include "host_sim/ipopt/ipopt_solver.hpp"
+#include "host_sim/ipopt/nlp_error.hpp"
 
 namespace rocket::ipopt {
 
@@ -76,6 +77,13 @@ class OcpTnlp final : public Ipopt::TNLP {
   // The solution's multipliers in the firmware QP's convention (qp_solution.hpp: pi of the dynamics,
   // inequality multipliers >= 0); the primal part is the solution. Needs has_solution().
   void solution_multipliers(qp::OcpQpSolution<double, typename D::Qp>& m) const;
+  // The solution as Ipopt returned it (variables with slacks, z_L, z_U, lambda). Needs has_solution().
+  void solution_point(TnlpPoint& p) const;
+  // The TNLP point of a primal point (x, u) (x[0] is not a variable) with multipliers m in the QP's
+  // convention: the inverse of solution_multipliers. Soft sides' slacks: the optimal slack
+  // max(0, violation); their bound multipliers: z + Z s - lambda, from the slack's stationarity.
+  void point_from(const StateTrajectory& x, const InputTrajectory& u,
+                  const qp::OcpQpSolution<double, typename D::Qp>& m, TnlpPoint& p) const;
   Ipopt::SolverReturn solver_return() const { return solver_return_; }
 
   // NLP objective at a primal point (the same function Ipopt minimizes, slacks at their optimum).
@@ -123,6 +131,7 @@ class OcpTnlp final : public Ipopt::TNLP {
   StateTrajectory x_sol_{};
   InputTrajectory u_sol_{};
   double obj_sol_ = 0.0;
+  std::vector<double> x_raw_sol_;   // n, Ipopt's variables (with the slacks)
   std::vector<double> lambda_sol_;  // m, Ipopt's constraint multipliers (L = f + lambda' g)
   std::vector<double> z_l_sol_;     // n, lower variable-bound multipliers
   std::vector<double> z_u_sol_;     // n, upper variable-bound multipliers
@@ -482,6 +491,7 @@ void OcpTnlp<D>::finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, c
     x_sol_[tnlp_detail::idx(k + 1)] = state_at(x, k + 1);
   }
   obj_sol_ = obj_value;
+  x_raw_sol_.assign(x, x + n);
   lambda_sol_.assign(lambda, lambda + m);
   z_l_sol_.assign(z_L, z_L + n);
   z_u_sol_.assign(z_U, z_U + n);
@@ -518,6 +528,45 @@ void OcpTnlp<D>::solution_multipliers(qp::OcpQpSolution<double, typename D::Qp>&
   }
 }
 
+template <typename D>
+void OcpTnlp<D>::solution_point(TnlpPoint& p) const {
+  p.x = x_raw_sol_;
+  p.z_l = z_l_sol_;
+  p.z_u = z_u_sol_;
+  p.lambda = lambda_sol_;
+}
+
+template <typename D>
+void OcpTnlp<D>::point_from(const StateTrajectory& x, const InputTrajectory& u,
+                            const qp::OcpQpSolution<double, typename D::Qp>& m, TnlpPoint& p) const {
+  p.x.assign(tnlp_detail::idx(n()), 0.0);
+  p.z_l.assign(tnlp_detail::idx(n()), 0.0);
+  p.z_u.assign(tnlp_detail::idx(n()), 0.0);
+  p.lambda.assign(tnlp_detail::idx(this->m()), 0.0);
+  for (int k = 0; k < N; ++k) {
+    const std::size_t sk = tnlp_detail::idx(k);
+    Eigen::Map<Input>(p.x.data() + u_index(k)) = u[sk];
+    Eigen::Map<State>(p.x.data() + x_index(k + 1)) = x[sk + 1];
+    Eigen::Map<State>(p.lambda.data() + NX * k) = m.pi[sk];  // both: + multiplier' (F(x_k, u_k) - x_{k+1})
+    Eigen::Map<Input>(p.z_l.data() + u_index(k)) = m.lam_lbu[sk];
+    Eigen::Map<Input>(p.z_u.data() + u_index(k)) = m.lam_ubu[sk];
+  }
+  // Sides: the QP's multiplier (>= 0) is -lambda on a lower side, lambda on an upper side (as in
+  // solution_multipliers).
+  for (std::size_t j = 0; j < sides_.size(); ++j) {
+    const ConstraintSide& s = sides_[j];
+    const std::size_t sk = tnlp_detail::idx(s.stage);
+    const double lam = s.state_bound ? (s.lower ? m.lam_lbx : m.lam_ubx)[sk][s.index]
+                                     : (s.lower ? m.lam_lg : m.lam_ug)[sk][s.index];
+    p.lambda[tnlp_detail::idx(N * NX) + j] = s.lower ? -lam : lam;
+    if (!s.soft) continue;
+    double value = 0.0;
+    for (const auto& [var, coef] : s.terms) value += coef * p.x[tnlp_detail::idx(var)];
+    const double slack = std::fmax(0.0, s.lower ? s.bound - value : value - s.bound);
+    p.x[tnlp_detail::idx(s.slack)] = slack;
+    p.z_l[tnlp_detail::idx(s.slack)] = s.l1 + s.l2 * slack - lam;
+  }
+}
 
 using LandingTnlp = OcpTnlp<Dims>;  // the shipped horizon
 extern template class OcpTnlp<Dims>;

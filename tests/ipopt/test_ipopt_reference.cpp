@@ -1,5 +1,6 @@
 // The Ipopt reference of the landing OCP: exact derivatives (Ipopt's own second-order derivative checker),
-// the TNLP objective is mpc::nlp_objective, and Ipopt and the firmware SQP agree at fixed states.
+// the TNLP objective is mpc::nlp_objective, Ipopt's optimality test evaluated at a given point, and Ipopt and
+// the firmware SQP agree at fixed states.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,12 +9,17 @@
 #include <memory>
 #include <string>
 
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+
 #include "firmware/mpc/ocp_qp_builder.hpp"
 #include "firmware/mpc/sqp_solver.hpp"
 #include "host_sim/controllers/ocp_from_scenario.hpp"
 #include "host_sim/ipopt/derivative_check.hpp"
+#include "host_sim/ipopt/ipopt_options.hpp"
 #include "host_sim/ipopt/ipopt_solver.hpp"
 #include "host_sim/ipopt/landing_tnlp.hpp"
+#include "host_sim/ipopt/nlp_error.hpp"
 #include "host_sim/instances/landing_f64.hpp"
 #include "host_sim/verify/verify.hpp"
 
@@ -185,6 +191,56 @@ TEST(IpoptReference, ObjectiveIsTheNlpObjective) {
   EXPECT_NEAR(r.objective, J, 1e-9 * std::fmax(1.0, std::fabs(J)));
   EXPECT_EQ(r.x[0], x0);
   EXPECT_LE(r.constr_viol, 1e-9);
+}
+
+// Ipopt's optimality test evaluated from the TNLP's callbacks (host_sim/ipopt/nlp_error.hpp): at Ipopt's own
+// solution it finds Ipopt's figures and passes, also after the multipliers went through the QP's convention
+// and back (the path of the SQP's solution in `rocketsim verify`); a perturbed point fails.
+TEST(IpoptReference, NlpErrorIsIpoptsTest) {
+  const auto c = reference_config();
+  const rocket::ipopt::IpoptOptions options;
+  Ipopt::SmartPtr<rocket::ipopt::LandingTnlp> tnlp = new rocket::ipopt::LandingTnlp(c);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
+  rocket::ipopt::configure_ipopt(*app, options);
+  VehicleState s0;
+  s0 << 100.0, 600.0, 1.04, 0.0, 0.0, 0.0;
+  const State x0 = ocp_state(s0, rocket::ipopt::Input::Zero());
+  StateTrajectory x;
+  InputTrajectory u;
+  cold_guess(c, x0, x, u);
+  tnlp->set_problem(x0, x, u);
+  ASSERT_EQ(app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp))), Ipopt::Solve_Succeeded);
+  double dual = 0.0, viol = 0.0, compl_inf = 0.0, overall = 0.0;
+  app->Statistics()->Infeasibilities(dual, viol, compl_inf, overall);
+
+  rocket::ipopt::TnlpPoint raw;
+  tnlp->solution_point(raw);
+  const rocket::ipopt::NlpError e = rocket::ipopt::nlp_error(*tnlp, raw, options);
+  EXPECT_TRUE(e.passed) << e.error;
+  EXPECT_LE(e.error, options.tol);
+  EXPECT_LE(e.dual_inf, dual * (1.0 + 1e-6) + 1e-14);  // the x-part is Ipopt's; the s-part 0 here
+  EXPECT_NEAR(e.constr_viol, viol, 1e-12);
+  EXPECT_LE(e.complementarity, options.compl_inf_tol);
+
+  rocket::qp::OcpQpSolution<double, rocket::ipopt::Dims::Qp> m;
+  tnlp->solution_multipliers(m);
+  rocket::ipopt::TnlpPoint mapped;
+  tnlp->point_from(tnlp->solution_states(), tnlp->solution_inputs(), m, mapped);
+  const rocket::ipopt::NlpError em = rocket::ipopt::nlp_error(*tnlp, mapped, options);
+  EXPECT_TRUE(em.passed) << em.error;
+
+  rocket::ipopt::TnlpPoint moved = raw;  // 1 N more thrust on u_0: the first dynamics defect
+  moved.x[static_cast<std::size_t>(rocket::ipopt::LandingTnlp::u_index(0))] += 1.0;
+  const rocket::ipopt::NlpError ep = rocket::ipopt::nlp_error(*tnlp, moved, options);
+  EXPECT_FALSE(ep.passed);
+  EXPECT_GT(ep.error, 1e4 * options.tol);
+  rocket::ipopt::TnlpPoint scaled = raw;  // the dynamics multipliers 1 % off
+  for (int i = 0; i < rocket::ipopt::kHorizon * rocket::ipopt::Dims::nx; ++i) {
+    scaled.lambda[static_cast<std::size_t>(i)] *= 1.01;
+  }
+  const rocket::ipopt::NlpError es = rocket::ipopt::nlp_error(*tnlp, scaled, options);
+  EXPECT_FALSE(es.passed);
+  EXPECT_GT(es.error, 1e4 * options.tol);
 }
 
 // Fast subset of `rocketsim verify`: both solvers from the RTI plan at the state, compared to the tolerances.
