@@ -73,7 +73,7 @@ if(TARGET PkgConfig::IPOPT)
   target_sources(rocket_ipopt PRIVATE ipopt/fuel_optimal_problem.cpp ipopt/fuel_optimal_guess.cpp
                  ipopt/fuel_optimal_tnlp.cpp ipopt/fuel_optimal_solver.cpp ipopt/fuel_optimal_report.cpp)
   target_link_libraries(rocket_ipopt PUBLIC rocket_sim rocket_landing_f64 PRIVATE PkgConfig::IPOPT rocket_warnings)
-  add_library(rocket_verify STATIC verify/verify.cpp)
+  add_library(rocket_verify STATIC verify/verify.cpp verify/active_set.cpp)
   target_link_libraries(rocket_verify PUBLIC rocket_ipopt rocket_sim_controllers PRIVATE rocket_warnings)
   target_link_libraries(rocket_sim_controllers PRIVATE rocket_ipopt)
   target_compile_definitions(rocket_sim_controllers PRIVATE ROCKET_HAVE_IPOPT=1)

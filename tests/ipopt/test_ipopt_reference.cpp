@@ -21,6 +21,7 @@
 #include "host_sim/ipopt/landing_tnlp.hpp"
 #include "host_sim/ipopt/nlp_error.hpp"
 #include "host_sim/instances/landing_f64.hpp"
+#include "host_sim/verify/active_set.hpp"
 #include "host_sim/verify/verify.hpp"
 
 namespace {
@@ -241,6 +242,39 @@ TEST(IpoptReference, NlpErrorIsIpoptsTest) {
   const rocket::ipopt::NlpError es = rocket::ipopt::nlp_error(*tnlp, scaled, options);
   EXPECT_FALSE(es.passed);
   EXPECT_GT(es.error, 1e4 * options.tol);
+}
+
+// compare_active_sets: a side active at one point and far from its bound at the other is a change; one held
+// less tightly at the other point (within the near tolerance) is not.
+TEST(IpoptReference, ActiveSetComparison) {
+  const auto c = reference_config();
+  auto data = std::make_unique<rocket::verify::QpData>();
+  rocket::mpc::set_constant_terms<double, rocket::ipopt::Dims>(c, *data);
+  VehicleState s0;
+  s0 << 100.0, 600.0, 1.04, 0.0, 0.0, 0.0;
+  StateTrajectory x;
+  InputTrajectory u;
+  cold_guess(c, ocp_state(s0, rocket::ipopt::Input::Zero()), x, u);
+  const double thrust_max = data->ubu[5][0];
+  ASSERT_LT(thrust_max, 1e19);
+  u[5][0] = 0.5 * (data->lbu[5][0] + thrust_max);  // thrust of u_5 far from both bounds
+  const auto base = rocket::verify::compare_active_sets(*data, x, u, x, u, 1e-6, 1e-3);
+  EXPECT_TRUE(base.same());
+  EXPECT_EQ(base.active_a, base.active_b);
+
+  InputTrajectory at_bound = u;
+  at_bound[5][0] = thrust_max;
+  const auto changed = rocket::verify::compare_active_sets(*data, x, at_bound, x, u, 1e-6, 1e-3);
+  EXPECT_FALSE(changed.same());
+  EXPECT_EQ(changed.active_a, base.active_a + 1);
+  EXPECT_EQ(changed.only_a, 1);
+  EXPECT_EQ(changed.only_b, 0);
+
+  InputTrajectory near = u;
+  near[5][0] = thrust_max - 1e-4 * thrust_max;  // not active, but near the bound
+  const auto loose = rocket::verify::compare_active_sets(*data, x, at_bound, x, near, 1e-6, 1e-3);
+  EXPECT_TRUE(loose.same());
+  EXPECT_EQ(loose.active_b, base.active_b);
 }
 
 // Fast subset of `rocketsim verify`: both solvers from the RTI plan at the state, compared to the tolerances.
