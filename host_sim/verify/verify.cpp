@@ -169,6 +169,20 @@ SampleResult compare(const mpc::OcpConfig<double>& config, ipopt::IpoptLandingSo
   } else {
     r.cross_status = "not_run";
   }
+
+  // Cross-certification, no worse minimum, same minimum.
+  r.active = compare_active_sets(plan.qp_data(), xs, us, ip.x, ip.u, options.activity_tolerance,
+                                 options.near_tolerance);
+  const auto sqp_multipliers = std::make_unique<qp::OcpQpSolution<double, ipopt::Dims::Qp>>(plan.qp_solution());
+  r.sqp_by_ipopt = reference.nlp_error_at(xs, us, *sqp_multipliers);  // the sample's problem: solved last
+  r.sqp_qp_multipliers_kkt = plan.kkt_residual_at(*sqp_multipliers).max();
+  r.sqp_by_ipopt_passed = r.sqp_converged && r.sqp_by_ipopt.passed;
+  r.ipopt_by_sqp_passed = r.ipopt_converged && ip.multipliers != nullptr &&
+                          r.cross_start_kkt <= plan.settings().kkt_tolerance;
+  r.cross_certified = r.sqp_by_ipopt_passed && r.ipopt_by_sqp_passed;
+  r.no_worse = r.sqp_converged &&
+               (!r.ipopt_converged || r.sqp_cost <= r.ipopt_cost + options.no_worse_tolerance * cost_scale);
+  r.same_minimum = r.sqp_converged && r.ipopt_converged && r.active.same() && r.du_rel <= options.basin_du_rel;
   r.lower_cost = r.cost_rel <= options.cost_tolerance ? "equal" : (r.sqp_cost < r.ipopt_cost ? "sqp" : "ipopt");
   if (r.agree) {
     r.verdict = "agree";
@@ -339,6 +353,10 @@ VerifyReport run_verify(const sim::Scenario& scenario, const VerifyOptions& opti
     rep.disagree += s.verdict == "disagree" ? 1 : 0;
     rep.sqp_converged += s.sqp_converged ? 1 : 0;
     rep.ipopt_converged += s.ipopt_converged ? 1 : 0;
+    rep.cross_certified += s.cross_certified ? 1 : 0;
+    rep.no_worse += s.no_worse ? 1 : 0;
+    rep.same_minimum += s.same_minimum ? 1 : 0;
+    rep.same_minimum_agree += (s.same_minimum && s.agree) ? 1 : 0;
     rep.max_du_rel = std::fmax(rep.max_du_rel, s.du_rel);
     rep.max_cost_rel = std::fmax(rep.max_cost_rel, s.cost_rel);
     sqp_us.push_back(s.sqp_us);
@@ -415,6 +433,17 @@ nlohmann::ordered_json to_json(const SampleResult& s) {
   j["lower_cost"] = s.lower_cost;
   j["cross"] = {{"start_kkt", num(s.cross_start_kkt)}, {"status", s.cross_status}, {"iterations", s.cross_iterations}, {"du_rel", num(s.cross_du_rel)},
                 {"cost_rel", num(s.cross_cost_rel)}, {"agree", s.cross_agree}};
+  const ipopt::NlpError& e = s.sqp_by_ipopt;
+  j["certified"] = {{"sqp_by_ipopt", {{"error", num(e.error)}, {"passed", s.sqp_by_ipopt_passed},
+                                      {"dual_inf", num(e.dual_inf)}, {"constr_viol", num(e.constr_viol)},
+                                      {"complementarity", num(e.complementarity)}, {"s_d", num(e.s_d)},
+                                      {"s_c", num(e.s_c)}, {"sqp_kkt", num(s.sqp_qp_multipliers_kkt)}}},
+                    {"ipopt_by_sqp", {{"kkt", num(s.cross_start_kkt)}, {"passed", s.ipopt_by_sqp_passed}}},
+                    {"both", s.cross_certified}};
+  j["no_worse"] = s.no_worse;
+  j["active_set"] = {{"sqp", s.active.active_a}, {"ipopt", s.active.active_b}, {"only_sqp", s.active.only_a},
+                     {"only_ipopt", s.active.only_b}, {"same", s.active.same()}};
+  j["same_minimum"] = s.same_minimum;
   j["sqp"] = {{"status", s.sqp_status}, {"converged", s.sqp_converged}, {"iterations", s.sqp_iterations},
               {"qp_iterations", s.sqp_qp_iterations}, {"kkt", num(s.sqp_kkt)}, {"cost", num(s.sqp_cost)},
               {"max_defect", num(s.sqp_defect)}, {"us", s.sqp_us}};
@@ -439,7 +468,17 @@ nlohmann::ordered_json to_json(const VerifyReport& r) {
   j["ipopt_us_median"] = r.ipopt_us_median;
   j["sqp_converged"] = r.sqp_converged;
   j["ipopt_converged"] = r.ipopt_converged;
-  j["tolerances"] = {{"du_rel", r.options.du_tolerance}, {"cost_rel", r.options.cost_tolerance}};
+  j["cross_certified"] = r.cross_certified;
+  j["no_worse"] = r.no_worse;
+  j["same_minimum"] = r.same_minimum;
+  j["same_minimum_agree"] = r.same_minimum_agree;
+  j["tolerances"] = {{"du_rel", r.options.du_tolerance},
+                     {"cost_rel", r.options.cost_tolerance},
+                     {"sqp_kkt", mpc::SqpSettings<double>{}.kkt_tolerance},
+                     {"no_worse_cost_rel", r.options.no_worse_tolerance},
+                     {"activity", r.options.activity_tolerance},
+                     {"near", r.options.near_tolerance},
+                     {"same_minimum_du_rel", r.options.basin_du_rel}};
   const ipopt::IpoptOptions& o = r.options.ipopt;
   j["ipopt_options"] = {{"linear_solver", o.linear_solver}, {"mumps_mem_percent", o.mumps_mem_percent}, {"nlp_scaling_method", o.nlp_scaling_method}, {"tol", o.tol}, {"constr_viol_tol", o.constr_viol_tol},
                         {"compl_inf_tol", o.compl_inf_tol}, {"dual_inf_tol", o.dual_inf_tol},
@@ -488,10 +527,11 @@ std::string to_table(const VerifyReport& r) {
   }
   std::snprintf(line, sizeof line,
                 "\nsamples %zu  agree %d  local minima %d (ipopt lower %d)  disagree %d  sqp converged %d  "
-                "ipopt converged %d  max_du_rel %.3e  max_cost_rel %.3e  sqp_us_median %.0f  ipopt_us_median %.0f\n",
+                "ipopt converged %d  cross certified %d  no worse %d  same minimum %d (agree %d)  "
+                "max_du_rel %.3e  max_cost_rel %.3e  sqp_us_median %.0f  ipopt_us_median %.0f\n",
                 r.samples.size(), r.agree, r.local_minima, r.ipopt_lower, r.disagree, r.sqp_converged,
-                r.ipopt_converged, r.max_du_rel, r.max_cost_rel,
-                r.sqp_us_median, r.ipopt_us_median);
+                r.ipopt_converged, r.cross_certified, r.no_worse, r.same_minimum, r.same_minimum_agree,
+                r.max_du_rel, r.max_cost_rel, r.sqp_us_median, r.ipopt_us_median);
   os << line;
   if (r.closed_loop) {
     const ClosedLoopComparison& c = *r.closed_loop;

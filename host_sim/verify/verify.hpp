@@ -8,6 +8,8 @@
 // solve(x0, sqp_max_iterations) from that plan and its duals; Ipopt gets the plan's states and inputs.
 // Compared: max_k,i |u_sqp - u_ipopt|_ki / range_i (range = thrust_max - thrust_min, 2 nozzle_max) and
 // |J_sqp - J_ipopt| / max(1, |J_ipopt|) with J = mpc::nlp_objective; agree = both within the tolerances.
+// For a non-convex NLP also: cross-certification (each solution passes the other solver's optimality
+// test), no worse minimum (J_sqp <= J_ipopt) and agreement at the same minimum (docs/verification.md).
 #pragma once
 
 #include <cstdint>
@@ -22,6 +24,7 @@
 #include "host_sim/ipopt/ipopt_solver.hpp"
 #include "host_sim/scenario/scenario.hpp"
 #include "host_sim/sim/report.hpp"
+#include "host_sim/verify/active_set.hpp"
 
 namespace rocket::verify {
 
@@ -38,6 +41,10 @@ struct VerifyOptions {
   int sqp_max_iterations = 200;     // SqpSolver::solve cap
   double du_tolerance = 1e-6;       // agree: max_du_rel <= this
   double cost_tolerance = 1e-8;     // agree: cost_rel <= this
+  double no_worse_tolerance = 1e-8; // no_worse: J_sqp <= J_ipopt + this * max(1, |J_ipopt|)
+  double activity_tolerance = 1e-6; // same_minimum: a side is active when its gap <= this * max(1, |bound|)
+  double near_tolerance = 1e-3;     // ... and near its bound when its gap <= this * max(1, |bound|)
+  double basin_du_rel = 1e-2;       // same_minimum: du_rel <= this (the same basin)
   ipopt::IpoptOptions ipopt{};      // the reference's options
   bool closed_loop = false;         // also fly RTI and Ipopt-every-tick landings of the scenario and compare
   std::function<void(const std::string&)> progress;  // one line per sample (optional; e.g. to stderr)
@@ -84,6 +91,20 @@ struct SampleResult {
   double cross_du_rel = 0.0;    // max |du| / input range, SQP-from-Ipopt against Ipopt
   double cross_cost_rel = 0.0;  // |J_cross - J_ipopt| / max(1, |J_ipopt|)
   bool cross_agree = false;
+  // Cross-certification: each converged solution passes the other solver's optimality test at that
+  // solver's tolerances.
+  ipopt::NlpError sqp_by_ipopt;      // Ipopt's test at the SQP's solution with its QP multipliers (qp_solution())
+  double sqp_qp_multipliers_kkt = 0.0;  // the SQP's own KKT residual there, with those multipliers
+  bool sqp_by_ipopt_passed = false;  // the SQP converged and sqp_by_ipopt.passed
+  bool ipopt_by_sqp_passed = false;  // Ipopt converged and cross_start_kkt <= SqpSettings::kkt_tolerance
+  bool cross_certified = false;      // both
+  // No worse minimum: the SQP converged and J_sqp <= J_ipopt + no_worse_tolerance max(1, |J_ipopt|), or the
+  // SQP converged and Ipopt did not.
+  bool no_worse = false;
+  // Same minimum: both converged, the same active set (a = SQP, b = Ipopt; compare_active_sets with
+  // activity_tolerance, near_tolerance) and du_rel <= basin_du_rel.
+  ActiveSetComparison active;
+  bool same_minimum = false;
   // "agree", "local_minima" (not agree, cross_agree: two minima of the same problem; see lower_cost),
   // "sqp_not_converged", "ipopt_not_converged" or "disagree".
   std::string verdict;
@@ -113,6 +134,10 @@ struct VerifyReport {
   int disagree = 0;            // verdict "disagree"
   int sqp_converged = 0;
   int ipopt_converged = 0;
+  int cross_certified = 0;     // samples with cross_certified
+  int no_worse = 0;            // samples with no_worse
+  int same_minimum = 0;        // samples with same_minimum
+  int same_minimum_agree = 0;  // ... of which agree
   double max_du_rel = 0.0;
   double max_cost_rel = 0.0;
   double sqp_us_median = 0.0;

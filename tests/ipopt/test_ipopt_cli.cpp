@@ -40,6 +40,38 @@ TEST(IpoptCli, VerifyJsonSmoke) {
     EXPECT_GT(s["ipopt"]["us"].get<double>(), 0.0);
   }
   EXPECT_GE(j["agree"].get<int>(), 0);
+  // The figures for a non-convex NLP (docs/cli.md): counts, each sample's flags behind them.
+  for (const char* key : {"cross_certified", "no_worse", "same_minimum", "same_minimum_agree"}) {
+    ASSERT_TRUE(j.contains(key) && j[key].is_number_integer()) << key;
+  }
+  const int n = j["samples"].get<int>();
+  EXPECT_LE(j["same_minimum_agree"].get<int>(), j["same_minimum"].get<int>());
+  EXPECT_LE(j["same_minimum"].get<int>(), n);
+  EXPECT_LE(j["cross_certified"].get<int>(), n);
+  EXPECT_LE(j["no_worse"].get<int>(), j["sqp_converged"].get<int>());
+  int certified = 0, no_worse = 0, same = 0, same_agree = 0;
+  for (const auto& s : j["samples_detail"]) {
+    const auto& c = s["certified"];
+    EXPECT_TRUE(c["sqp_by_ipopt"]["error"].is_number()) << s["label"];
+    EXPECT_EQ(c["ipopt_by_sqp"]["kkt"], s["cross"]["start_kkt"]);
+    EXPECT_EQ(c["both"].get<bool>(),
+              c["sqp_by_ipopt"]["passed"].get<bool>() && c["ipopt_by_sqp"]["passed"].get<bool>());
+    certified += c["both"].get<bool>() ? 1 : 0;
+    no_worse += s["no_worse"].get<bool>() ? 1 : 0;
+    same += s["same_minimum"].get<bool>() ? 1 : 0;
+    same_agree += (s["same_minimum"].get<bool>() && s["agree"].get<bool>()) ? 1 : 0;
+    if (s["same_minimum"].get<bool>()) {
+      EXPECT_TRUE(s["active_set"]["same"].get<bool>()) << s["label"];
+      EXPECT_LE(s["du_rel"].get<double>(), j["tolerances"]["same_minimum_du_rel"].get<double>()) << s["label"];
+    }
+  }
+  EXPECT_EQ(j["cross_certified"], certified);
+  EXPECT_EQ(j["no_worse"], no_worse);
+  EXPECT_EQ(j["same_minimum"], same);
+  EXPECT_EQ(j["same_minimum_agree"], same_agree);
+  // At the trajectory sample (t = 1 s) Ipopt's solution passes the SQP's test: the same NLP.
+  EXPECT_TRUE(j["samples_detail"][0]["certified"]["ipopt_by_sqp"]["passed"].get<bool>())
+      << j["samples_detail"][0]["certified"].dump();
 }
 
 TEST(IpoptCli, SimulateWithIpoptController) {

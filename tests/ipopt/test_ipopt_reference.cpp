@@ -277,6 +277,16 @@ TEST(IpoptReference, ActiveSetComparison) {
   EXPECT_EQ(loose.active_b, base.active_b);
 }
 
+// The SQP's solution in Ipopt's test: it stops at its own, looser KKT tolerance (1e-8 against Ipopt's 1e-10),
+// so it need not pass, but with its multipliers mapped to Ipopt's convention it is within the SQP's precision
+// (a wrong sign or a missing multiplier shows as a dual infeasibility of the multiplier's size).
+void expect_near_ipopt_test(const rocket::verify::SampleResult& r, const std::string& label) {
+  EXPECT_LE(r.sqp_by_ipopt.error, 1e-6) << label;
+  EXPECT_LE(r.sqp_by_ipopt.dual_inf, 1e-3) << label;
+  EXPECT_LE(r.sqp_by_ipopt.constr_viol, 1e-6) << label;
+  EXPECT_LE(r.sqp_qp_multipliers_kkt, 1e-8) << label;  // the multipliers handed over pass the SQP's own test
+}
+
 // Fast subset of `rocketsim verify`: both solvers from the RTI plan at the state, compared to the tolerances.
 void expect_agree(const VehicleState& start, double lead, const std::string& label) {
   rocket::verify::VerifyOptions o;
@@ -287,6 +297,13 @@ void expect_agree(const VehicleState& start, double lead, const std::string& lab
   EXPECT_LE(r.du_rel, 1e-6) << label;
   EXPECT_LE(r.cost_rel, 1e-8) << label;
   EXPECT_TRUE(r.agree) << label << " du_rel " << r.du_rel << " cost_rel " << r.cost_rel;
+  // The figures for a non-convex NLP (docs/verification.md): an agreeing sample is no worse and at the same
+  // minimum, and Ipopt's solution passes the SQP's test.
+  EXPECT_TRUE(r.no_worse) << label;
+  EXPECT_TRUE(r.active.same()) << label << " only_sqp " << r.active.only_a << " only_ipopt " << r.active.only_b;
+  EXPECT_TRUE(r.same_minimum) << label;
+  EXPECT_TRUE(r.ipopt_by_sqp_passed) << label << " " << r.cross_start_kkt;
+  expect_near_ipopt_test(r, label);
 }
 
 TEST(IpoptReference, AgreesWithSqpAlongReferenceLanding) {
@@ -317,6 +334,8 @@ void expect_same_problem(const VehicleState& start, double lead, const std::stri
   EXPECT_LE(r.cross_start_kkt, 1e-8) << label;
   EXPECT_TRUE(r.cross_agree) << label << " cross du_rel " << r.cross_du_rel << " cost_rel " << r.cross_cost_rel;
   EXPECT_TRUE(r.verdict == "agree" || r.verdict == "local_minima") << label << ": " << r.verdict;
+  EXPECT_TRUE(r.ipopt_by_sqp_passed) << label;
+  expect_near_ipopt_test(r, label);
 }
 
 TEST(IpoptReference, SolvesTheSqpProblemInsideEnvelope) {
