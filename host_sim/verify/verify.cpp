@@ -176,9 +176,12 @@ SampleResult compare(const mpc::OcpConfig<double>& config, ipopt::IpoptLandingSo
   const auto sqp_multipliers = std::make_unique<qp::OcpQpSolution<double, ipopt::Dims::Qp>>(plan.qp_solution());
   r.sqp_by_ipopt = reference.nlp_error_at(xs, us, *sqp_multipliers);  // the sample's problem: solved last
   r.sqp_qp_multipliers_kkt = plan.kkt_residual_at(*sqp_multipliers).max();
-  r.sqp_by_ipopt_passed = r.sqp_converged && r.sqp_by_ipopt.passed;
-  r.ipopt_by_sqp_passed = r.ipopt_converged && ip.multipliers != nullptr &&
-                          r.cross_start_kkt <= plan.settings().kkt_tolerance;
+  // Both tests at the looser of the two tolerances, the accuracy both solutions claim: the SQP stops at its
+  // KKT tolerance (1e-8), so Ipopt's stricter stopping rules (tol 1e-10, the unscaled *_tol) would reject
+  // every SQP solution for its precision, not for being wrong.
+  const double certify_tol = std::fmax(options.ipopt.tol, plan.settings().kkt_tolerance);
+  r.sqp_by_ipopt_passed = r.sqp_converged && r.sqp_by_ipopt.error <= certify_tol;
+  r.ipopt_by_sqp_passed = r.ipopt_converged && ip.multipliers != nullptr && r.cross_start_kkt <= certify_tol;
   r.cross_certified = r.sqp_by_ipopt_passed && r.ipopt_by_sqp_passed;
   r.no_worse = r.sqp_converged &&
                (!r.ipopt_converged || r.sqp_cost <= r.ipopt_cost + options.no_worse_tolerance * cost_scale);

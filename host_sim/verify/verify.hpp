@@ -91,12 +91,12 @@ struct SampleResult {
   double cross_du_rel = 0.0;    // max |du| / input range, SQP-from-Ipopt against Ipopt
   double cross_cost_rel = 0.0;  // |J_cross - J_ipopt| / max(1, |J_ipopt|)
   bool cross_agree = false;
-  // Cross-certification: each converged solution passes the other solver's optimality test at that
-  // solver's tolerances.
+  // Cross-certification: each converged solution passes the other solver's optimality measure at the looser
+  // of the two tolerances (max(ipopt tol, SQP kkt_tolerance) = 1e-8).
   ipopt::NlpError sqp_by_ipopt;      // Ipopt's test at the SQP's solution with its QP multipliers (qp_solution())
   double sqp_qp_multipliers_kkt = 0.0;  // the SQP's own KKT residual there, with those multipliers
-  bool sqp_by_ipopt_passed = false;  // the SQP converged and sqp_by_ipopt.passed
-  bool ipopt_by_sqp_passed = false;  // Ipopt converged and cross_start_kkt <= SqpSettings::kkt_tolerance
+  bool sqp_by_ipopt_passed = false;  // the SQP converged and sqp_by_ipopt.error <= that tolerance
+  bool ipopt_by_sqp_passed = false;  // Ipopt converged and cross_start_kkt <= that tolerance
   bool cross_certified = false;      // both
   // No worse minimum: the SQP converged and J_sqp <= J_ipopt + no_worse_tolerance max(1, |J_ipopt|), or the
   // SQP converged and Ipopt did not.
