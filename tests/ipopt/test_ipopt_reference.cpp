@@ -50,6 +50,13 @@ void cold_guess(const rocket::mpc::OcpConfig<double>& c, const State& x0, StateT
   u = sqp->inputs();
 }
 
+// The reference start [100, 600, 1.04, 0, 0, 0] as an OCP state (nothing in flight).
+State reference_start() {
+  VehicleState s0;
+  s0 << 100.0, 600.0, 1.04, 0.0, 0.0, 0.0;
+  return ocp_state(s0, rocket::ipopt::Input::Zero());
+}
+
 std::string log_path(const std::string& name) {
   return (std::filesystem::path(testing::TempDir()) / ("ipopt_" + name + ".log")).string();
 }
@@ -178,9 +185,7 @@ TEST(IpoptReference, ProblemSize) {
 TEST(IpoptReference, ObjectiveIsTheNlpObjective) {
   const auto c = reference_config();
   rocket::ipopt::IpoptLandingSolver solver(c);
-  VehicleState s0;
-  s0 << 100.0, 600.0, 1.04, 0.0, 0.0, 0.0;
-  const State x0 = ocp_state(s0, rocket::ipopt::Input::Zero());
+  const State x0 = reference_start();
   StateTrajectory x;
   InputTrajectory u;
   cold_guess(c, x0, x, u);
@@ -203,9 +208,7 @@ TEST(IpoptReference, NlpErrorIsIpoptsTest) {
   Ipopt::SmartPtr<rocket::ipopt::LandingTnlp> tnlp = new rocket::ipopt::LandingTnlp(c);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
   rocket::ipopt::configure_ipopt(*app, options);
-  VehicleState s0;
-  s0 << 100.0, 600.0, 1.04, 0.0, 0.0, 0.0;
-  const State x0 = ocp_state(s0, rocket::ipopt::Input::Zero());
+  const State x0 = reference_start();
   StateTrajectory x;
   InputTrajectory u;
   cold_guess(c, x0, x, u);
