@@ -562,7 +562,14 @@ void OcpTnlp<D>::point_from(const StateTrajectory& x, const InputTrajectory& u,
     if (!s.soft) continue;
     double value = 0.0;
     for (const auto& [var, coef] : s.terms) value += coef * p.x[tnlp_detail::idx(var)];
-    const double slack = std::fmax(0.0, s.lower ? s.bound - value : value - s.bound);
+    // The slack that makes this primal point best in Ipopt's test: v = the side's violation, taken up by the
+    // slack (s = v, bound multiplier z = l1 + l2 v - lam, complementarity z v) or left as a constraint
+    // violation (s = 0, violation v). A side at the kink of its exact penalty (0 <= lam < l1) violated at
+    // round-off (v ~ 1e-12, a plan pressed against the ground floor) has z ~ l1 = 1e6: as a slack it would
+    // cost a complementarity of 1e6 v, as a violation only v. So s = v iff z <= 1.
+    const double violation = std::fmax(0.0, s.lower ? s.bound - value : value - s.bound);
+    const double z_taken = s.l1 + s.l2 * violation - lam;
+    const double slack = z_taken <= 1.0 ? violation : 0.0;
     p.x[tnlp_detail::idx(s.slack)] = slack;
     p.z_l[tnlp_detail::idx(s.slack)] = s.l1 + s.l2 * slack - lam;
   }

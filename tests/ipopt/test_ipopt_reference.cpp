@@ -57,6 +57,16 @@ State reference_start() {
   return ocp_state(s0, rocket::ipopt::Input::Zero());
 }
 
+// The reference configuration for Ipopt's derivative checker, input-rate weights capped at 0.1. Its forward
+// differences (relative perturbation 1e-6, host_sim/ipopt/derivative_check.hpp) are off by 0.5 H_ii 1e-6 on a
+// gradient entry, and an input-rate weight w puts H = 2 w / h^2 on the input and its previous-input state:
+// with w = 100 (h = 0.1 s) an error of 1e-2 against the checker's tolerance 1e-4, with w <= 0.1 at most 1e-5.
+rocket::mpc::OcpConfig<double> derivative_test_config() {
+  auto c = reference_config();
+  for (int i = 0; i < c.input_rate_weight.size(); ++i) c.input_rate_weight[i] = std::fmin(c.input_rate_weight[i], 0.1);
+  return c;
+}
+
 std::string log_path(const std::string& name) {
   return (std::filesystem::path(testing::TempDir()) / ("ipopt_" + name + ".log")).string();
 }
@@ -72,7 +82,7 @@ using ShortDims = rocket::mpc::OcpDims<kShortHorizon, rocket::ipopt::Dims::subst
 using ShortTnlp = rocket::ipopt::OcpTnlp<ShortDims>;
 
 void expect_derivatives_pass(const State& x0, const std::string& name) {
-  const auto c = reference_config();
+  const auto c = derivative_test_config();
   Ipopt::SmartPtr<ShortTnlp> tnlp = new ShortTnlp(c);
   ShortTnlp::StateTrajectory x;
   ShortTnlp::InputTrajectory u;
@@ -151,7 +161,7 @@ class WrongHessianTnlp final : public Ipopt::TNLP {
 };
 
 TEST(IpoptReference, DerivativeCheckerReportsAWrongHessianEntry) {
-  const auto c = reference_config();
+  const auto c = derivative_test_config();
   Ipopt::SmartPtr<ShortTnlp> inner = new ShortTnlp(c);
   VehicleState s0;
   s0 << 430.0, 60.0, -0.2, -3.0, -12.0, 0.05;
@@ -177,9 +187,12 @@ TEST(IpoptReference, ProblemSize) {
   rocket::ipopt::IpoptLandingSolver solver(c);
   constexpr int N = rocket::ipopt::kHorizon;
   constexpr int NX = rocket::ipopt::Dims::nx, NU = rocket::ipopt::Dims::nu;
-  // Soft sides per stage 1..N: y lower, alpha lower + upper, sink-rate lower, two cone uppers = 6.
-  EXPECT_EQ(solver.constraint_count(), N * NX + N * 6);
-  EXPECT_EQ(solver.variable_count(), N * (NX + NU) + N * 6);
+  // Soft sides per stage 1..N: y lower, alpha lower + upper, sink-rate lower, two cone uppers = 6, and the
+  // two lateral-speed uppers when that limit is on.
+  ASSERT_TRUE(c.glide_slope_enabled() && c.sink_rate_enabled && c.ground_floor_enabled && c.alpha_bound_enabled);
+  const int sides = 6 + (c.lateral_speed_enabled() ? 2 : 0);
+  EXPECT_EQ(solver.constraint_count(), N * NX + N * sides);
+  EXPECT_EQ(solver.variable_count(), N * (NX + NU) + N * sides);
 }
 
 TEST(IpoptReference, ObjectiveIsTheNlpObjective) {
@@ -231,7 +244,8 @@ TEST(IpoptReference, NlpErrorIsIpoptsTest) {
   rocket::ipopt::TnlpPoint mapped;
   tnlp->point_from(tnlp->solution_states(), tnlp->solution_inputs(), m, mapped);
   const rocket::ipopt::NlpError em = rocket::ipopt::nlp_error(*tnlp, mapped, options);
-  EXPECT_TRUE(em.passed) << em.error;
+  EXPECT_TRUE(em.passed) << em.error << ": dual " << em.dual_inf << ", viol " << em.constr_viol << ", compl "
+                         << em.complementarity;
 
   rocket::ipopt::TnlpPoint moved = raw;  // 1 N more thrust on u_0: the first dynamics defect
   moved.x[static_cast<std::size_t>(rocket::ipopt::LandingTnlp::u_index(0))] += 1.0;

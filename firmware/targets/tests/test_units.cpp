@@ -7,6 +7,7 @@
 
 #include "firmware/app/flight_controller.hpp"
 #include "firmware/model/rk4_integrator.hpp"
+#include "firmware/mpc/ocp_model.hpp"
 #include "firmware/model/vehicle_params.hpp"
 #include "firmware/targets/common/board.hpp"
 #include "firmware/targets/common/target_controller.hpp"
@@ -78,7 +79,9 @@ void sqp_converges(targets::test::Harness& h) {
   const mpc::OcpConfig<T> ocp = targets::target_landing_config<T>();
   mpc::SqpSettings<T> settings;
   g_sqp.configure(ocp, settings);
-  const State x0 = reference_start();
+  // The OCP state: the vehicle state and the previous inputs it carries (none in flight yet).
+  using OcpState = mpc::OcpModel<T, Dims>::State;
+  const OcpState x0 = mpc::OcpModel<T, Dims>::augment(reference_start(), Input::Zero());
   g_sqp.cold_start(x0);
   const mpc::SqpStatus first = g_sqp.solve(x0, 1);
   const T objective_first = g_sqp.stats().objective;
