@@ -1,0 +1,190 @@
+#!/usr/bin/env python3
+"""Renders docs/figures.md from the results scripts/figures.sh saved (JSON of rocketsim simulate, optimal,
+montecarlo and verify; the text summary of bench/full_sqp_cold_starts). Every number on the page comes from
+those files; a result that was not run is reported as not run.
+
+Usage: scripts/figures.py RESULTS_DIR [--out FILE]   (default: print to stdout)
+"""
+import argparse
+import json
+import re
+import sys
+from pathlib import Path
+
+
+def load(path):
+    try:
+        return json.loads(path.read_text())
+    except FileNotFoundError:
+        return None
+
+
+def fmt(v):
+    """Four significant digits; thousands grouped with a space; integers as they are."""
+    if v is None:
+        return "–"
+    if isinstance(v, bool):
+        return "yes" if v else "no"
+    if isinstance(v, float) and v.is_integer() and abs(v) < 1e15:
+        v = int(v)
+    if isinstance(v, int):
+        return f"{v:,}".replace(",", " ")
+    if abs(v) >= 1000.0:
+        return f"{v:,.0f}".replace(",", " ")
+    return f"{v:.4g}"
+
+
+def pct(n, d):
+    return f"{n} of {d} ({100.0 * n / d:.1f} %)" if d else "–"
+
+
+def met(ok):
+    return "met" if ok else "**not met**"
+
+
+def table(rows, header):
+    out = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    out += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
+    return out
+
+
+def landing_section(d, opt):
+    lines = ["## Reference landing", "",
+             "`rocketsim simulate --json` (built-in reference scenario, `rti` controller, RK4 plant, 50 Hz).", ""]
+    if d is None:
+        return lines + ["Not run.", ""]
+    td = d.get("touchdown") or {}
+    fuel = d.get("fuel_impulse")
+    rows = [
+        ["outcome", d.get("outcome"), ""],
+        ["touchdown t [s]", fmt(td.get("t")), "≤ 22 s: " + met(td.get("t", 1e9) <= 22.0)],
+        ["touchdown x − x_pad, vx, vy, α", f"{fmt(td.get('x_err'))} m, {fmt(td.get('vx'))} m/s, "
+         f"{fmt(td.get('vy'))} m/s, {fmt(td.get('alpha'))} rad", "inside the scenario's tolerances"],
+        ["thrust impulse ∫F dt [N s]", fmt(fuel), ""],
+    ]
+    if opt and opt.get("solved") and fuel:
+        ratio = fuel / opt["fuel_impulse"]
+        rows.append(["… against `rocketsim optimal`", f"{ratio:.2f}×", "≤ 1.2×: " + met(ratio <= 1.2)])
+    rows += [
+        ["nozzle reversals, total variation [rad]", f"{d.get('nozzle_reversals')}, {fmt(d.get('nozzle_total_variation'))}",
+         "total variation ≤ 4 rad: " + met(d.get("nozzle_total_variation", 1e9) <= 4.0)],
+        ["ticks at the QP iteration cap", d.get("qp_cap_ticks"), "0: " + met(d.get("qp_cap_ticks", 1) == 0)],
+    ]
+    it = d.get("iterations") or {}
+    rows.append(["IPM iterations per tick: median, p99, max", f"{fmt(it.get('median'))}, {fmt(it.get('p99'))}, "
+                 f"{fmt(it.get('max'))}", ""])
+    for key, name in (("solve_us", "tick (prepare + feedback) [µs]"), ("feedback_us", "feedback [µs]")):
+        s = d.get(key) or {}
+        rows.append([f"{name}: median, p99, max", f"{fmt(s.get('median'))}, {fmt(s.get('p99'))}, {fmt(s.get('max'))}",
+                     "wall clock, this machine"])
+    lines += table(rows, ["figure", "value", "target"])
+    lines += ["", "![The reference landing](figures/landing-trajectory.png)", ""]
+    return lines
+
+
+def optimal_section(opt):
+    lines = ["## Fuel-optimal reference", "",
+             "`rocketsim optimal --json`: the open-loop optimum from the reference start with the flight "
+             "formulation's touchdown rows and the thrust margin, and the bare bound (input bounds only).", ""]
+    if opt is None:
+        return lines + ["Not run.", ""]
+    rows = []
+    for name, o in (("with the touchdown rows and margin", opt), ("bare bound", opt.get("bare"))):
+        if o:
+            rows.append([name, o.get("status"), fmt(o.get("fuel_impulse")), fmt(o.get("touchdown_t")),
+                         fmt(o.get("thrust_max_used"))])
+    return lines + table(rows, ["problem", "status", "∫F dt [N s]", "touchdown t [s]", "thrust max [N]"]) + [""]
+
+
+def campaign_section(runs_dir, names):
+    lines = ["## Monte Carlo campaigns", "",
+             "`rocketsim montecarlo --campaign NAME --runs N --json` (campaigns: `docs/cli.md`).", ""]
+    rows = []
+    for name, target in names:
+        d = load(runs_dir / f"campaign-{name}.json")
+        if d is None:
+            rows.append([f"`{name}`", "not run", "", "", "", ""])
+            continue
+        p99 = d.get("touchdown_abs_p99") or {}
+        t = d.get("touchdown_t") or {}
+        share = d["landed"] / d["runs"] if d["runs"] else 0.0
+        goal = ""
+        if target:
+            goal = f"≥ {target:g} %: " + met(100.0 * share >= target)
+        rows.append([f"`{name}`", pct(d["landed"], d["runs"]),
+                     ", ".join(f"{k} {v}" for k, v in d.get("outcomes", {}).items() if v),
+                     f"{fmt(p99.get('x_err'))} m, {fmt(p99.get('vx'))} m/s, {fmt(p99.get('vy'))} m/s, "
+                     f"{fmt(p99.get('alpha'))} rad", fmt(t.get("median")), goal])
+    return lines + table(rows, ["campaign", "landed", "outcomes", "touchdown p99 of x err, vx, vy, α (absolute)",
+                                "touchdown t median [s]", "target"]) + [""]
+
+
+def verify_section(d):
+    lines = ["## Verification against Ipopt", "",
+             "`rocketsim verify --json` (criteria: `docs/verification.md`).", ""]
+    if d is None:
+        return lines + ["Not run.", ""]
+    n = d["samples"]
+    same = d.get("same_minimum", 0)
+    rows = [
+        ["samples", n, ""],
+        ["agree / local minima (Ipopt lower) / disagree",
+         f"{d['agree']} / {d['local_minima']} ({d['local_minima_ipopt_lower']}) / {d['disagree']}", ""],
+        ["SQP converged, Ipopt converged", f"{d['sqp_converged']}, {d['ipopt_converged']}", ""],
+        ["cross-certified", pct(d["cross_certified"], n), "≥ 99 %: " + met(d["cross_certified"] >= 0.99 * n)],
+        ["no worse minimum", pct(d["no_worse"], n), "≥ 95 %: " + met(d["no_worse"] >= 0.95 * n)],
+        ["same minimum; of those agreeing", f"{same}; {pct(d['same_minimum_agree'], same)}",
+         "≥ 99 %: " + met(same > 0 and d["same_minimum_agree"] >= 0.99 * same)],
+        ["solve time median: SQP, Ipopt [ms]", f"{fmt(d['sqp_us_median'] / 1e3)}, {fmt(d['ipopt_us_median'] / 1e3)}",
+         "wall clock, this machine"],
+    ]
+    return lines + table(rows, ["figure", "value", "target"]) + [""]
+
+
+def cold_start_section(path):
+    lines = ["## Full-mode SQP from cold starts", "",
+             "`bench/full_sqp_cold_starts 200 7 200`: the envelope-test starts, the reference start and 200 random "
+             "envelope starts, KKT 1e-8 within 200 SQP iterations.", ""]
+    try:
+        text = path.read_text()
+    except FileNotFoundError:
+        return lines + ["Not run.", ""]
+    m = re.search(r"converged (\d+) of (\d+) \(cap (\d+)\); iterations of the converged: median (\S+), max (\S+)", text)
+    if not m:
+        return lines + ["Its summary line was not found.", ""]
+    conv, total = int(m.group(1)), int(m.group(2))
+    rows = [["converged", pct(conv, total), "≥ 99 %: " + met(conv >= 0.99 * total)],
+            ["SQP iterations of the converged: median, max", f"{m.group(4)}, {m.group(5).rstrip(';')}", ""]]
+    return lines + table(rows, ["figure", "value", "target"]) + [""]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("results", type=Path)
+    ap.add_argument("--out", type=Path)
+    a = ap.parse_args()
+    machine = load(a.results / "machine.json") or {}
+    opt = load(a.results / "optimal.json")
+    lines = ["# Figures", "",
+             "Generated by `scripts/figures.sh` from its runs; do not edit by hand. "
+             f"Revision {machine.get('revision', '?')}, {machine.get('date', '?')}, "
+             f"{machine.get('cpu', '?')} ({machine.get('cores', '?')} cores, load average at the start "
+             f"{machine.get('loadavg_start', '?')}); {machine.get('runs', '?')} runs per campaign."
+             + (" Quick run: the campaigns, the verification and the cold starts were not run."
+                if machine.get("quick") else ""),
+             "Times are wall clock on this machine, comparable only within one run of the script.", ""]
+    lines += landing_section(load(a.results / "landing.json"), opt)
+    lines += optimal_section(opt)
+    lines += campaign_section(a.results, [("nominal", 100.0), ("stretch", 99.0), ("noise", None)])
+    lines += verify_section(load(a.results / "verify.json"))
+    lines += cold_start_section(a.results / "full_sqp_cold_starts.txt")
+    text = "\n".join(lines).rstrip() + "\n"
+    if a.out:
+        a.out.write_text(text)
+    else:
+        sys.stdout.write(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,73 @@
+#!/usr/bin/env bash
+# Writes docs/figures.md, the one page of current figures: flies the reference landing (rti, RK4 plant),
+# solves the open-loop fuel-optimal reference, runs the Monte Carlo campaigns, the verification against Ipopt
+# and the full-mode SQP cold starts, saves each run's JSON (or text) in OUT_DIR and renders the page from
+# them with scripts/figures.py (so no figure is typed by hand). The reference landing's plots go to
+# docs/figures/.
+#
+# Usage: scripts/figures.sh [--quick]
+#   --quick   the reference landing and the fuel-optimal reference only (seconds); the page says what it skipped
+# Environment: ROCKETSIM=path  use this rocketsim and skip the build
+#              RUNS=N          runs per campaign (default 200)
+#              OUT_DIR=dir     where the raw results go (default build/host-release/figures; not committed)
+#              PYTHON=path     python3 with matplotlib (default /usr/bin/python3)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+quick=0
+for a in "$@"; do
+  case "$a" in
+    --quick) quick=1 ;;
+    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    *) echo "figures: unknown argument '$a' (expected --quick)" >&2; exit 2 ;;
+  esac
+done
+
+build=build/host-release
+if [ -z "${ROCKETSIM:-}" ]; then
+  scripts/install-deps.sh host
+  cmake --preset host-release >/dev/null
+  cmake --build --preset host-release --target rocketsim full_sqp_cold_starts
+  ROCKETSIM=$build/host_sim/rocketsim
+fi
+PYTHON=${PYTHON:-/usr/bin/python3}
+RUNS=${RUNS:-200}
+OUT_DIR=${OUT_DIR:-$build/figures}
+mkdir -p "$OUT_DIR" docs/figures
+rm -f "$OUT_DIR"/*.json "$OUT_DIR"/*.txt
+
+# What the machine was doing: figures of time are only comparable within one run of this script.
+{
+  echo "{"
+  echo "  \"date\": \"$(date -u +%Y-%m-%dT%H:%M:%SZ)\","
+  echo "  \"revision\": \"$(git rev-parse --short HEAD 2>/dev/null || echo unknown)$(git diff --quiet 2>/dev/null || echo '+changes')\","
+  echo "  \"cpu\": \"$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')\","
+  echo "  \"cores\": $(nproc),"
+  echo "  \"loadavg_start\": \"$(cut -d' ' -f1-3 /proc/loadavg)\","
+  echo "  \"runs\": $RUNS,"
+  echo "  \"quick\": $([ $quick = 1 ] && echo true || echo false)"
+  echo "}"
+} > "$OUT_DIR/machine.json"
+
+echo "figures: reference landing" >&2
+"$ROCKETSIM" simulate --json --quiet --out "$OUT_DIR/landing" > "$OUT_DIR/landing.json"
+for f in trajectory panels solve_time; do
+  [ -f "$OUT_DIR/landing/$f.png" ] && cp "$OUT_DIR/landing/$f.png" "docs/figures/landing-$f.png"
+done
+echo "figures: fuel-optimal reference" >&2
+"$ROCKETSIM" optimal --json --quiet > "$OUT_DIR/optimal.json"
+
+if [ $quick = 0 ]; then
+  for c in nominal stretch noise; do
+    echo "figures: campaign $c ($RUNS runs)" >&2
+    "$ROCKETSIM" montecarlo --campaign "$c" --runs "$RUNS" --jobs "$(nproc)" --json --quiet \
+      --out "$OUT_DIR/campaign-$c" > "$OUT_DIR/campaign-$c.json"
+  done
+  echo "figures: verification against Ipopt" >&2
+  "$ROCKETSIM" verify --json --quiet > "$OUT_DIR/verify.json"
+  echo "figures: full-mode SQP cold starts" >&2
+  "$build/bench/full_sqp_cold_starts" 200 7 200 > "$OUT_DIR/full_sqp_cold_starts.txt"
+fi
+
+"$PYTHON" scripts/figures.py "$OUT_DIR" --out docs/figures.md
+echo "figures: wrote docs/figures.md" >&2
