@@ -98,7 +98,8 @@ def optimal_section(opt):
 
 def campaign_section(runs_dir, names):
     lines = ["## Monte Carlo campaigns", "",
-             "`rocketsim montecarlo --campaign NAME --runs N --json` (campaigns: `docs/cli.md`).", ""]
+             "`rocketsim montecarlo --campaign NAME --runs N --json` (campaigns: `docs/cli.md`; `stretch-random`: "
+             "`stretch` without its corners and the reference start, as `scripts/figures.sh` writes it).", ""]
     rows = []
     for name, target in names:
         d = load(runs_dir / f"campaign-{name}.json")
@@ -175,7 +176,8 @@ def main():
              "Times are wall clock on this machine, comparable only within one run of the script.", ""]
     lines += landing_section(load(a.results / "landing.json"), opt)
     lines += optimal_section(opt)
-    lines += campaign_section(a.results, [("nominal", 100.0), ("stretch", 99.0), ("noise", None)])
+    lines += campaign_section(a.results, [("nominal", 100.0), ("stretch", None), ("stretch-random", 99.0),
+                                          ("noise", None)])
     lines += verify_section(load(a.results / "verify.json"))
     lines += cold_start_section(a.results / "full_sqp_cold_starts.txt")
     text = "\n".join(lines).rstrip() + "\n"

@@ -58,9 +58,16 @@ echo "figures: fuel-optimal reference" >&2
 "$ROCKETSIM" optimal --json --quiet > "$OUT_DIR/optimal.json"
 
 if [ $quick = 0 ]; then
-  for c in nominal stretch noise; do
+  # stretch-random: the stretch box without its corners and the reference start (uniform random starts; the
+  # corners, 300 m up and falling at 40 m/s, are in the built-in campaign)
+  "$ROCKETSIM" montecarlo --campaign stretch --print-campaign |
+    sed -e 's/^name = .*/name = "stretch-random"/' -e '/^\[initial\]/a reference = false\ncorners = false' \
+    > "$OUT_DIR/stretch-random.toml"
+  for c in nominal stretch stretch-random noise; do
+    campaign=$c
+    [ "$c" = stretch-random ] && campaign=$OUT_DIR/stretch-random.toml
     echo "figures: campaign $c ($RUNS runs)" >&2
-    "$ROCKETSIM" montecarlo --campaign "$c" --runs "$RUNS" --jobs "$(nproc)" --json --quiet \
+    "$ROCKETSIM" montecarlo --campaign "$campaign" --runs "$RUNS" --jobs "$(nproc)" --json --quiet \
       --out "$OUT_DIR/campaign-$c" > "$OUT_DIR/campaign-$c.json"
   done
   echo "figures: verification against Ipopt" >&2
