@@ -51,7 +51,7 @@ rm -f "$OUT_DIR"/*.json "$OUT_DIR"/*.txt
 
 echo "figures: reference landing" >&2
 "$ROCKETSIM" simulate --json --quiet --out "$OUT_DIR/landing" > "$OUT_DIR/landing.json"
-for f in trajectory panels solve_time; do
+for f in trajectory panels; do  # (solve_time.png: wall clock, differs per run)
   [ -f "$OUT_DIR/landing/$f.png" ] && cp "$OUT_DIR/landing/$f.png" "docs/figures/landing-$f.png"
 done
 echo "figures: fuel-optimal reference" >&2
