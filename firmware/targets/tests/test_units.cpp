@@ -7,8 +7,8 @@
 
 #include "firmware/app/flight_controller.hpp"
 #include "firmware/model/rk4_integrator.hpp"
-#include "firmware/mpc/ocp_model.hpp"
 #include "firmware/model/vehicle_params.hpp"
+#include "firmware/mpc/ocp_model.hpp"
 #include "firmware/targets/common/board.hpp"
 #include "firmware/targets/common/target_controller.hpp"
 #include "firmware/targets/common/target_formulation.hpp"
