@@ -2,7 +2,7 @@
 // Generated from codegen/missions/reference.toml by codegen/generate.py. DO NOT EDIT.
 // To change it, edit the mission file or codegen/*.py and run
 // `cmake --build <build> --target regenerate` (docs/adding-a-vehicle.md).
-// inputs-sha256: 8706d5ed8e5a049a1019b3abbe00276f914d6d307478a9ded56b30c6695e1c7f
+// inputs-sha256: 5fc867eb47be1aee16aaf6d2553e8c45ed73fab636c82e15bbf783fdfdd84480
 // (SHA-256 over the mission file bytes and the generator sources codegen/*.py)
 #pragma once
 
@@ -127,7 +127,7 @@ inline constexpr FormulationDefaults kLandingFormulation{
     {0.0, 0.0},                            // Rf
     -60.0,                                 // y_ref
     true,                                  // ground_floor_enabled
-    -0.5,                                  // ground_floor
+    -0.1,                                  // ground_floor
     true,                                  // alpha_bound_enabled
     1.1,                                   // alpha_max
     true,                                  // sink_rate_enabled
@@ -135,12 +135,12 @@ inline constexpr FormulationDefaults kLandingFormulation{
     0.3,                                   // sink_rate_min
     1.0,                                   // glide_slope
     0.3,                                   // glide_offset
-    0.0,                                   // lateral_speed_gain
+    0.25,                                  // lateral_speed_gain
     0.05,                                  // lateral_speed_min
     1000000.0,                             // soft_l1
     10000.0,                               // soft_l2
     10.0,                                  // thrust_floor
-    {0.0, 0.0},                            // input_rate_weight
+    {0.0, 100.0},                          // input_rate_weight
     0.0,                                   // fuel_weight
 };
 

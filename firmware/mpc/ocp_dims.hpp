@@ -27,8 +27,8 @@ struct OcpDims {
 // Landing: bounds on height and attitude; rows for the sink rate and the two glide-slope half-planes, and
 // with 5 rows also the two sides of the lateral-speed limit (OcpConfig::lateral_speed_enabled()).
 inline constexpr int kLandingStateBounds = 2;   // y >= floor, |alpha| <= alpha_max
-inline constexpr int kLandingGeneralRows = 3;   // sink rate, cone left, cone right (5: and +vx, -vx)
-inline constexpr int kLandingRateStates = 0;    // none yet (2: previous thrust and nozzle, input-rate costs on both)
+inline constexpr int kLandingGeneralRows = 5;   // sink rate, cone left, cone right, +vx, -vx (the lateral-speed limit)
+inline constexpr int kLandingRateStates = 1;    // the previous nozzle command (input-rate cost on the nozzle)
 using LandingOcpDims = OcpDims<gen::LandingFormulationDims::horizon, gen::LandingFormulationDims::substeps,
                                kLandingStateBounds, kLandingGeneralRows, kLandingRateStates>;
 

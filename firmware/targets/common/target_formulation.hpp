@@ -1,6 +1,9 @@
 #pragma once
-// The landing formulation flown on the flight targets: the mission's landing OCP over the same 10 s
-// horizon, on fewer, longer intervals (compile-time N, runtime interval), to fit a Cortex-M7 tick budget.
+// The landing formulation flown on the flight targets: the mission's landing OCP (same rows, same nozzle-rate
+// state) over a 6 s horizon on fewer, longer intervals (compile-time N = 20, h = 0.3 s), to fit the Cortex-M7
+// tick budget: with the lateral-speed rows and the nozzle-rate state (nx 7, 5 rows) an IPM iteration of the
+// N = 30 QP cost 0.62 M instructions on the M7 and its worst tick at B = 7 5.8 M (N = 24: 4.7 M); N = 20 lands the
+// reference landing the same (docs/targets.md) at 0.415 M per iteration.
 // Shared by the target images and by the host's native twin of the PIL run (host_sim/pil/).
 
 #include "firmware/app/controller_settings.hpp"
@@ -9,7 +12,7 @@
 #include "firmware/mpc/sqp_settings.hpp"
 
 #ifndef ROCKET_TARGET_HORIZON
-#define ROCKET_TARGET_HORIZON 30
+#define ROCKET_TARGET_HORIZON 20
 #endif
 #ifndef ROCKET_TARGET_HORIZON_S
 #define ROCKET_TARGET_HORIZON_S 6  // [s] horizon length N h (0: the mission's)
@@ -55,15 +58,12 @@ mpc::OcpConfig<T> target_landing_config() {
 //   two host builds agree to 3e-6 m (docs/targets.md, "Agreement"). The N = 100 host formulation keeps
 //   the defaults: there, these floors made an envelope start crash.
 // - the tick bounded for the Cortex-M7: the RTI QP stops at 1e-5 (scaled residuals; the float default,
-//   1e-6 in double) or after 10 IPM iterations (20 by default). Each IPM iteration of the N = 30 QP costs
-//   ~0.39 M instructions on the M7, the rest of a tick ~0.5 M, so the worst tick is ~4.4 M instructions
-//   and the median (7 iterations) 3.3 M; with the defaults 3.7 M median, 8.5 M worst. The reference
-//   landing and 14 of 16 envelope starts land the same either way (docs/targets.md, "The tick budget").
+//   1e-6 in double) or after 10 IPM iterations (20 by default); the tick's budget B (below) is the tighter
+//   cap in flight.
 // - the far RTI warm start is that re-centring; the near one (the defaults) follows every RTI QP solved
-//   within the tick's budget B = 7. From the far start a QP needs about 7 iterations, so with the host's
-//   rule (near after at most 6) the controller, once it had to start far, stayed far: the reference landing
-//   spent its last 5 s at the budget. With this rule it converges in 3-4 iterations there (median 4 per tick
-//   over the landing, 7 while the active set changes in the first 8 s).
+//   within 7 iterations (any solved within the tick's budget B = 6). With the host's rule (near after at
+//   most 6) the controller, once it had to start far, stayed far (measured at N = 30, B = 7: the reference
+//   landing spent its last 5 s at the budget).
 // The tick budget of the flight computer (docs/tick-contract.md): a Cortex-M7 at 480 MHz and ~1.5 cycles
 // per instruction (double-precision FPv5 arithmetic is mostly single-issue) may spend kTickComputeShare of
 // each period on the controller's computation; the rest of a period is the I/O's and the margin's. The
@@ -73,8 +73,9 @@ inline constexpr double kCoreHz = 480.0e6;                    // [Hz]
 inline constexpr double kCyclesPerInstruction = 1.5;
 inline constexpr double kTickComputeShare = 0.625;            // 4 M of the 6.4 M instructions of a 20 ms tick
 inline constexpr double kInstructionsOutsideQp = 1.2e6;       // per tick, the worst path: re-initialization,
-                                                              // 1.13 M measured (target_faults, reset)
-inline constexpr double kInstructionsPerIpmIteration = 0.39e6;
+                                                              // 1.0 M measured (target_faults, reset)
+inline constexpr double kInstructionsPerIpmIteration = 0.42e6;  // 0.415 M measured (target_landing: median
+                                                                // tick 1.58 M at 3, max 2.83 M at 6)
 
 // IPM iterations a tick of period `tick` [s] may spend (at least 1).
 constexpr int target_tick_qp_iterations(double tick) {
