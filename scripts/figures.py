@@ -177,7 +177,7 @@ def main():
     lines += landing_section(load(a.results / "landing.json"), opt)
     lines += optimal_section(opt)
     lines += campaign_section(a.results, [("nominal", 100.0), ("stretch", None), ("stretch-random", 99.0),
-                                          ("noise", None)])
+                                          ("noise", None), ("mass", 100.0), ("wind", None)])
     lines += verify_section(load(a.results / "verify.json"))
     lines += cold_start_section(a.results / "full_sqp_cold_starts.txt")
     text = "\n".join(lines).rstrip() + "\n"

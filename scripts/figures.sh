@@ -63,7 +63,7 @@ if [ $quick = 0 ]; then
   "$ROCKETSIM" montecarlo --campaign stretch --print-campaign |
     sed -e 's/^name = .*/name = "stretch-random"/' -e '/^\[initial\]/a reference = false\ncorners = false' \
     > "$OUT_DIR/stretch-random.toml"
-  for c in nominal stretch stretch-random noise; do
+  for c in nominal stretch stretch-random noise mass wind; do
     campaign=$c
     [ "$c" = stretch-random ] && campaign=$OUT_DIR/stretch-random.toml
     echo "figures: campaign $c ($RUNS runs)" >&2

@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
@@ -221,11 +223,6 @@ TEST(IpoptReference, NlpErrorIsIpoptsTest) {
   Ipopt::SmartPtr<rocket::ipopt::LandingTnlp> tnlp = new rocket::ipopt::LandingTnlp(c);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);
   rocket::ipopt::configure_ipopt(*app, options);
-  // Ipopt moves the bound of a slack that comes within machine precision of it by slack_move * max(1, |bound|)
-  // (default eps^0.75 = 1.8e-12) and then measures its violation against the moved bound; the test here
-  // measures against the bound itself (with the alpha bound 1.1 active the two differed by 1.8e-12). Off,
-  // both measure the same thing.
-  app->Options()->SetNumericValue("slack_move", 0.0);
   const State x0 = reference_start();
   StateTrajectory x;
   InputTrajectory u;
@@ -241,7 +238,26 @@ TEST(IpoptReference, NlpErrorIsIpoptsTest) {
   EXPECT_TRUE(e.passed) << e.error;
   EXPECT_LE(e.error, options.tol);
   EXPECT_LE(e.dual_inf, dual * (1.0 + 1e-6) + 1e-14);  // the x-part is Ipopt's; the s-part 0 here
-  EXPECT_NEAR(e.constr_viol, viol, 1e-12);
+  // Ipopt moves the bound of a slack that comes within machine precision of it by slack_move * max(1, |bound|)
+  // (slack_move = eps^0.75 = 1.8e-12) and measures that row's violation against the moved bound; nlp_error
+  // measures against the bound itself (with the alpha bound 1.1 active: 2.0e-12 against Ipopt's 2.3e-13). So
+  // the two agree to round-off plus that move at the largest row bound. (With slack_move = 0 Ipopt's
+  // restoration phase fails on this problem.)
+  Ipopt::Index n_vars = 0, n_rows = 0, nnz_jac = 0, nnz_h = 0;
+  Ipopt::TNLP::IndexStyleEnum style{};
+  ASSERT_TRUE(tnlp->get_nlp_info(n_vars, n_rows, nnz_jac, nnz_h, style));
+  std::vector<double> xl(static_cast<std::size_t>(n_vars)), xu(xl.size()), gl(static_cast<std::size_t>(n_rows)),
+      gu(gl.size());
+  ASSERT_TRUE(tnlp->get_bounds_info(n_vars, xl.data(), xu.data(), n_rows, gl.data(), gu.data()));
+  double largest_bound = 1.0;
+  for (std::size_t i = 0; i < gl.size(); ++i) {
+    if (gl[i] == gu[i]) continue;  // equality rows: no slack
+    if (std::isfinite(gl[i]) && std::fabs(gl[i]) < 1e19) largest_bound = std::fmax(largest_bound, std::fabs(gl[i]));
+    if (std::isfinite(gu[i]) && std::fabs(gu[i]) < 1e19) largest_bound = std::fmax(largest_bound, std::fabs(gu[i]));
+  }
+  const double slack_move = std::pow(std::numeric_limits<double>::epsilon(), 0.75);
+  EXPECT_NEAR(e.constr_viol, viol, 1e-12 + slack_move * largest_bound);
+  EXPECT_LE(e.constr_viol, options.constr_viol_tol);
   EXPECT_LE(e.complementarity, options.compl_inf_tol);
 
   rocket::qp::OcpQpSolution<double, rocket::ipopt::Dims::Qp> m;

@@ -16,7 +16,7 @@ namespace rocket::mpc {
 namespace {
 
 using T = double;
-// The landing layout with both previous inputs as states (kLandingRateStates may be 0 in the flight build).
+// The landing layout with both previous inputs as states (the host flight build's, kLandingRateStates = 2).
 using Dims = OcpDims<LandingOcpDims::horizon, LandingOcpDims::substeps, kLandingStateBounds, kLandingGeneralRows, 2>;
 using Model = OcpModel<T, Dims>;
 using State = Model::State;

@@ -26,9 +26,13 @@ namespace rocket::targets {
 inline constexpr int kTargetHorizon = ROCKET_TARGET_HORIZON;    // N shooting intervals
 inline constexpr int kTargetSubsteps = ROCKET_TARGET_SUBSTEPS;  // M RK4 substeps per interval
 
+// The previous nozzle command only (NR = 1, the input the mission weighs): on a scalar FPU each state costs,
+// the host's second (SIMD layout, mpc/ocp_dims.hpp) would not pay.
+inline constexpr int kTargetRateStates = 1;
+
 using TargetLandingDims =
     mpc::OcpDims<kTargetHorizon, kTargetSubsteps, mpc::kLandingStateBounds, mpc::kLandingGeneralRows,
-                 mpc::kLandingRateStates>;
+                 kTargetRateStates>;
 
 // The mission's landing configuration with h = (N_mission h_mission) / N: same horizon length (or
 // ROCKET_TARGET_HORIZON_S); the stage
