@@ -46,8 +46,9 @@ struct StageIneqVars {
 };
 
 // Rows of the per-stage inequality arrays: Dims::ni rounded up to a multiple of the SIMD packet of T
-// (2 doubles / 4 floats with SSE2, 1 on a scalar FPU), so that every array operation runs in whole
-// packets (landing QP on x86-64: 7 -> 8 rows, 6 % fewer instructions per landing, docs/qp-solver.md).
+// (2 doubles / 4 floats with SSE2, 4 / 8 with AVX2, 1 on a scalar FPU), so that every array operation runs in whole
+// packets (landing QP on x86-64 with AVX2: 9 -> 12 rows; with 7 rows, 7 -> 8 saved 6 % of the instructions per
+// landing, docs/qp-solver.md).
 // The padding rows are absent on both sides: no bounds, t = 1, every multiplier and slack 0.
 template <typename T, typename Dims>
 constexpr int ipm_row_storage() {
