@@ -30,8 +30,8 @@ inline constexpr int kLandingStateBounds = 2;   // y >= floor, |alpha| <= alpha_
 inline constexpr int kLandingGeneralRows = 5;   // sink rate, cone left, cone right, +vx, -vx (the lateral-speed limit)
 // Both previous inputs (the rate weights of either input are runtime settings; the mission weighs the nozzle's
 // only). Also the faster layout with AVX: nx 8 (7 x 7 doubles are not a whole number of SIMD packets, so Eigen
-// does not vectorize the Riccati blocks): 10 % less per IPM iteration than nx 7 on this QP. The flight targets'
-// scalar FPUs carry the nozzle's only (targets/common/target_formulation.hpp).
+// does not vectorize the Riccati blocks): 10 % less per IPM iteration than nx 7 on a random QP of these sizes.
+// The flight targets' scalar FPUs carry the nozzle's only (targets/common/target_formulation.hpp).
 inline constexpr int kLandingRateStates = 2;
 using LandingOcpDims = OcpDims<gen::LandingFormulationDims::horizon, gen::LandingFormulationDims::substeps,
                                kLandingStateBounds, kLandingGeneralRows, kLandingRateStates>;

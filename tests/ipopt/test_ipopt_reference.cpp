@@ -325,23 +325,28 @@ void expect_near_ipopt_test(const rocket::verify::SampleResult& r, const std::st
   EXPECT_LE(r.sqp_qp_multipliers_kkt, 1e-8) << label;  // the multipliers handed over pass the SQP's own test
 }
 
-// Fast subset of `rocketsim verify`: both solvers from the RTI plan at the state, compared to the tolerances.
-void expect_agree(const VehicleState& start, double lead, const std::string& label) {
+// The SQP and Ipopt both solved from the RTI plan at the state and reached the same minimum: equal cost, no worse,
+// the same active set, and Ipopt's solution passes the SQP's test (docs/verification.md).
+rocket::verify::SampleResult expect_same_minimum(const VehicleState& start, double lead, const std::string& label) {
   rocket::verify::VerifyOptions o;
   const rocket::verify::SampleResult r =
       rocket::verify::verify_from(rocket::sim::reference_scenario(), start, lead, o, "state", label);
   EXPECT_EQ(r.sqp_status, "solved") << label;
   EXPECT_EQ(r.ipopt_status, "solved") << label;
-  EXPECT_LE(r.du_rel, 1e-6) << label;
   EXPECT_LE(r.cost_rel, 1e-8) << label;
-  EXPECT_TRUE(r.agree) << label << " du_rel " << r.du_rel << " cost_rel " << r.cost_rel;
-  // The figures for a non-convex NLP (docs/verification.md): an agreeing sample is no worse and at the same
-  // minimum, and Ipopt's solution passes the SQP's test.
   EXPECT_TRUE(r.no_worse) << label;
   EXPECT_TRUE(r.active.same()) << label << " only_sqp " << r.active.only_a << " only_ipopt " << r.active.only_b;
   EXPECT_TRUE(r.same_minimum) << label;
   EXPECT_TRUE(r.ipopt_by_sqp_passed) << label << " " << r.cross_start_kkt;
   expect_near_ipopt_test(r, label);
+  return r;
+}
+
+// Fast subset of `rocketsim verify`: the same minimum, and the inputs within the agreement tolerance.
+void expect_agree(const VehicleState& start, double lead, const std::string& label) {
+  const rocket::verify::SampleResult r = expect_same_minimum(start, lead, label);
+  EXPECT_LE(r.du_rel, 1e-6) << label;
+  EXPECT_TRUE(r.agree) << label << " du_rel " << r.du_rel << " cost_rel " << r.cost_rel;
 }
 
 TEST(IpoptReference, AgreesWithSqpAlongReferenceLanding) {
@@ -358,19 +363,9 @@ TEST(IpoptReference, AgreesWithSqpAlongReferenceLanding) {
 TEST(IpoptReference, AgreesWithSqpLateInTheReferenceLanding) {
   VehicleState x0;
   x0 << 100.0, 600.0, 1.04, 0.0, 0.0, 0.0;
-  rocket::verify::VerifyOptions o;
-  const rocket::verify::SampleResult r =
-      rocket::verify::verify_from(rocket::sim::reference_scenario(), x0, 16.0, o, "state", "reference t=16");
-  EXPECT_EQ(r.sqp_status, "solved");
-  EXPECT_EQ(r.ipopt_status, "solved");
-  EXPECT_LE(r.cost_rel, 1e-8);
+  const rocket::verify::SampleResult r = expect_same_minimum(x0, 16.0, "reference t=16");
   EXPECT_GT(r.du_rel, 1e-6) << "t = 16 agrees now: use expect_agree";
   EXPECT_LE(r.du_rel, 1e-5);
-  EXPECT_TRUE(r.no_worse);
-  EXPECT_TRUE(r.active.same()) << " only_sqp " << r.active.only_a << " only_ipopt " << r.active.only_b;
-  EXPECT_TRUE(r.same_minimum);
-  EXPECT_TRUE(r.ipopt_by_sqp_passed) << r.cross_start_kkt;
-  expect_near_ipopt_test(r, "reference t=16");
 }
 
 // Inside the envelope both solvers converge, often to different local minima of the non-convex NLP from
