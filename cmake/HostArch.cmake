@@ -7,7 +7,7 @@
 #
 # Floating-point contraction stays off in every host build: a fused multiply-add would change
 # results with the instruction set (and break the bit-for-bit comparisons of the RK4 code paths and
-# of the PIL twin), while measured it brought no speed (docs/performance.md, "Measured 2026-12-15 (host instruction set: ...)").
+# of the PIL twin), while measured it brought no speed (docs/performance.md, "Build").
 set(ROCKET_HOST_ARCH "auto" CACHE STRING "Host -march: auto, default, or a -march value")
 
 if(CMAKE_CROSSCOMPILING OR NOT ROCKET_BUILD_HOST)
