@@ -40,6 +40,7 @@ add_subdirectory(firmware)
 if(ROCKET_BUILD_TARGETS)
   enable_testing()
   add_subdirectory(firmware/targets)
+  add_subdirectory(tests/targets)
 endif()
 
 if(ROCKET_BUILD_HOST)

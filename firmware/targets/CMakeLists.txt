@@ -1,5 +1,5 @@
-# Flight target applications and target-side tests (cross builds: presets cortex-m7, cortex-m4f,
-# aarch64-linux; see docs/targets.md). Tests run under CMAKE_CROSSCOMPILING_EMULATOR (QEMU).
+# Flight target applications and their proof checks (cross builds: presets cortex-m7, cortex-m4f,
+# aarch64-linux; see docs/targets.md). The target-side test programs are in tests/targets/.
 set(ROCKET_TARGET_BOARD "" CACHE STRING "board support in firmware/targets/ (mps2 | linux)")
 set(ROCKET_TARGET_NAME "${ROCKET_TARGET_BOARD}" CACHE STRING "flight target name")
 option(ROCKET_TARGET_FLOAT "single-precision controller (Cortex-M4F)" OFF)
@@ -29,20 +29,21 @@ target_compile_options(rocket_target_board INTERFACE -fstack-usage -fcallgraph-i
 add_library(rocket_target_controller OBJECT common/target_controller.cpp)
 target_link_libraries(rocket_target_controller PRIVATE rocket_target_board)
 
-set(_tools ${PROJECT_SOURCE_DIR}/toolchain)
-if(ROCKET_TARGET_BOARD STREQUAL "mps2")
-  set(_nm arm-none-eabi-nm)
-  set(_objdump arm-none-eabi-objdump)
-  set(_size arm-none-eabi-size)
-else()
-  set(_nm aarch64-linux-gnu-nm)
-  set(_objdump aarch64-linux-gnu-objdump)
-  set(_size aarch64-linux-gnu-size)
-endif()
 
 # Proof tests of every target ELF: no heap / exception / RTTI machinery (on bare metal the linked ELF;
 # on Linux the program's own objects, since static glibc carries malloc for itself), footprint budgets.
+# A function (global): tests/targets/ calls it for the test images.
 function(rocket_target_checks tgt)
+  set(_tools ${PROJECT_SOURCE_DIR}/toolchain)
+  if(ROCKET_TARGET_BOARD STREQUAL "mps2")
+    set(_nm arm-none-eabi-nm)
+    set(_objdump arm-none-eabi-objdump)
+    set(_size arm-none-eabi-size)
+  else()
+    set(_nm aarch64-linux-gnu-nm)
+    set(_objdump aarch64-linux-gnu-objdump)
+    set(_size aarch64-linux-gnu-size)
+  endif()
   if(ROCKET_TARGET_BOARD STREQUAL "mps2")
     add_test(NAME ${tgt}_no_heap COMMAND ${_tools}/check-no-heap.sh ${_objdump} ${_nm} $<TARGET_FILE:${tgt}>
              $<TARGET_OBJECTS:${tgt}> $<TARGET_OBJECTS:rocket_target_controller>)
@@ -56,39 +57,13 @@ function(rocket_target_checks tgt)
   set_tests_properties(${tgt}_no_heap PROPERTIES LABELS target)
 endfunction()
 
-function(rocket_target_test name source)
-  add_executable(${name} ${source} $<TARGET_OBJECTS:rocket_target_controller>)
-  target_link_libraries(${name} PRIVATE rocket_target_board)
-  add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES TIMEOUT 900 LABELS target)
-  rocket_target_checks(${name})
-endfunction()
-
-rocket_target_test(target_units tests/test_units.cpp)
-rocket_target_test(target_landing tests/test_landing.cpp)
-
-# The tick contract under faults (docs/tick-contract.md): a test image with the fault hook compiled in and
-# its own controller instance (the flight images' controller objects have none). On the Cortex-M7 every
-# tick of every scenario is checked against ROCKET_TICK_COST_LIMIT instructions.
-if(ROCKET_TARGET_BOARD STREQUAL "mps2" AND NOT ROCKET_TARGET_FLOAT)
-  set(_tick_limit 4000000)
-else()
-  set(_tick_limit 0)
-endif()
-set(ROCKET_TICK_COST_LIMIT ${_tick_limit} CACHE STRING "[instructions] per-tick limit of target_faults (0: report only)")
-add_executable(target_faults tests/test_faults.cpp)
-target_link_libraries(target_faults PRIVATE rocket_target_board)
-target_compile_definitions(target_faults PRIVATE ROCKET_FAULT_INJECTION=1 ROCKET_TICK_COST_LIMIT=${ROCKET_TICK_COST_LIMIT})
-add_test(NAME target_faults COMMAND target_faults)
-set_tests_properties(target_faults PROPERTIES TIMEOUT 900 LABELS target)
-
 if(ROCKET_TARGET_BOARD STREQUAL "mps2" AND NOT ROCKET_TARGET_FLOAT)
   add_executable(rocket_pil_mps2 mps2/pil_main.cpp $<TARGET_OBJECTS:rocket_target_controller>)
   target_link_libraries(rocket_pil_mps2 PRIVATE rocket_target_board)
   rocket_target_checks(rocket_pil_mps2)
   # Worst-case stack of the control step from the static call graph (-fstack-usage data).
   add_test(NAME rocket_pil_mps2_stack
-           COMMAND /usr/bin/python3 ${_tools}/stack_report.py "FlightController<.*>::step\\(" ${ROCKET_STACK_BUDGET}
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/toolchain/stack_report.py "FlightController<.*>::step\\(" ${ROCKET_STACK_BUDGET}
                    ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/rocket_pil_mps2.dir
                    ${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/rocket_target_controller.dir)
   set_tests_properties(rocket_pil_mps2_stack PROPERTIES LABELS target)

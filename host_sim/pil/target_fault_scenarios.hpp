@@ -1,5 +1,5 @@
 // The fault scenarios of the tick contract on the emulated Cortex-M7: the `target_faults` image
-// (firmware/targets/tests/test_faults.cpp, built with the fault hook and its own model plant; never a flight
+// (tests/targets/test_faults.cpp, built with the fault hook and its own model plant; never a flight
 // image) run under qemu-system-arm with -icount, its report parsed into the worst tick of each scenario.
 // rocketsim pil reports them beside the PIL landing (docs/tick-contract.md).
 #pragma once

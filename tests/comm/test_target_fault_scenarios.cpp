@@ -1,5 +1,5 @@
 // The host end of the target's fault-scenario report (host_sim/pil/target_fault_scenarios.cpp): the line
-// format of firmware/targets/tests/test_faults.cpp, and the emulator run through a stand-in qemu-system-arm.
+// format of tests/targets/test_faults.cpp, and the emulator run through a stand-in qemu-system-arm.
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>

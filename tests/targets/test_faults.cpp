@@ -14,7 +14,7 @@
 #include "firmware/targets/common/board.hpp"
 #include "firmware/targets/common/target_formulation.hpp"
 #include "firmware/targets/common/target_scalar.hpp"
-#include "firmware/targets/tests/target_check.hpp"
+#include "tests/targets/target_check.hpp"
 
 #if !ROCKET_FAULT_INJECTION
 #error "test_faults needs ROCKET_FAULT_INJECTION=1"

@@ -5,9 +5,9 @@
 #include <cstdio>
 
 #include "firmware/targets/common/target_controller.hpp"
-#include "firmware/targets/tests/landing_run.hpp"
+#include "tests/targets/landing_run.hpp"
 #include "firmware/targets/common/target_scalar.hpp"
-#include "firmware/targets/tests/target_check.hpp"
+#include "tests/targets/target_check.hpp"
 #if defined(ROCKET_TARGET_BOARD_MPS2)
 #include "firmware/targets/mps2/heap_trap.hpp"
 #endif

@@ -13,7 +13,7 @@
 #include "firmware/targets/common/target_controller.hpp"
 #include "firmware/targets/common/target_formulation.hpp"
 #include "firmware/targets/common/target_scalar.hpp"
-#include "firmware/targets/tests/target_check.hpp"
+#include "tests/targets/target_check.hpp"
 #if defined(ROCKET_TARGET_BOARD_MPS2)
 #include "firmware/targets/mps2/heap_trap.hpp"
 #endif
