@@ -7,6 +7,7 @@
 #include "firmware/generated/mission_constants.hpp"
 #include "firmware/model/model_types.hpp"
 #include "firmware/model/vehicle_params.hpp"
+#include "firmware/mpc/formulation_fields.hpp"
 
 namespace rocket::mpc {
 
@@ -54,42 +55,23 @@ enum class InputReference { Zero, Hover };
 
 // The one mapping from a formulation to the OCP configuration. `Formulation` is the mission file's
 // generated defaults (gen::FormulationDefaults) or a scenario's [formulation.*] (the host's
-// FormulationConfig): the same field names, weight vectors indexable with [].
+// FormulationConfig): the members of formulation_fields.hpp.
 template <typename T, typename Formulation>
 OcpConfig<T> make_ocp_config(const Formulation& f, const model::VehicleParams<T>& vehicle, T pad_x,
                              InputReference input_reference) {
   OcpConfig<T> c{};
-  c.interval = static_cast<T>(f.interval);
+  for_each_ocp_config_field(c, f, AssignFormulationField{});  // the members of the same name
   c.vehicle = vehicle;
-  for (int i = 0; i < model::kNx; ++i) {
-    c.state_weight[i] = static_cast<T>(f.Q[i]);
-    c.terminal_state_weight[i] = static_cast<T>(f.Qf[i]);
-  }
-  for (int i = 0; i < model::kNu; ++i) {
-    c.input_weight[i] = static_cast<T>(f.R[i]);
-    c.terminal_input_weight[i] = static_cast<T>(f.Rf[i]);
-    c.input_rate_weight[i] = static_cast<T>(f.input_rate_weight[i]);
-  }
+  AssignFormulationField assign;
+  assign(c.state_weight, f.Q);
+  assign(c.input_weight, f.R);
+  assign(c.terminal_state_weight, f.Qf);
+  assign(c.terminal_input_weight, f.Rf);
   c.state_reference.setZero();
   c.state_reference[gen::kX] = pad_x;
   c.state_reference[gen::kY] = static_cast<T>(f.y_ref);
   c.input_reference.setZero();
   if (input_reference == InputReference::Hover) c.input_reference[gen::kThrust] = c.hover_thrust();
-  c.ground_floor_enabled = f.ground_floor_enabled;
-  c.ground_floor = static_cast<T>(f.ground_floor);
-  c.alpha_bound_enabled = f.alpha_bound_enabled;
-  c.alpha_max = static_cast<T>(f.alpha_max);
-  c.sink_rate_enabled = f.sink_rate_enabled;
-  c.sink_rate_gain = static_cast<T>(f.sink_rate_gain);
-  c.sink_rate_min = static_cast<T>(f.sink_rate_min);
-  c.glide_slope = static_cast<T>(f.glide_slope);
-  c.glide_offset = static_cast<T>(f.glide_offset);
-  c.lateral_speed_gain = static_cast<T>(f.lateral_speed_gain);
-  c.lateral_speed_min = static_cast<T>(f.lateral_speed_min);
-  c.soft_l1 = static_cast<T>(f.soft_l1);
-  c.soft_l2 = static_cast<T>(f.soft_l2);
-  c.thrust_floor = static_cast<T>(f.thrust_floor);
-  c.fuel_weight = static_cast<T>(f.fuel_weight);
   return c;
 }
 

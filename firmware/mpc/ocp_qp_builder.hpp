@@ -14,6 +14,7 @@
 #include "firmware/mpc/ocp_config.hpp"
 #include "firmware/mpc/ocp_model.hpp"
 #include "firmware/mpc/symmetric_eigen.hpp"
+#include "firmware/qp/ocp_qp_objective.hpp"
 #include "firmware/qp/qp_data.hpp"
 
 namespace rocket::mpc {
@@ -180,48 +181,11 @@ void set_stage_exact_hessian(int k, const OcpConfig<T>& c, const typename OcpMod
   d.r[sk] = lin.template tail<NU>();
 }
 
-// Penalty of one soft side: violation v (> 0 means violated) costs z v + 0.5 Z v^2.
-template <typename T>
-T soft_penalty(T violation, T l1, T l2) {
-  return violation > T(0) ? violation * (l1 + T(0.5) * l2 * violation) : T(0);
-}
-
-// Soft-constraint penalties at (x, u) with optimal slacks (constraints never act on x_0).
-template <typename T, typename Dims, typename XArray, typename UArray>
-T soft_penalties(const qp::OcpQpData<T, typename Dims::Qp>& d, const XArray& x, const UArray& u) {
-  constexpr int N = Dims::horizon;
-  T J = T(0);
-  for (int k = 1; k <= N; ++k) {
-    const auto sk = static_cast<std::size_t>(k);
-    for (int i = 0; i < Dims::nbx; ++i) {
-      const T xi = x[sk][d.idxbx[static_cast<std::size_t>(i)]];
-      J += soft_penalty(d.lbx[sk][i] - xi, d.zl_bx[sk][i], d.Zl_bx[sk][i]);
-      J += soft_penalty(xi - d.ubx[sk][i], d.zu_bx[sk][i], d.Zu_bx[sk][i]);
-    }
-    if constexpr (Dims::ng > 0) {
-      Eigen::Matrix<T, Dims::ng, 1> row = d.C[sk] * x[sk];
-      if (k < N) row += d.D[sk] * u[sk];
-      for (int i = 0; i < Dims::ng; ++i) {
-        J += soft_penalty(d.lg[sk][i] - row[i], d.zl_g[sk][i], d.Zl_g[sk][i]);
-        J += soft_penalty(row[i] - d.ug[sk][i], d.zu_g[sk][i], d.Zu_g[sk][i]);
-      }
-    }
-  }
-  return J;
-}
-
-// QP objective of the data at (x, u): its quadratic model plus the soft penalties (equal to the value
-// the QP solver reports for the same point, constant x_0 terms included).
+// QP objective of the data at (x, u) with the optimal slacks (qp/ocp_qp_objective.hpp; equal to the value the
+// QP solver reports for the same point, constant x_0 terms included).
 template <typename T, typename Dims, typename XArray, typename UArray>
 T ocp_objective(const qp::OcpQpData<T, typename Dims::Qp>& d, const XArray& x, const UArray& u) {
-  constexpr int N = Dims::horizon;
-  T J = T(0);
-  for (int k = 0; k <= N; ++k) {
-    const auto sk = static_cast<std::size_t>(k);
-    J += T(0.5) * x[sk].dot(d.Q[sk] * x[sk]) + d.q[sk].dot(x[sk]);
-    if (k < N) J += T(0.5) * u[sk].dot(d.R[sk] * u[sk]) + d.r[sk].dot(u[sk]) + u[sk].dot(d.S[sk] * x[sk]);
-  }
-  return J + soft_penalties<T, Dims>(d, x, u);
+  return qp::ocp_qp_objective(d, x, u);
 }
 
 // The formulation's cost J (set_stage_cost's, with its constant terms), without the soft penalties.
@@ -253,7 +217,7 @@ T formulation_cost(const OcpConfig<T>& c, const XArray& x, const UArray& u) {
 template <typename T, typename Dims, typename XArray, typename UArray>
 T nlp_objective(const OcpConfig<T>& c, const qp::OcpQpData<T, typename Dims::Qp>& d, const XArray& x,
                 const UArray& u) {
-  return formulation_cost<T, Dims>(c, x, u) + soft_penalties<T, Dims>(d, x, u);
+  return formulation_cost<T, Dims>(c, x, u) + qp::ocp_qp_optimal_slack_penalties(d, x, u);
 }
 
 }  // namespace rocket::mpc

@@ -15,6 +15,7 @@
 
 #include "firmware/common/clock.hpp"
 #include "firmware/common/noinline.hpp"
+#include "firmware/qp/ocp_qp_objective.hpp"
 #include "firmware/qp/qp_data.hpp"
 #include "firmware/qp/qp_dims.hpp"
 #include "firmware/qp/qp_settings.hpp"
@@ -24,10 +25,6 @@
 #include "firmware/qp/riccati.hpp"
 
 namespace rocket::qp {
-
-// Bounds with |value| >= this are treated as absent.
-template <typename T>
-constexpr T kBoundInfinity = T(1e20);
 
 template <typename T, typename Dims>
 class OcpQpIpm {
@@ -786,7 +783,6 @@ class OcpQpIpm {
 
   ROCKET_QP_NOINLINE void write_solution(const Data& d, Solution& sol) const {
     const auto& w = ws_;
-    T obj = T(0);
     for (std::size_t k = 0; k <= Ns; ++k) {
       const Vec<NZ>& z = w.z[k];
       const Vars& v = w.v[k];
@@ -809,13 +805,9 @@ class OcpQpIpm {
         sol.sl_g[k] = v.s_l.template segment<NG>(OG).matrix();
         sol.su_g[k] = v.s_u.template segment<NG>(OG).matrix();
       }
-      obj += T(0.5) * z.dot(w.Hdata[k] * z) + w.gdata[k].dot(z);
-      obj += (w.zl[k] * v.s_l + T(0.5) * w.Zl[k] * v.s_l.square()).sum() +
-             (w.zu[k] * v.s_u + T(0.5) * w.Zu[k] * v.s_u.square()).sum();
     }
-    obj += d.q[0].dot(d.x0);  // the constant linear x_0 term dropped from gdata
     sol.x[0] = d.x0;
-    sol.objective = obj;
+    sol.objective = ocp_qp_objective(d, sol);  // from the stage data, constant x_0 terms included
     sol.res_stationarity = last_res_.stat;
     sol.res_equality = last_res_.eq;
     sol.res_inequality = last_res_.ineq;

@@ -18,6 +18,10 @@
 
 namespace rocket::qp {
 
+// Bounds with |value| >= this are treated as absent.
+template <typename T>
+constexpr T kBoundInfinity = T(1e20);
+
 template <typename T, typename Dims>
 struct OcpQpData {
   static constexpr int NX = Dims::nx, NU = Dims::nu, N = Dims::horizon, NBX = Dims::nbx,

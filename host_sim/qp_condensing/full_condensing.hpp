@@ -24,12 +24,13 @@
 #include <Eigen/Core>
 
 #include "firmware/common/noinline.hpp"
+#include "firmware/qp/ocp_qp_objective.hpp"
 #include "firmware/qp/qp_data.hpp"
 #include "firmware/qp/qp_settings.hpp"
 #include "firmware/qp/qp_solution.hpp"
 #include "firmware/qp/qp_status.hpp"
 #include "host_sim/qp_condensing/dense_ipm.hpp"
-#include "host_sim/qp_condensing/partial_condensing.hpp"  // ocp_qp_objective, stage_adjoint
+#include "host_sim/qp_condensing/partial_condensing.hpp"  // stage_adjoint
 
 namespace rocket::qp {
 

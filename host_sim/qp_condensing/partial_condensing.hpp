@@ -34,6 +34,7 @@
 
 #include "firmware/common/noinline.hpp"
 #include "firmware/qp/ipm.hpp"
+#include "firmware/qp/ocp_qp_objective.hpp"
 #include "firmware/qp/qp_data.hpp"
 #include "firmware/qp/qp_dims.hpp"
 #include "firmware/qp/qp_settings.hpp"
@@ -50,39 +51,6 @@ struct PartialCondensedDims {
   static constexpr int ng_block = NB * Dims::ng + (NB - 1) * Dims::nbx;  // general rows per block
   using type = OcpQpDims<Dims::nx, Dims::nu * NB, Dims::horizon / NB, Dims::nbx, ng_block>;
 };
-
-// Objective of a stage solution (cost incl. the constant x_0 terms and the slack penalties on
-// soft sides that are present), as OcpQpIpm reports it.
-template <typename T, typename Dims>
-T ocp_qp_objective(const OcpQpData<T, Dims>& d, const OcpQpSolution<T, Dims>& sol) {
-  constexpr int NX = Dims::nx, NU = Dims::nu, NBX = Dims::nbx, NG = Dims::ng;
-  constexpr std::size_t Ns = static_cast<std::size_t>(Dims::horizon);
-  T obj = T(0);
-  for (std::size_t k = 0; k <= Ns; ++k) {
-    const Eigen::Matrix<T, NX, 1>& x = sol.x[k];
-    obj += T(0.5) * x.dot(d.Q[k] * x) + d.q[k].dot(x);
-    if (k < Ns) {
-      const Eigen::Matrix<T, NU, 1>& u = sol.u[k];
-      obj += T(0.5) * u.dot(d.R[k] * u) + u.dot(d.S[k] * x) + d.r[k].dot(u);
-    }
-    for (int i = 0; i < NBX; ++i) {
-      if (k == 0) break;  // x_0 bounds are ignored
-      if (!d.soft_bx[static_cast<std::size_t>(i)]) continue;
-      if (d.lbx[k](i) > -kBoundInfinity<T>)
-        obj += d.zl_bx[k](i) * sol.sl_bx[k](i) + T(0.5) * d.Zl_bx[k](i) * sol.sl_bx[k](i) * sol.sl_bx[k](i);
-      if (d.ubx[k](i) < kBoundInfinity<T>)
-        obj += d.zu_bx[k](i) * sol.su_bx[k](i) + T(0.5) * d.Zu_bx[k](i) * sol.su_bx[k](i) * sol.su_bx[k](i);
-    }
-    for (int i = 0; i < NG; ++i) {
-      if (!d.soft_g[static_cast<std::size_t>(i)]) continue;
-      if (d.lg[k](i) > -kBoundInfinity<T>)
-        obj += d.zl_g[k](i) * sol.sl_g[k](i) + T(0.5) * d.Zl_g[k](i) * sol.sl_g[k](i) * sol.sl_g[k](i);
-      if (d.ug[k](i) < kBoundInfinity<T>)
-        obj += d.zu_g[k](i) * sol.su_g[k](i) + T(0.5) * d.Zu_g[k](i) * sol.su_g[k](i) * sol.su_g[k](i);
-    }
-  }
-  return obj;
-}
 
 // The dynamics multiplier pi_{k-1} (nx) of a stage solution from its stationarity in x_k, k = 1..N (the
 // adjoint recursion of both condensers' expansion; the u_k and pi_k terms only for k < N):

@@ -3,14 +3,69 @@
 // scenario's values reach the configuration.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "firmware/mpc/formulation_fields.hpp"
 #include "firmware/mpc/ocp_config.hpp"
 #include "host_sim/controllers/ocp_from_scenario.hpp"
 #include "firmware/mpc/ocp_dims.hpp"
 #include "host_sim/scenario/scenario.hpp"
 #include "host_sim/scenario/scenario_error.hpp"
+#include "host_sim/scenario/scenario_schema.hpp"
 
 namespace rocket::sim {
 namespace {
+
+// A formulation's fields in schema order, as numbers (name, value) per entry.
+std::vector<std::pair<std::string, double>> flattened(FormulationConfig& c) {
+  std::vector<std::pair<std::string, double>> out;
+  visit_fields(c, [&](const char* name, auto& field, const auto&) {
+    using F = std::decay_t<decltype(field)>;
+    if constexpr (std::is_arithmetic_v<F>) {
+      out.emplace_back(name, static_cast<double>(field));
+    } else {
+      for (int i = 0; i < field.size(); ++i) out.emplace_back(name, field[i]);
+    }
+  });
+  return out;
+}
+
+// Every key of the scenario schema's [formulation.*] table (scenario_schema.hpp) except the compile-time
+// sizes goes through mpc::copy_formulation: each field gets its own value, and the copy must carry them all,
+// so a field left out of the visitor of firmware/mpc/formulation_fields.hpp fails here.
+TEST(FormulationFields, CopyCarriesEverySchemaField) {
+  FormulationConfig a;
+  double next = 1.0;
+  visit_fields(a, [&](const char*, auto& field, const auto&) {
+    using F = std::decay_t<decltype(field)>;
+    if constexpr (std::is_same_v<F, bool>) {
+      field = true;
+    } else if constexpr (std::is_arithmetic_v<F>) {
+      field = static_cast<F>(next);
+      next += 1.0;
+    } else {
+      for (int i = 0; i < field.size(); ++i) field[i] = (next += 1.0);
+    }
+  });
+  FormulationConfig b;
+  visit_fields(b, [](const char*, auto& field, const auto&) {  // every field different from a's
+    using F = std::decay_t<decltype(field)>;
+    if constexpr (std::is_same_v<F, bool>) {
+      field = false;
+    } else if constexpr (std::is_arithmetic_v<F>) {
+      field = F(0);
+    } else {
+      field.setZero();
+    }
+  });
+  mpc::copy_formulation(b, a);
+  b.horizon = a.horizon;  // compile-time sizes (ocp_dims.hpp): not runtime members
+  b.substeps = a.substeps;
+  EXPECT_EQ(flattened(b), flattened(a));
+}
 
 void expect_same(const mpc::OcpConfig<double>& a, const mpc::OcpConfig<double>& b) {
   EXPECT_EQ(a.interval, b.interval);
