@@ -1,5 +1,8 @@
-// QP-solver timing on the landing QP (nx = 6, nu = 2, N = 100, NBX = 2, NG = 2). Not a test: prints
-// time per Riccati factorization + solve, per IPM iteration and per solve (cold and warm), and
+// QP-solver timing on a fixed landing-like test QP: tests/qp/qp_test_problems.hpp's landing_ocp (the hover
+// linearization of the vehicle, nx = 6, nu = 2, N = 100, NBX = 2, NG = 2; landing_ocp is written for exactly
+// these sizes). It is not the flight QP, mpc::LandingOcpDims::Qp (nx = 8 with the previous inputs, NG = 5),
+// whose Riccati factorization, IPM iterations and solves rocket_microbench times (docs/performance.md). Not a
+// test: prints time per Riccati factorization + solve, per IPM iteration and per solve (cold and warm), and
 // iteration counts. Build in Release (-O3) for meaningful numbers.
 //   qp_timing [repetitions]
 #include <algorithm>

@@ -1,14 +1,18 @@
 #!/usr/bin/python3
 """Summary tables (markdown) of a rocket_microbench JSON file (scripts/bench.sh micro; docs/performance.md).
 
-Usage: microbench_summary.py [--cpu] MICRO.json     (--cpu: CPU time instead of wall time throughout)
+Usage: microbench_summary.py [--cpu] [--isa ISA] MICRO.json
+  --cpu      CPU time instead of wall time throughout
+  --isa ISA  instruction set of the flop bound: scalar, sse2, avx, avx2, avx512 (default: the build's, from
+             the "isa" the benchmark records in its JSON context; avx2 when it records none)
 
 Reads the median aggregates (--benchmark_repetitions R --benchmark_report_aggregates_only) and prints:
   * every kernel's median time (and its counters)
   * time per IPM iteration: slope of the k = 0 / 1 / 5 / 10 capped warm-started solves (least squares of
     time against k; k = 0 is the per-solve setup), and time / k at k = 10 (setup included)
   * Riccati factorization: median time, flops (analytic count, micro_kernels.hpp) and achieved GFLOP/s
-    against the stated bound of the CPU for the build's ISA
+    against the stated bound of the CPU for the build's ISA; its sizes (nx, nu, N) are those that reproduce
+    the benchmark's flops counter
   * horizon sweep: RTI tick and full SQP against N, scaling exponent (least squares on log-log)
   * Ipopt on the same OCP and states: its worst (slowest) solve against the RTI tick, ratios
   * the issue's targets, met or missed by how much
@@ -19,10 +23,63 @@ import math
 import re
 import sys
 
-# Peak double-precision flops per cycle of the x86-64 baseline ISA (SSE2, no FMA): 128-bit vectors hold two
-# doubles; the AMD Zen cores of this machine issue two FP multiplies and two FP adds per cycle
-# -> 2 x 2 + 2 x 2 = 8 flop/cycle (16 in float). The clock is the nominal frequency /proc/cpuinfo reports.
-PEAK_FLOP_PER_CYCLE = {"f64": 8.0, "f32": 16.0}
+# Peak flops per cycle without FMA (the host build keeps floating-point contraction off, cmake/HostArch.cmake):
+# the AMD Zen cores of this machine issue two FP multiplies and two FP adds per cycle, on vectors of the ISA's
+# width -> 4 x (doubles per vector) flop/cycle in double, twice that in float: SSE2 (128-bit) 8, AVX and AVX2
+# (256-bit) 16, AVX-512 32 (a core that splits 512-bit operations in two, as Zen 4 does, peaks at 16 there).
+# The clock is the nominal frequency /proc/cpuinfo reports. The host build is x86-64-v3 (AVX2) where the CPU
+# has it, so avx2 is the default when the JSON does not say.
+DOUBLES_PER_VECTOR = {"scalar": 1, "sse2": 2, "avx": 4, "avx2": 4, "avx512": 8}
+DEFAULT_ISA = "avx2"
+
+
+def peak_flop_per_cycle(isa):
+    f64 = 4.0 * DOUBLES_PER_VECTOR[isa]
+    return {"f64": f64, "f32": 2.0 * f64}
+
+
+def isa_of_context(ctx):
+    """The bound's ISA for the "isa" string micro_main.cpp records (None when absent or unknown)."""
+    text = str(ctx.get("isa", "")).upper()
+    if text.startswith("AVX-512") or text.startswith("AVX512"):
+        return "avx512"
+    if text.startswith("AVX2"):
+        return "avx2"
+    if text.startswith("AVX"):
+        return "avx"
+    if text.startswith("SSE2"):
+        return "sse2"
+    if text.startswith("SCALAR"):
+        return "scalar"
+    return None
+
+
+def riccati_factorize_flops(nx, nu, horizon):
+    """riccati_factorize_flops() of host_sim/microbench/micro_kernels.hpp, the count of its flops counter."""
+    nz = nx + nu
+    chol = sum(2 * j + 2 + (nu - 1 - j) * (2 * j + 1) for j in range(nu))
+    tri = 2 * (nx * nu * (nu - 1) + nu * (nx + 1))
+    stage_common = nx * nz * (2 * nx - 1) + nz * nz * (2 * nx) + chol + tri
+    stage_p = nx * nx * (2 * nu) + 2 * nx * nx
+    return horizon * stage_common + (horizon - 1) * stage_p
+
+
+assert riccati_factorize_flops(6, 2, 100) == 156884  # the static_assert of micro_kernels.hpp
+
+
+def riccati_sizes(flops):
+    """(nx, nu, N) whose count is the flops counter: N = 100 (the landing's horizon) first, else the only one."""
+    if not isinstance(flops, (int, float)) or flops != flops or flops <= 0:
+        return None
+    target = round(flops)
+    for horizons in ((100,), range(1, 1001)):
+        found = [(nx, nu, n) for n in horizons for nx in range(1, 33) for nu in range(1, 9)
+                 if riccati_factorize_flops(nx, nu, n) == target]
+        if len(found) == 1:
+            return found[0]
+        if found:
+            return None
+    return None
 
 
 def cpu_mhz():
@@ -55,15 +112,30 @@ def fit_slope(xs, ys):
 
 def main(argv):
     global TIME_FIELD
-    if argv and argv[0] == "--cpu":
-        TIME_FIELD = "cpu_time"
-        argv = argv[1:]
-    if len(argv) != 1:
+    isa_option = None
+    paths = []
+    args = list(argv)
+    while args:
+        a = args.pop(0)
+        if a == "--cpu":
+            TIME_FIELD = "cpu_time"
+        elif a == "--isa" or a.startswith("--isa="):
+            value = a.split("=", 1)[1] if "=" in a else (args.pop(0) if args else "")
+            if value not in DOUBLES_PER_VECTOR:
+                print(f"--isa: one of {', '.join(DOUBLES_PER_VECTOR)} (got '{value}')", file=sys.stderr)
+                return 2
+            isa_option = value
+        else:
+            paths.append(a)
+    if len(paths) != 1:
         print(__doc__, file=sys.stderr)
         return 2
-    with open(argv[0], encoding="utf-8") as f:
+    with open(paths[0], encoding="utf-8") as f:
         doc = json.load(f)
     ctx = doc.get("context", {})
+    isa = isa_option or isa_of_context(ctx) or DEFAULT_ISA
+    isa_source = "--isa" if isa_option else ("the JSON context" if isa_of_context(ctx) else "the default")
+    peak = peak_flop_per_cycle(isa)
     med = {}
     aggregated = any(b.get("run_type") == "aggregate" for b in doc["benchmarks"])
     for b in doc["benchmarks"]:
@@ -143,8 +215,18 @@ def main(argv):
 
     # Riccati.
     mhz = cpu_mhz()
-    print(f"Riccati factorization (N = 100, nx = 6, nu = 2; flops counted from riccati.hpp's loop); bound: "
-          f"{PEAK_FLOP_PER_CYCLE['f64']:g} (f64) / {PEAK_FLOP_PER_CYCLE['f32']:g} (f32) flop/cycle x {mhz:.0f} MHz:")
+    sizes = None
+    for prec in ("f64", "f32"):
+        for t in (2, 10, 20):
+            b = get(f"{prec}/riccati_factorize/t:{t}")
+            if b and sizes is None:
+                sizes = riccati_sizes(b.get("flops"))
+    if sizes:
+        dims = f"N = {sizes[2]}, nx = {sizes[0]}, nu = {sizes[1]}"
+    else:
+        dims = "sizes not identified from its flops counter"
+    print(f"Riccati factorization ({dims}; flops counted from riccati.hpp's loop); bound for {isa} "
+          f"(from {isa_source}, no FMA): {peak['f64']:g} (f64) / {peak['f32']:g} (f32) flop/cycle x {mhz:.0f} MHz:")
     print()
     print("| precision | t [s] | factorize [us] | solve [us] | flops | GFLOP/s | bound GFLOP/s | of bound |")
     print("|---|---:|---:|---:|---:|---:|---:|---:|")
@@ -158,7 +240,7 @@ def main(argv):
             us = to_us(b)
             flops = b.get("flops", math.nan)
             gf = flops / us * 1e-3
-            bound = PEAK_FLOP_PER_CYCLE[prec] * mhz * 1e-3
+            bound = peak[prec] * mhz * 1e-3
             print(f"| {prec} | {t} | {us:.2f} | {to_us(s) if s else math.nan:.2f} | {flops:.0f} | {gf:.2f} | "
                   f"{bound:.1f} | {100 * gf / bound:.0f} % |")
             facs.append(us)

@@ -1,9 +1,10 @@
 #pragma once
-// Landing-sized QPs for the condensing benchmark (qp_condensing_bench): nx = 6, nu = 2, NBX = 2,
-// NG = 3, horizon N. The QP is the one the SQP builds (firmware/mpc: landing_config, the
-// dynamics linearized along the iterate) after 3 SQP iterations from the cold-start rollout at the
-// reference initial state; `next` is the receding-horizon successor (data shifted by one stage,
-// x0 = x_1 of the solution plus a small disturbance), `shifted` the shifted solution of the first
+// Landing-sized QPs for the condensing benchmark (qp_condensing_bench): nx = 6 (no previous-input states,
+// unlike the flight layout mpc::LandingOcpDims, nx = 8), nu = 2, NBX = mpc::kLandingStateBounds = 2,
+// NG = mpc::kLandingGeneralRows = 5, horizon N. The QP is the one the SQP builds (firmware/mpc:
+// landing_config, the dynamics linearized along the iterate) after 3 SQP iterations from the cold-start
+// rollout at the reference initial state; `next` is the receding-horizon successor (data shifted by one
+// stage, x0 = x_1 of the solution plus a small disturbance), `shifted` the shifted solution of the first
 // QP (its warm start).
 
 #include <memory>

@@ -290,13 +290,12 @@ BenchResult run_bench(const Scenario& scenario_in, const BenchOptions& o) {
     rec.qp_iterations = tick.qp_iterations;
     rec.tick_qp_iterations = tick.tick_qp_iterations;
     rec.status = tick.status;
-    std::int64_t next = deadline + period_ns;
-    if (t1 > next) {
+    const TickSchedule schedule = next_release(deadline, t1, period_ns);
+    std::int64_t next = schedule.next;
+    if (schedule.miss) {
       rec.miss = true;
       ++r.deadline_misses;
-      const std::int64_t late_periods = (t1 - deadline) / period_ns;  // >= 1
-      r.skipped_periods += late_periods;
-      next = deadline + (late_periods + 1) * period_ns;
+      r.skipped_periods += schedule.skipped;
     }
     r.records.push_back(rec);
 

@@ -19,6 +19,26 @@
 
 namespace rocket::sim::bench {
 
+// The schedule after one tick (pure: the runner's rule, tested on chosen timestamps). deadline: the tick's
+// release t_k; finish: the end of its work; period: T [ns]. The work misses its deadline iff it ends after
+// t_{k+1}; the next release is then the first grid point after the finish, skipping (finish - t_k) / T >= 1
+// periods.
+struct TickSchedule {
+  bool miss = false;           // the work ended after the next release
+  std::int64_t skipped = 0;    // grid periods skipped (0 without a miss)
+  std::int64_t next = 0;       // [ns] the next tick's release
+};
+inline TickSchedule next_release(std::int64_t deadline, std::int64_t finish, std::int64_t period_ns) {
+  TickSchedule s;
+  s.next = deadline + period_ns;
+  if (finish > s.next) {
+    s.miss = true;
+    s.skipped = (finish - deadline) / period_ns;  // >= 1
+    s.next = deadline + (s.skipped + 1) * period_ns;
+  }
+  return s;
+}
+
 struct BenchOptions {
   long ticks = 3000;              // ticks to run (>= 1)
   double rate_hz = 50.0;          // tick rate [Hz], 0 < rate <= kMaxRateHz

@@ -30,6 +30,8 @@ TEST(ModelPhysics, FreeFallMatchesClosedForm) {
     State<double> exact;
     exact << s0[0] + s0[3] * t, s0[1] + s0[4] * t - 0.5 * kRef.gravity * t * t, s0[2] + s0[5] * t, s0[3],
         s0[4] - kRef.gravity * t, s0[5];
+    // With u = 0 the flow is polynomial (at most quadratic in t) and RK4 integrates it exactly: only rounding,
+    // <= 50 steps x 4 sums x ulp(800) / 2 = 1.1e-11 m in the worst case; 1e-10 is 9 x that.
     ASSERT_LE((s - exact).cwiseAbs().maxCoeff(), 1e-10) << "t=" << t;
   }
 }
@@ -42,6 +44,9 @@ TEST(ModelPhysics, HoverStaysPut) {
   EXPECT_LE(continuous_dynamics(s0, u, kP).cwiseAbs().maxCoeff(), 1e-14);
   State<double> s = s0;
   for (int k = 0; k < 300; ++k) s = rk4_step<3>(s, u, kP, 0.1);
+  // The hover acceleration is a rounding residue (m g / m - g, <= 1e-14 above); over 30 s it moves y by
+  // <= 1e-14 x 30^2 / 2 = 4.5e-12 m, plus the rounding of 900 substeps' 4 sums at 50 m (ulp 7.1e-15:
+  // <= 1.3e-11). 1e-10 is 5 x their sum.
   EXPECT_LE((s - s0).cwiseAbs().maxCoeff(), 1e-10);
 }
 

@@ -127,6 +127,10 @@ TEST(ModelRk4Convergence, HalvingTheStepDividesTheErrorBySixteen) {
   std::printf("ratios: %.3f %.3f %.3f\n", e4 / e8, e8 / e16, e16 / e32);
   // The manoeuvre is non-trivial: the coarse error is far above rounding.
   EXPECT_GT(e4, 1e-6);
+  // log2 of a ratio is the observed order: 16 -+ 0.5 is order 4 -+ 0.045 (orders 3 and 5 give 8 and 32). The
+  // next term of the error expansion moves the ratio by O(hs) relative (15.986 at the coarsest hs); the
+  // reference's own truncation is (32 / 2048)^4 = 6e-8 of e32, its rounding (a random walk over 8192
+  // substeps of ~500 m states, ~6e-12 m) 2e-4 of e32 = 3.9e-8 m: neither comes near the 3 % allowed.
   EXPECT_NEAR(e4 / e8, 16.0, 0.5);
   EXPECT_NEAR(e8 / e16, 16.0, 0.5);
   EXPECT_NEAR(e16 / e32, 16.0, 0.5);

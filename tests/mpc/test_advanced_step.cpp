@@ -78,11 +78,18 @@ TEST_F(Prepared, FeedbackIsTheQpSolutionToFirstOrder) {
   const State direction = ocp(0.4, -0.3, 0.004, 0.1, -0.1, 0.004);  // [m, m, rad, m/s, m/s, rad/s]
   const Input u_star = prepared().inputs()[0];
   const T change = input_distance(qp_at(x_hat + direction), u_star);
-  ASSERT_GT(change, 1e-4);  // the perturbation moves the QP's solution
+  // The perturbation moves the QP's solution by more than two QP solves of one problem disagree (1e-4, see
+  // PreparedWithProx below), so the errors below are not tolerance noise.
+  ASSERT_GT(change, 1e-4);
   // The first-order correction captures most of that move, and its error shrinks faster than the step.
   const T err1 = input_distance(tangential_at(x_hat + direction), qp_at(x_hat + direction));
   const T err_half = input_distance(tangential_at(x_hat + 0.5 * direction), qp_at(x_hat + 0.5 * direction));
+  // The tangential predictor's error is second order in the step (the active set unchanged): err ~ c |dx|^2
+  // against change ~ g |dx|. 0.2 is the requirement that it remove at least 80 % of the move at this step.
   EXPECT_LT(err1, 0.2 * change);
+  // Halving the step divides a second-order error by 4 and a first-order one (an active-set change, a wrong
+  // gain) by 2: below 0.5 err1 it is better than first order. The 1e-6 is the QP's own share, each solve
+  // stopping at scaled residuals of rti_qp_tolerance = 1e-6.
   EXPECT_LT(err_half, 0.5 * err1 + 1e-6);
   RecordProperty("relative_change", std::to_string(change));
   RecordProperty("relative_error", std::to_string(err1));
@@ -138,6 +145,10 @@ TEST(PreparedWithProx, TheFallbackQpSolvesThePreparedProblem) {
   ASSERT_TRUE(usable(s->feedback(s->predicted_state())));
   ASSERT_TRUE(s->stats().feedback_qp);
   const auto& v = landing_config<T>().vehicle;
+  // Two solves of one QP, each stopped at scaled KKT residuals of rti_qp_tolerance = 1e-6, agree to about that
+  // tolerance times the QP's conditioning; the defect guarded against (the term re-centred at the prepared
+  // solution) moved u_0 by ~1e-2 of the input ranges. 1e-4 sits two decades from each: a conditioning of up
+  // to 100 passes, that defect fails by 100 x.
   EXPECT_LE(std::fabs(s->inputs()[0][1] - prepared_u0[1]) / (2 * v.nozzle_max), 1e-4);
   EXPECT_LE(std::fabs(s->inputs()[0][0] - prepared_u0[0]) / (v.thrust_max - v.thrust_min), 1e-4);
 }

@@ -164,8 +164,9 @@ TEST_F(FullSqp, RealTimeIterationTracksTheConvergedSolution) {
 // reference start), full mode from the cold guess, 200 SQP iterations: every one reaches the 1e-8 KKT
 // tolerance. Measured 2026-12-15 (Release and sanitizer builds, identical): 2 to 183 iterations
 // (random_1: 183). Before the IPM's inertia correction and the Gauss-Newton retry 8 of the 13 converged,
-// before the cost-scaled shift 5. On a wider set the full mode still fails at some starts
-// (bench/full_sqp_cold_starts: 44 of 53; docs/design.md, "The SQP").
+// before the cost-scaled shift 5. On a wider set the full mode still fails at some starts: the current figure
+// of bench/full_sqp_cold_starts is in docs/figures.md, "Full-mode SQP from cold starts" (docs/design.md,
+// "The SQP").
 TEST(FullSqpEnvelope, ColdStartsReachTheKktToleranceAtEveryEnvelopeStart) {
   std::vector<test::EnvelopeStart> starts = test::envelope_starts();
   starts.push_back({"reference", test::envelope_state(100, 600, 1.04, 0, 0, 0)});

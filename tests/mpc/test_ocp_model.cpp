@@ -56,6 +56,10 @@ TEST(OcpModel, SensitivitiesMatchCentralDifferences) {
   Model::InputJacobian B;
   Model::step_with_sensitivities<1>(x, u, p, 0.1, next, A, B);
   EXPECT_EQ(next, Model::step<1>(x, u, p, 0.1));
+  // Central differences with e = 1e-6 max(1, |x_j|): truncation e^2 / 6 |F'''| ~ 1e-13 (F is smooth on this
+  // scale); rounding: each step's state (|next| <= 420 m, ulp 5.7e-14) carries a few half-ulps from the RK4
+  // sums, ~1.4e-13, and the quotient divides two of them by 2 e >= 2e-6: <= 1.4e-7 in the worst case. 1e-6 is
+  // 7 x that.
   for (int j = 0; j < Model::NX; ++j) {
     const T e = 1e-6 * std::fmax(1.0, std::fabs(x[j]));
     State xp = x, xm = x;

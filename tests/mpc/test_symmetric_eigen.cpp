@@ -23,6 +23,11 @@ TEST(SymmetricEigen, ReconstructsAndMatchesReferenceOnRandomIndefiniteMatrices) 
     Mat8 V;
     const int sweeps = symmetric_eigen<double, 8>(A, lambda, V);
     EXPECT_LT(sweeps, 16);
+    // Cyclic Jacobi is backward stable: a rotation changes two rows and two columns, rounding each entry it
+    // touches by ~eps of its size, and an entry is touched 2 (n - 1) times a sweep: the backward error (and
+    // V's loss of orthogonality) is <= ~2 sweeps (n - 1) eps |A|, 5e-14 |A| at the 16-sweep cap (2e-14 at the
+    // 5-6 sweeps double takes; a numpy replica of this routine: <= 28 eps = 6e-15); the eigenvalues move by no
+    // more (Weyl), Eigen's by less. 1e-13 is 2 x the cap's bound.
     EXPECT_LE((V * lambda.asDiagonal() * V.transpose() - A).norm(), 1e-13 * A.norm());
     EXPECT_LE((V.transpose() * V - Mat8::Identity()).norm(), 1e-13);
     Vec8 mine = lambda;
@@ -51,6 +56,8 @@ TEST(SymmetricEigen, FloatIsAccurateToFloatPrecision) {
   Eigen::Matrix<float, 8, 1> lambda;
   Eigen::Matrix<float, 8, 8> V;
   (void)symmetric_eigen<float, 8>(A, lambda, V);
+  // The same bound in float, whose stopping test (eps_f |A|) ends after 4-5 sweeps (the replica above):
+  // 2 x 5 x 7 x eps_f (1.19e-7) = 8.3e-6 |A| (the replica: <= 19 eps_f = 2.2e-6); 1e-5 holds it.
   EXPECT_LE((V * lambda.asDiagonal() * V.transpose() - A).norm(), 1e-5f * A.norm());
 }
 

@@ -85,7 +85,10 @@ TEST(NavigationFilter, ConvergesOnAConstantDisturbanceAndAMassError) {
   EXPECT_LT(std::fabs(est.disturbance[1] + 0.2), 0.033);   // [m/s^2]
   EXPECT_LT(std::fabs(est.disturbance[2] - 0.02), 0.0033); // [rad/s^2] the same load at 1 m arm / I
   EXPECT_LT(std::fabs(est.mass - 33.0), 0.33);             // [kg]
-  for (int i = 0; i < 3; ++i) EXPECT_NEAR(est.state[i], truth.s[i], 0.3) << i;
+  // Position and attitude against the filter's own standard deviation (about 0.03 m and 0.001 rad here): one
+  // end-of-run sample, so 5 sigma (a two-sided tail of 6e-7) rather than the 3 above. (It was a flat 0.3 for
+  // metres and radians alike: 10 sigma in x and y, 300 sigma in alpha.)
+  for (int i = 0; i < 3; ++i) EXPECT_LE(std::fabs(est.state[i] - truth.s[i]), 5.0 * std::sqrt(P(i, i))) << i;
 }
 
 TEST(NavigationFilter, AtConstantThrustTheMassIsAConsiderStateAndDyTakesTheError) {
@@ -246,8 +249,14 @@ TEST(NavigationFilter, SensorDelayIsCompensated) {
     naive.predict(u);
     truth.advance(u);
   }
-  EXPECT_LT(worst_delayed, 0.5);              // [m] within the noise
-  EXPECT_GT(worst_naive, 2.0 * worst_delayed);  // 3 ticks at 20 m/s is 1.2 m
+  // [m] one measurement standard deviation (measurement_std[1]): the compensated estimate is no worse than a
+  // raw measurement of the current height, at any of the 400 ticks. (Its own standard deviation is about
+  // 0.03 m, sqrt(P(1, 1)); the bound leaves room for the 3 ticks of prediction without a correction.)
+  EXPECT_LT(worst_delayed, 0.5);
+  // The naive filter reads a measurement 3 ticks old as current, 1.2 m behind at 20 m/s, and its position
+  // gain (P(1, 1) / R ~ 1/300 per tick) pulls its estimate towards that lag over the run. The factor 2 is the
+  // requirement: compensating the delay at least halves the worst error.
+  EXPECT_GT(worst_naive, 2.0 * worst_delayed);
 }
 
 TEST(NavigationFilter, NoHeapAfterInit) {
@@ -292,6 +301,16 @@ TEST(NavigationFilter, FloatBuildTracksTheDoubleOne) {
     ff.predict(u.cast<float>());
     truth.advance(u);
   }
+  // Both filters get the same measurements: they differ by float rounding only, bounded here in the worst
+  // case (every rounding of one sign). A tick rounds each state component about ten times at its magnitude
+  // (six sequential updates, four RK4 stage sums), <= 10 x ulp / 2, float ulps 3.05e-5 m at x = 400 m and
+  // y = 370..500 m, 3.8e-6 m/s at |vx| <= 37 m/s, 9.5e-7 m/s at |vy| <= 10 m/s. The filter forgets such an
+  // error at the rate of its gains: the sums over ticks of its response to a unit state error (L1 norms, from
+  // a float/double replica of this filter outside the project) are 241 ticks from y to y (~ R / P(1, 1) =
+  // 0.25 / 0.03^2), 0.8, 0.5, 58, 19 from x, y, vx, vy to d_x and 1.5, 2.4, 59, 105 to d_y [m/s^2 per m or
+  // per m/s]. Worst cases: d_x 1.4e-3 m/s^2 (mostly vx's rounding), d_y 2.2e-3 m/s^2, y 0.037 m, held below
+  // with 7 x, 9 x and 1.35 x for what this first-order sum leaves out (the rounding of P and of the gains,
+  // small in the replica, whose actual differences are about 5e-5 m/s^2 and 5e-4 m).
   EXPECT_NEAR(ff.estimate().disturbance[0], fd.estimate().disturbance[0], 0.01);
   EXPECT_NEAR(ff.estimate().disturbance[1], fd.estimate().disturbance[1], 0.02);
   EXPECT_NEAR(ff.estimate().state[1], fd.estimate().state[1], 0.05);

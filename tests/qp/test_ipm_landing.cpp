@@ -141,6 +141,11 @@ TEST(QpIpm, X0SensitivityMatchesFiniteDifferences) {
     err = std::max({err, (fd_u - du[k]).lpNorm<Eigen::Infinity>(), (fd_x - dx[k + 1]).lpNorm<Eigen::Infinity>()});
     scale = std::max({scale, fd_u.lpNorm<Eigen::Infinity>(), fd_x.lpNorm<Eigen::Infinity>()});
   }
+  // No row is active, so the exact solution is affine in x0 and the central difference exact; what remains is
+  // each solve's distance from its exact solution, ~1e-10 |z| at its tolerance (1e-10, relative) for this
+  // well-conditioned QP, divided by the step 2 eps: 2 x 1e-10 / (2 x 1e-4) = 1e-6 |z|, 1e-6 of the scale as
+  // |z| and the sensitivity are both O(1) on random_ocp's data. The barrier of the inactive rows (+-100,
+  // mu ~1e-10) bends the solution by far less.
   EXPECT_LT(err / scale, 1e-6);
   EXPECT_EQ(dx[0], dx0);
 }

@@ -81,7 +81,18 @@ TEST(QpIpm, FloatSolvesWellScaledProblemToFloatPrecision) {
   std::printf("float: %d iterations, max deviation from double %.2e  res %.2e %.2e %.2e %.2e\n", sol->iterations, dev,
               double(sol->res_stationarity), double(sol->res_equality), double(sol->res_inequality),
               double(sol->res_complementarity));
+  // default_settings<float>() stops at scaled residuals of 1e-5 (stationarity, equality, inequality) and 1e-6
+  // (complementarity). A point whose stationarity residual is r lies within r / lambda_min(H) of the solution
+  // of a strongly convex QP, and random_ocp's stage Hessians have lambda_min >= 0.2 (W W' / nz + 0.2 I):
+  // 1e-5 / 0.2 = 5e-5 at a unit residual scale; the data's own rounding to float (6e-8 relative) moves the
+  // solution by 6e-8 x the KKT conditioning on top. The bound is twice that 5e-5. Not derived: the residual
+  // scale (max(1, |g|, |H z|, |pi|, ...), not printed) and the offset of weakly active rows (the barrier keeps
+  // them ~mu / lambda from their bounds); the last iteration lands below the tolerances (printed above; the
+  // last host-release run: stationarity 1.2e-6, deviation 6.8e-5), so the margin is about 1.5 x.
   EXPECT_LT(dev, 1e-4);
+  // The objective: at a primal-dual point it is off by the duality gap, the sum of lam t over the ~330
+  // inequality and slack sides (each <= 1e-6 x the residual scale), plus the residuals times |z|; 1e-5
+  // relative is the float tolerance. Not derived either (neither the objective nor that scale is printed).
   EXPECT_LT(std::fabs(double(sol->objective) - ref.sol->objective), 1e-5 * std::max(1.0, std::fabs(ref.sol->objective)));
   EXPECT_TRUE(sol->x.back().allFinite());
 }

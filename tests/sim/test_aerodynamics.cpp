@@ -78,9 +78,17 @@ TEST(Aerodynamics, GustAndSeededTurbulence) {
     lag += u * a.air_velocity(t + 1.0)(0);
   }
   const double var = sum2 / n - (sum / n) * (sum / n);
+  // Standard errors over T = 500 s of a process of correlation exp(-|s| / tau), tau = 1 s: the sample standard
+  // deviation sigma sqrt(tau / (2 T)) = 0.063 m/s; the lag-tau autocorrelation sqrt(0.594 tau / T) = 0.034
+  // (Bartlett's formula, its integral for this correlation: 0.594 tau). The bounds are 4.7 and 4.3 of them
+  // (a Monte Carlo of 400 such runs outside the project: 0.063 and 0.035). Sampled every 0.05 s, 20 samples
+  // per correlation time, the continuous formulas hold; the samples fall on draws (every fifth), where the
+  // interpolation changes nothing.
   EXPECT_NEAR(std::sqrt(var), 2.0, 0.3);
   EXPECT_NEAR(lag / n / var, std::exp(-1.0), 0.15);
-  // Continuous in t (interpolated between draws).
+  // Continuous in t (interpolated between draws): a draw's increment has a standard deviation of
+  // sigma sqrt(1 - phi^2) = 0.28 m/s (phi = exp(-kTurbulenceStep / tau)), so a 5-sigma slope is 1.4 m/s per
+  // 0.01 s: 1.4e-7 m/s over 1e-9 s. 1e-6 holds that with 7 x.
   EXPECT_NEAR(a.air_velocity(10.0 + 1e-9)(1), a.air_velocity(10.0)(1), 1e-6);
 }
 

@@ -32,6 +32,27 @@ fs::path temp_dir() {
 
 CliRun rocketsim(const std::string& args) { return rocket::test::run_cli(ROCKETSIM_PATH, args, temp_dir()); }
 
+// The runner's schedule rule on chosen timestamps (period 20 ms, release at 1 s).
+TEST(BenchSchedule, AMissIsAFinishAfterTheNextReleaseAndSkipsToTheNextGridPoint) {
+  constexpr std::int64_t T = 20000000, t0 = 1000000000;
+  const TickSchedule early = next_release(t0, t0 + T / 2, T);  // done within its period
+  EXPECT_FALSE(early.miss);
+  EXPECT_EQ(early.skipped, 0);
+  EXPECT_EQ(early.next, t0 + T);
+  const TickSchedule at = next_release(t0, t0 + T, T);  // done exactly at the next release: not late
+  EXPECT_FALSE(at.miss);
+  EXPECT_EQ(at.next, t0 + T);
+  const TickSchedule just = next_release(t0, t0 + T + 1, T);  // 1 ns late: one period skipped
+  EXPECT_TRUE(just.miss);
+  EXPECT_EQ(just.skipped, 1);
+  EXPECT_EQ(just.next, t0 + 2 * T);
+  const TickSchedule far = next_release(t0, t0 + 5 * T / 2, T);  // 2.5 periods: releases t0 + T, + 2T skipped
+  EXPECT_TRUE(far.miss);
+  EXPECT_EQ(far.skipped, 2);
+  EXPECT_EQ(far.next, t0 + 3 * T);
+  EXPECT_GT(far.next, t0 + 5 * T / 2);  // the next release is never in the past
+}
+
 TEST(BenchStats, QuantileInterpolatesBetweenRanks) {
   std::vector<double> v;
   for (int i = 1; i <= 100; ++i) v.push_back(i);
@@ -147,9 +168,15 @@ TEST(BenchCli, JsonHasTheContractFields) {
   }
   EXPECT_GT(j["solve_us"]["min"].get<double>(), 0.0);
   ASSERT_TRUE(j["deadline_misses"].is_number_integer());
-  // A count of ticks: how many miss their deadline on a shared machine is a figure, not a test.
-  EXPECT_GE(j["deadline_misses"].get<long>(), 0);
-  EXPECT_LE(j["deadline_misses"].get<long>(), j["ticks"].get<long>());
+  ASSERT_TRUE(j["skipped_periods"].is_number_integer());
+  // How many ticks miss their deadline on a shared machine is a figure, not a test; what the counts must
+  // satisfy whatever the timing is (run_bench): a miss is a tick that ends after the next release,
+  // t1 > deadline + period, so it skips (t1 - deadline) / period >= 1 grid periods, and nothing else skips.
+  const long misses = j["deadline_misses"].get<long>();
+  const long skipped = j["skipped_periods"].get<long>();
+  EXPECT_GE(misses, 0);
+  EXPECT_GE(skipped, misses);
+  EXPECT_EQ(misses == 0, skipped == 0);
   long statuses = 0;
   for (const auto& [name, n] : j["status_counts"].items()) statuses += n.get<long>();
   EXPECT_EQ(statuses, 20);
@@ -170,9 +197,29 @@ TEST(BenchCli, OutWritesTheTickCsv) {
   std::string header;
   std::getline(csv, header);
   EXPECT_EQ(header, "tick,flight,t,wake_latency_us,feedback_us,prepare_us,solve_us,work_us,miss,qp_iterations,status");
+  // Each row's miss flag is its timestamps' verdict: work_us is (finish - release) and a miss is a finish
+  // after the next release, work > period. Both are whole nanoseconds and the CSV prints microseconds to
+  // three decimals, so a miss shows work_us >= period_us + 0.001: the cut at + 0.0005 is exact. The JSON's
+  // count is the number of flagged rows.
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const double period_us = j["period_us"].get<double>();
+  EXPECT_DOUBLE_EQ(period_us, 2000.0);  // 500 Hz
   int rows = 0;
-  for (std::string l; std::getline(csv, l);) ++rows;
+  long flagged = 0;
+  for (std::string l; std::getline(csv, l);) {
+    ++rows;
+    std::vector<std::string> fields;
+    std::istringstream in(l);
+    for (std::string f; std::getline(in, f, ',');) fields.push_back(f);
+    ASSERT_EQ(fields.size(), 11U) << l;
+    const double work_us = std::stod(fields[7]);
+    const bool miss = fields[8] == "1";
+    EXPECT_TRUE(fields[8] == "0" || miss) << l;
+    EXPECT_EQ(miss, work_us > period_us + 0.0005) << l;
+    flagged += miss ? 1 : 0;
+  }
   EXPECT_EQ(rows, 5);
+  EXPECT_EQ(flagged, j["deadline_misses"].get<long>());
   EXPECT_TRUE(fs::exists(dir / "summary.json"));
 }
 

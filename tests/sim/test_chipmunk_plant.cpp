@@ -25,8 +25,18 @@ Vec6 state(double x, double y, double alpha, double vx, double vy, double alpha_
 }
 
 TEST(ChipmunkPlant, AgreesWithTheRk4PlantAwayFromTheGround) {
-  // 10 s of a varying command from a tilted, moving start, far above the pad: position within 1 cm and
-  // attitude within 1e-3 rad at every tick (Chipmunk's Euler step errs by about a t kStep / 2).
+  // 10 s of a varying command from a tilted, moving start, far above the pad, compared at every tick.
+  // Chipmunk 7 steps explicit Euler (positions with the old velocities, then velocities with the forces of
+  // the step's start); Rk4Plant at 1 ms errs by < 1e-9 m (test_rk4_plant.cpp). Both hold each command for the period.
+  //   attitude: the angular acceleration -6 F sin(theta) / (m L) depends on the command only, so it is constant
+  //     over each period and Euler's rate is exact; the angle then errs by kStep / 2 x |omega(t) - omega(0)|,
+  //     and |omega(t) - omega(0)| <= integral of 6 F |sin theta| / (m L) dt < 0.42 rad/s for this command
+  //     (0.31 rad/s reached): <= 2.1e-5 rad. Bound: kStep / 2 x 1 rad/s = 5e-5 rad, 2.4 x the derived one.
+  //   position: kStep / 2 x |v(t) - v(0)| from the position update, plus as much again from the velocity's lag
+  //     (the thrust turns with alpha within a period): about kStep x |v(t) - v(0)|. vx goes 2 -> 72 m/s as
+  //     the body tips from 0.3 to 1.4 rad: about 7 mm (a double-precision re-run of both schemes outside the
+  //     project gave 6.5 mm at t = 10 s). 1 cm holds it with 1.5 x; an integrator of first order in the
+  //     period (0.02 s) instead of kStep would err by metres.
   const PlantConfig v = truth();
   ChipmunkPlant chip(v, 2.0);
   Rk4Plant rk4(v, 0.001);
@@ -45,8 +55,8 @@ TEST(ChipmunkPlant, AgreesWithTheRk4PlantAwayFromTheGround) {
     worst_alpha = std::max(worst_alpha, std::abs(chip.state()(gen::kAlpha) - rk4.state()(gen::kAlpha)));
   }
   EXPECT_NEAR(chip.time(), 10.0, 1e-9);
-  EXPECT_LT(worst_position, 0.01);
-  EXPECT_LT(worst_alpha, 1e-3);
+  EXPECT_LT(worst_position, 0.01);                           // [m]
+  EXPECT_LT(worst_alpha, 0.5 * ChipmunkPlant::kStep * 1.0);  // [rad] kStep / 2 x 1 rad/s
   EXPECT_GT(worst_position, 0.0);  // two integrators, not one
   RecordProperty("worst_position_m", std::to_string(worst_position));
   RecordProperty("worst_alpha_rad", std::to_string(worst_alpha));
@@ -61,10 +71,17 @@ TEST(ChipmunkPlant, ContactIsJudgedAtTheVelocityBeforeItsImpulse) {
   ASSERT_TRUE(plant.touchdown().has_value());
   const TouchdownEvent& td = *plant.touchdown();
   const double t_star = std::sqrt(2.0 * y0 / v.gravity);
+  // Explicit Euler under constant g: the velocity is exact at every step (v_n = -g n kStep) and the base
+  // crosses y = 0 kStep / 2 late (y_n = y0 - g kStep^2 n (n - 1) / 2). The contact is found in the step whose
+  // position update crossed; the time is that step's end, the velocity its start's: |t - t*| <= 1.5 kStep,
+  // |vy + g t*| <= 0.5 g kStep. 3 kStep and 3 g kStep also hold a contact found a step late (2.5 kStep,
+  // 1.5 g kStep).
   EXPECT_NEAR(td.t, t_star, 3 * ChipmunkPlant::kStep);
   EXPECT_NEAR(td.state(gen::kVy), -v.gravity * t_star, 3 * v.gravity * ChipmunkPlant::kStep);
+  // The position is the one after that step: below the pad by at most one step's travel, g t* kStep = 1.4 mm
+  // (alpha stays 0: no torque). Bound: two steps' travel, a contact found one step late included.
   EXPECT_LE(td.lowest_point, 0.0);
-  EXPECT_GT(td.lowest_point, -0.01);
+  EXPECT_GT(td.lowest_point, -2.0 * v.gravity * t_star * ChipmunkPlant::kStep);
   ASSERT_TRUE(td.upright.has_value());
   EXPECT_TRUE(*td.upright);  // dropped flat from 10 m, it stays on its base
   EXPECT_EQ(plant.time(), td.t);
@@ -123,7 +140,12 @@ TEST(ChipmunkPlant, FuelBurnsAsOnTheRk4Plant) {
     rk4.advance(Vec2(500.0, 0.0), kPeriod);
   }
   ASSERT_TRUE(chip.fuel_used().has_value());
+  // The mass rate is constant at constant thrust, so both integrate the mass exactly: only the rounding of
+  // 50000 additions to ~30 kg remains (<= 50000 x ulp(30) / 2 = 9e-11 kg).
   EXPECT_NEAR(*chip.fuel_used(), *rk4.fuel_used(), 1e-9);
+  // Explicit Euler errs in height by kStep / 2 x |2 dv - a(0) t| for a smooth acceleration a(t): dv = 36.1 m/s,
+  // a(0) = 500 / 30 - 9.81 = 6.86 m/s^2, t = 5 s: 1.9 mm. A plant that kept the wet mass (its thrust
+  // acceleration 4 % low by the end) would be 3 m off: 1 cm tells the two apart with 5 x on either side.
   EXPECT_NEAR(chip.state()(gen::kY), rk4.state()(gen::kY), 0.01);
   EXPECT_FALSE(ChipmunkPlant(truth(), 2.0).fuel_used().has_value());
 }

@@ -109,7 +109,9 @@ TEST(SimPlant, StepSizeIndependenceToRk4Accuracy) {
   const double d_fine = (manoeuvre(0.001) - manoeuvre(0.0005)).cwiseAbs().maxCoeff();
   EXPECT_LT(d_fine, 1e-9) << "d(1ms, 0.5ms) = " << d_fine;
   // The integrator is fourth order: with steps large enough to be above rounding, halving the step divides
-  // the difference by 16.
+  // the difference by 16. At 20 ms the next term of the error expansion still moves the ratio by several
+  // percent (it is O(h) relative), so the window is order 4 -+ 0.2 (log2 14 = 3.81, log2 18 = 4.17), which
+  // orders 3 and 5 (ratios 8 and 32) miss by far.
   const double d_coarse = (manoeuvre(0.02) - manoeuvre(0.01)).cwiseAbs().maxCoeff();
   const double d_mid = (manoeuvre(0.01) - manoeuvre(0.005)).cwiseAbs().maxCoeff();
   const double ratio = d_coarse / d_mid;
