@@ -175,6 +175,10 @@ FORMULATION_CONSTRAINT_KEYS = (
     "glide_offset",
     "lateral_speed_gain",
     "lateral_speed_min",
+    "braking_gain",
+    "braking_min",
+    "braking_soft_l1",
+    "braking_soft_l2",
     "soft_l1",
     "soft_l2",
     "thrust_floor",
@@ -200,6 +204,10 @@ FORMULATION = Table(
         "glide_offset": NONNEG,  # [m]
         "lateral_speed_gain": NONNEG,  # [1/s]
         "lateral_speed_min": NONNEG,  # [m/s]
+        "braking_gain": NONNEG,  # [1/s]
+        "braking_min": NONNEG,  # [m/s]
+        "braking_soft_l1": NONNEG,
+        "braking_soft_l2": NONNEG,
         "soft_l1": NONNEG,
         "soft_l2": NONNEG,
         "thrust_floor": NONNEG,  # [N]
@@ -261,11 +269,15 @@ def _formulation_defaults(form):
     out["glide_offset"] = form.get("glide_offset", 0.0)
     out["lateral_speed_gain"] = form.get("lateral_speed_gain", 0.0)
     out["lateral_speed_min"] = form.get("lateral_speed_min", 0.0)
+    out["braking_gain"] = form.get("braking_gain", 0.0)
+    out["braking_min"] = form.get("braking_min", 0.0)
     out["soft_l1"] = form.get("soft_l1", DEFAULT_SOFT_WEIGHT)
     out["soft_l2"] = form.get("soft_l2", DEFAULT_SOFT_WEIGHT)
     out["thrust_floor"] = form.get("thrust_floor", 0.0)
     out["input_rate_weight"] = form.get("input_rate_weight", [0.0, 0.0])
     out["fuel_weight"] = form.get("fuel_weight", 0.0)
+    out["braking_soft_l1"] = form.get("braking_soft_l1", out["soft_l1"])
+    out["braking_soft_l2"] = form.get("braking_soft_l2", out["soft_l2"])
     return out
 
 

@@ -2,7 +2,7 @@
 // Generated from codegen/missions/reference.toml by codegen/generate.py. DO NOT EDIT.
 // To change it, edit the mission file or codegen/*.py and run
 // `cmake --build <build> --target regenerate` (docs/adding-a-vehicle.md).
-// inputs-sha256: 5fc867eb47be1aee16aaf6d2553e8c45ed73fab636c82e15bbf783fdfdd84480
+// inputs-sha256: 062e3e5036c6bb40c36894badc468c8f1fc3f8fc0d6d0ae287904b8ecf9891cf
 // (SHA-256 over the mission file bytes and the generator sources codegen/*.py)
 #pragma once
 
@@ -55,6 +55,10 @@ struct FormulationDefaults {
   double glide_offset;          // [m]
   double lateral_speed_gain;    // [1/s] soft rows |vx| <= lateral_speed_gain * y + lateral_speed_min, if > 0
   double lateral_speed_min;     // [m/s]
+  double braking_gain;          // [1/s] soft row vy >= -(braking_gain * y + braking_min), if > 0
+  double braking_min;           // [m/s]
+  double braking_soft_l1;       // L1 penalty on the braking row's slack
+  double braking_soft_l2;       // L2 penalty on the braking row's slack
   double soft_l1;               // L1 penalty on constraint slacks
   double soft_l2;               // L2 penalty on constraint slacks
   double thrust_floor;          // [N] lower thrust bound of the plan (the vehicle's thrust_min if larger)
@@ -112,6 +116,10 @@ inline constexpr FormulationDefaults kPaperFormulation{
     0.0,                                                   // glide_offset
     0.0,                                                   // lateral_speed_gain
     0.0,                                                   // lateral_speed_min
+    0.0,                                                   // braking_gain
+    0.0,                                                   // braking_min
+    1000.0,                                                // braking_soft_l1
+    1000.0,                                                // braking_soft_l2
     1000.0,                                                // soft_l1
     1000.0,                                                // soft_l2
     0.0,                                                   // thrust_floor
@@ -137,6 +145,10 @@ inline constexpr FormulationDefaults kLandingFormulation{
     0.3,                                   // glide_offset
     0.25,                                  // lateral_speed_gain
     0.05,                                  // lateral_speed_min
+    0.0,                                   // braking_gain
+    0.0,                                   // braking_min
+    1000.0,                                // braking_soft_l1
+    100.0,                                 // braking_soft_l2
     1000000.0,                             // soft_l1
     10000.0,                               // soft_l2
     10.0,                                  // thrust_floor

@@ -2,7 +2,7 @@
 // Generated from codegen/missions/reference.toml by codegen/generate.py. DO NOT EDIT.
 // To change it, edit the mission file or codegen/*.py and run
 // `cmake --build <build> --target regenerate` (docs/adding-a-vehicle.md).
-// inputs-sha256: 5fc867eb47be1aee16aaf6d2553e8c45ed73fab636c82e15bbf783fdfdd84480
+// inputs-sha256: 062e3e5036c6bb40c36894badc468c8f1fc3f8fc0d6d0ae287904b8ecf9891cf
 // (SHA-256 over the mission file bytes and the generator sources codegen/*.py)
 #pragma once
 

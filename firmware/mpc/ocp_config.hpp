@@ -37,6 +37,10 @@ struct OcpConfig {
   T glide_offset;                      // [m]
   T lateral_speed_gain;                // [1/s] soft rows |vx| <= lateral_speed_gain * y + lateral_speed_min, if > 0
   T lateral_speed_min;                 // [m/s] (the lateral speed the plan may touch down with)
+  T braking_gain;                      // [1/s] soft row vy >= -(braking_gain * y + braking_min), if > 0 (6 rows)
+  T braking_min;                       // [m/s]
+  T braking_soft_l1;                   // L1 penalty on the braking row's slack (a preference: below soft_l1)
+  T braking_soft_l2;                   // L2 penalty on the braking row's slack
   T soft_l1;                           // L1 weight on every constraint slack
   T soft_l2;                           // L2 weight on every constraint slack
   T thrust_floor;                      // [N] lower thrust bound of the plan (vehicle.thrust_min if larger)
@@ -47,6 +51,7 @@ struct OcpConfig {
   T pad_x() const { return state_reference[gen::kX]; }
   bool glide_slope_enabled() const { return glide_slope > T(0); }
   bool lateral_speed_enabled() const { return lateral_speed_gain > T(0); }
+  bool braking_enabled() const { return braking_gain > T(0); }
   T hover_thrust() const { return vehicle.mass * vehicle.gravity; }  // [N]
 };
 

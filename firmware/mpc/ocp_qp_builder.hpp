@@ -83,7 +83,7 @@ void set_constant_terms(const OcpConfig<T>& c, qp::OcpQpData<T, typename Dims::Q
     static_assert(Dims::nbx == 0, "unknown state-bound layout");
   }
 
-  if constexpr (Dims::ng == 3 || Dims::ng == 5) {  // landing: sink rate, glide-slope cone; 5: lateral speed
+  if constexpr (Dims::ng == 3 || Dims::ng == 5 || Dims::ng == 6) {  // landing: sink rate, glide-slope cone; 5: lateral speed; 6: braking
     for (int i = 0; i < Dims::ng; ++i) d.soft_g[static_cast<std::size_t>(i)] = true;
     const T xp = c.pad_x();
     for (int k = 0; k <= N; ++k) {
@@ -107,7 +107,7 @@ void set_constant_terms(const OcpConfig<T>& c, qp::OcpQpData<T, typename Dims::Q
         d.ug[sk][1] = c.glide_offset + xp;
         d.ug[sk][2] = c.glide_offset - xp;
       }
-      if constexpr (Dims::ng == 5) {
+      if constexpr (Dims::ng >= 5) {
         // rows 3, 4: +-vx - gain * y <= lateral_speed_min
         d.C[sk](3, gen::kVx) = T(1);
         d.C[sk](3, gen::kY) = -c.lateral_speed_gain;
@@ -115,10 +115,23 @@ void set_constant_terms(const OcpConfig<T>& c, qp::OcpQpData<T, typename Dims::Q
         d.C[sk](4, gen::kY) = -c.lateral_speed_gain;
         if (active && c.lateral_speed_enabled()) d.ug[sk][3] = d.ug[sk][4] = c.lateral_speed_min;
       }
+      if constexpr (Dims::ng == 6) {
+        // row 5: vy + braking_gain * y >= -braking_min (a chord under the stopping curve vy = -sqrt(2 a y))
+        d.C[sk](5, gen::kVy) = T(1);
+        d.C[sk](5, gen::kY) = c.braking_gain;
+        if (active && c.braking_enabled()) d.lg[sk][5] = -c.braking_min;
+      }
       d.Zl_g[sk].setConstant(c.soft_l2);
       d.Zu_g[sk].setConstant(c.soft_l2);
       d.zl_g[sk].setConstant(c.soft_l1);
       d.zu_g[sk].setConstant(c.soft_l1);
+      if constexpr (Dims::ng == 6) {
+        // A preference, not a safety bound: from a state already past the chord the row cannot hold over the
+        // first nodes, and an exact-penalty weight (soft_l1) would then rank its violation above every other
+        // term of the plan (attitude included).
+        d.zl_g[sk][5] = d.zu_g[sk][5] = c.braking_soft_l1;
+        d.Zl_g[sk][5] = d.Zu_g[sk][5] = c.braking_soft_l2;
+      }
     }
   } else {
     static_assert(Dims::ng == 0, "unknown general-constraint layout");

@@ -68,6 +68,10 @@ struct FormulationConfig {
   double glide_offset = 0.0;          // [m]
   double lateral_speed_gain = 0.0;    // [1/s] soft limit (active if > 0) |vx| <= lateral_speed_gain * y + lateral_speed_min
   double lateral_speed_min = 0.0;     // [m/s]
+  double braking_gain = 0.0;          // [1/s] soft row (active if > 0) vy >= -(braking_gain * y + braking_min)
+  double braking_min = 0.0;           // [m/s]
+  double braking_soft_l1 = 0.0;       // L1 penalty on the braking row's slack
+  double braking_soft_l2 = 0.0;       // L2 penalty on the braking row's slack
   double soft_l1 = 0.0;               // L1 penalty on constraint slacks
   double soft_l2 = 0.0;               // L2 penalty on constraint slacks
   double thrust_floor = 0.0;          // [N] lower thrust bound of the plan (vehicle thrust_min if larger)

@@ -121,6 +121,10 @@ void visit_fields(Self& c, V&& v) {
   v("glide_offset", c.glide_offset, at_least(0.0));
   v("lateral_speed_gain", c.lateral_speed_gain, at_least(0.0));
   v("lateral_speed_min", c.lateral_speed_min, at_least(0.0));
+  v("braking_gain", c.braking_gain, at_least(0.0));
+  v("braking_min", c.braking_min, at_least(0.0));
+  v("braking_soft_l1", c.braking_soft_l1, at_least(0.0));
+  v("braking_soft_l2", c.braking_soft_l2, at_least(0.0));
   v("soft_l1", c.soft_l1, at_least(0.0));
   v("soft_l2", c.soft_l2, at_least(0.0));
   v("thrust_floor", c.thrust_floor, at_least(0.0));  // and < vehicle.thrust_max (checked in validate)

@@ -88,6 +88,37 @@ TEST(OcpQpBuilder, LateralSpeedRowsBoundVxByHeight) {
   }
 }
 
+// The braking row (6 general rows): vy + gain y >= -min, at y = 100 m with gain 0.13, min 16: vy >= -29 m/s.
+using BrakingDims = OcpDims<Dims::horizon, Dims::substeps, kLandingStateBounds, 6>;
+using BrakingQpData = qp::OcpQpData<double, BrakingDims::Qp>;
+
+TEST(OcpQpBuilder, BrakingRowBoundsTheSinkRateByHeight) {
+  OcpConfig<double> c = landing_config<double>();
+  c.braking_gain = 0.13;
+  c.braking_min = 16.0;
+  static BrakingQpData d;
+  set_constant_terms<double, BrakingDims>(c, d);
+  Eigen::Matrix<double, BrakingDims::nx, 1> x = Eigen::Matrix<double, BrakingDims::nx, 1>::Zero();
+  x[gen::kY] = 100.0;
+  for (const double vy : {-28.9, -29.1}) {
+    x[gen::kVy] = vy;
+    const double row = (d.C[5] * x)[5];
+    EXPECT_EQ(row >= d.lg[5][5], vy >= -29.0) << "vy " << vy;
+  }
+  EXPECT_FALSE(std::isfinite(d.lg[0][5])) << "x_0 is data: no row";
+  EXPECT_FALSE(std::isfinite(d.ug[5][5])) << "a lower bound only";
+  for (int k = 1; k <= BrakingDims::horizon; ++k) {  // the other rows as with 5
+    const auto sk = static_cast<std::size_t>(k);
+    EXPECT_EQ(d.lg[sk][0], -c.sink_rate_min) << "node " << k;
+    EXPECT_EQ(d.ug[sk][3], c.lateral_speed_min) << "node " << k;
+  }
+  c.braking_gain = 0.0;  // off
+  set_constant_terms<double, BrakingDims>(c, d);
+  for (int k = 0; k <= BrakingDims::horizon; ++k) {
+    EXPECT_FALSE(std::isfinite(d.lg[static_cast<std::size_t>(k)][5])) << "node " << k;
+  }
+}
+
 TEST(OcpQpBuilder, PaperFormulationHasNoThrustFloor) {
   const OcpConfig<double> c = paper_config<double>();
   EXPECT_EQ(c.thrust_floor, 0.0);
