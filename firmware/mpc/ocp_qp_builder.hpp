@@ -115,20 +115,18 @@ void set_constant_terms(const OcpConfig<T>& c, qp::OcpQpData<T, typename Dims::Q
         d.C[sk](4, gen::kY) = -c.lateral_speed_gain;
         if (active && c.lateral_speed_enabled()) d.ug[sk][3] = d.ug[sk][4] = c.lateral_speed_min;
       }
-      if constexpr (Dims::ng == 6) {
-        // row 5: vy + braking_gain * y >= -braking_min (a chord under the stopping curve vy = -sqrt(2 a y))
-        d.C[sk](5, gen::kVy) = T(1);
-        d.C[sk](5, gen::kY) = c.braking_gain;
-        if (active && c.braking_enabled()) d.lg[sk][5] = -c.braking_min;
-      }
       d.Zl_g[sk].setConstant(c.soft_l2);
       d.Zu_g[sk].setConstant(c.soft_l2);
       d.zl_g[sk].setConstant(c.soft_l1);
       d.zu_g[sk].setConstant(c.soft_l1);
       if constexpr (Dims::ng == 6) {
-        // A preference, not a safety bound: from a state already past the chord the row cannot hold over the
+        // row 5: vy + braking_gain * y >= -braking_min (a speed cap that tightens with height), with its own
+        // penalties: a preference, not a safety bound. From a state already past it the row cannot hold over the
         // first nodes, and an exact-penalty weight (soft_l1) would then rank its violation above every other
         // term of the plan (attitude included).
+        d.C[sk](5, gen::kVy) = T(1);
+        d.C[sk](5, gen::kY) = c.braking_gain;
+        if (active && c.braking_enabled()) d.lg[sk][5] = -c.braking_min;
         d.zl_g[sk][5] = d.zu_g[sk][5] = c.braking_soft_l1;
         d.Zl_g[sk][5] = d.Zu_g[sk][5] = c.braking_soft_l2;
       }

@@ -29,7 +29,6 @@ target_compile_options(rocket_target_board INTERFACE -fstack-usage -fcallgraph-i
 add_library(rocket_target_controller OBJECT common/target_controller.cpp)
 target_link_libraries(rocket_target_controller PRIVATE rocket_target_board)
 
-
 # Proof tests of every target ELF: no heap / exception / RTTI machinery (on bare metal the linked ELF;
 # on Linux the program's own objects, since static glibc carries malloc for itself), footprint budgets.
 # A function (global): tests/targets/ calls it for the test images.
@@ -38,19 +37,14 @@ function(rocket_target_checks tgt)
   if(ROCKET_TARGET_BOARD STREQUAL "mps2")
     set(_nm arm-none-eabi-nm)
     set(_objdump arm-none-eabi-objdump)
-    set(_size arm-none-eabi-size)
-  else()
-    set(_nm aarch64-linux-gnu-nm)
-    set(_objdump aarch64-linux-gnu-objdump)
-    set(_size aarch64-linux-gnu-size)
-  endif()
-  if(ROCKET_TARGET_BOARD STREQUAL "mps2")
     add_test(NAME ${tgt}_no_heap COMMAND ${_tools}/check-no-heap.sh ${_objdump} ${_nm} $<TARGET_FILE:${tgt}>
              $<TARGET_OBJECTS:${tgt}> $<TARGET_OBJECTS:rocket_target_controller>)
-    add_test(NAME ${tgt}_footprint COMMAND ${_tools}/check-footprint.sh ${_size} $<TARGET_FILE:${tgt}>
+    add_test(NAME ${tgt}_footprint COMMAND ${_tools}/check-footprint.sh arm-none-eabi-size $<TARGET_FILE:${tgt}>
              ${ROCKET_TEXT_BUDGET} ${ROCKET_RAM_BUDGET})
     set_tests_properties(${tgt}_footprint PROPERTIES LABELS target)
   else()
+    set(_nm aarch64-linux-gnu-nm)
+    set(_objdump aarch64-linux-gnu-objdump)
     add_test(NAME ${tgt}_no_heap COMMAND ${_tools}/check-no-heap.sh ${_objdump} ${_nm} -
              $<TARGET_OBJECTS:${tgt}> $<TARGET_OBJECTS:rocket_target_controller>)
   endif()
