@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Renders docs/figures.md from the results scripts/figures.sh saved (JSON of rocketsim simulate, optimal,
-montecarlo and verify; the text summary of bench/full_sqp_cold_starts). Every number on the page comes from
-those files; a result that was not run is reported as not run.
+montecarlo, verify and bench, of scripts/callgrind-tick.sh and scripts/microbench_summary.py; the text summary
+of bench/full_sqp_cold_starts). Every number on the page comes from those files; a result that was not run is
+reported as not run.
 
 Usage: scripts/figures.py RESULTS_DIR [--out FILE]   (default: print to stdout)
 """
@@ -82,6 +83,26 @@ def landing_section(d, opt):
     return lines
 
 
+def paper_section(d):
+    lines = ["## The seed paper's formulation", "",
+             "`rocketsim simulate --controller paper --json`: the seed paper's problem as printed (N = 5 intervals "
+             "of 0.02 s, input bounds only; `docs/results.md`), same start, plant and rate.", ""]
+    if d is None:
+        return lines + ["Not run.", ""]
+    td = d.get("touchdown") or {}
+    rows = [
+        ["outcome", d.get("outcome")],
+        ["touchdown t [s]", fmt(td.get("t"))],
+        ["touchdown x − x_pad, vx, vy, α", f"{fmt(td.get('x_err'))} m, {fmt(td.get('vx'))} m/s, "
+         f"{fmt(td.get('vy'))} m/s, {fmt(td.get('alpha'))} rad"],
+        ["thrust impulse ∫F dt [N s]", fmt(d.get("fuel_impulse"))],
+        ["status counts", ", ".join(f"{k} {v}" for k, v in (d.get("status_counts") or {}).items() if v)],
+    ]
+    lines += table(rows, ["figure", "value"])
+    lines += ["", "![The seed paper's formulation](figures/paper-trajectory.png)", ""]
+    return lines
+
+
 def optimal_section(opt):
     lines = ["## Fuel-optimal reference", "",
              "`rocketsim optimal --json`: the open-loop optimum from the reference start with the flight "
@@ -159,6 +180,70 @@ def cold_start_section(path):
     return lines + table(rows, ["figure", "value", "target"]) + [""]
 
 
+def closed_loop_section(d):
+    lines = ["## Closed loop against Ipopt every tick", "",
+             "`rocketsim verify --samples 1 --random 0 --closed-loop --json`: the reference landing flown by `rti` "
+             "and by `ipopt` (the same formulation solved to convergence by Ipopt at every tick).", ""]
+    cl = (d or {}).get("closed_loop")
+    if not cl:
+        return lines + ["Not run.", ""]
+    dev = cl.get("max_position_deviation")
+    ip = cl.get("ipopt_iterations") or {}
+    rows = [["outcomes: rti, ipopt", f"{cl.get('rti_outcome')}, {cl.get('ipopt_outcome')}", ""],
+            ["largest position deviation [m], at t [s]", f"{fmt(dev)}, {fmt(cl.get('max_deviation_t'))}",
+             "≤ 0.5 m: " + met(dev is not None and dev <= 0.5)],
+            ["Ipopt iterations per tick: median, max", f"{fmt(ip.get('median'))}, {fmt(ip.get('max'))}", ""],
+            ["step time median: ipopt / rti", f"{fmt(cl.get('median_ratio'))}×", "wall clock, this machine"]]
+    return lines + table(rows, ["figure", "value", "target"]) + [""]
+
+
+def performance_section(callgrind, micro, bench):
+    lines = ["## Performance", "",
+             "The groups of `docs/performance.md` (targets and method there): instructions per tick "
+             "(`scripts/callgrind-tick.sh --twice --json`, the reference landing, machine independent), the "
+             "microbenchmarks (`rocket_microbench`, medians of 5 repetitions, summarised by "
+             "`scripts/microbench_summary.py`) and the real-time loop (`rocketsim bench --ticks 3000`, idle, "
+             "default scheduler).", ""]
+    rows = []
+    if callgrind:
+        ipt = callgrind.get("instructions_per_tick") or {}
+        rows.append(["instructions per tick: median, p99, max", f"{fmt(ipt.get('median'))}, {fmt(ipt.get('p99'))}, "
+                     f"{fmt(ipt.get('max'))}", "second run identical: " + fmt(callgrind.get("identical_second_run"))])
+    else:
+        rows.append(["instructions per tick", "not run", ""])
+    if micro:
+        def mrow(name, key, unit, limit, better="le"):
+            v = micro.get(key)
+            if v is None:
+                rows.append([name, "not measured", ""])
+                return
+            ok = v <= limit if better == "le" else v >= limit
+            rows.append([name, f"{fmt(v)}{unit}", f"{'≤' if better == 'le' else '≥'} {fmt(limit)}{unit}: " + met(ok)])
+        mrow("time per IPM iteration, f64 [µs]", "f64_ipm_iter_us", "", 86.0)
+        mrow("Riccati factorization, f64 [µs]", "f64_riccati_us", "", 48.0)
+        mrow("scaling exponent of the RTI tick in N", "exp_tick", "", 1.1)
+        mrow("Ipopt's slowest solve / median RTI tick", "ipopt_ratio_vs_median_tick", "×", 100.0, better="ge")
+        ticks = micro.get("f64_rti_tick_us") or {}
+        if ticks:
+            rows.append(["RTI tick on the samples t = 2, 10, 20 s [µs]",
+                         ", ".join(fmt(ticks[k]) for k in sorted(ticks, key=float)), "wall clock, this machine"])
+    else:
+        rows.append(["microbenchmarks", "not run", ""])
+    if bench:
+        s = bench.get("solve_us") or {}
+        f = bench.get("feedback_us") or {}
+        rows.append(["real-time loop: tick median, p99, max [µs]", f"{fmt(s.get('median'))}, {fmt(s.get('p99'))}, "
+                     f"{fmt(s.get('max'))}", "median ≤ 500 µs, max ≤ 2 ms: "
+                     + met(s.get("median", 1e9) <= 500.0 and s.get("max", 1e9) <= 2000.0)])
+        rows.append(["real-time loop: feedback median, p99, max [µs]",
+                     f"{fmt(f.get('median'))}, {fmt(f.get('p99'))}, {fmt(f.get('max'))}", "wall clock, this machine"])
+        rows.append(["real-time loop: ticks, deadline misses", f"{fmt(bench.get('ticks'))}, "
+                     f"{fmt(bench.get('deadline_misses'))}", ""])
+    else:
+        rows.append(["real-time loop", "not run", ""])
+    return lines + table(rows, ["figure", "value", "target"]) + [""]
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("results", type=Path)
@@ -171,15 +256,19 @@ def main():
              f"Revision {machine.get('revision', '?')}, {machine.get('date', '?')}, "
              f"{machine.get('cpu', '?')} ({machine.get('cores', '?')} cores, load average at the start "
              f"{machine.get('loadavg_start', '?')}); {machine.get('runs', '?')} runs per campaign."
-             + (" Quick run: the campaigns, the verification and the cold starts were not run."
+             + (" Quick run: the campaigns, the verification, the cold starts and the performance groups were not run."
                 if machine.get("quick") else ""),
              "Times are wall clock on this machine, comparable only within one run of the script.", ""]
     lines += landing_section(load(a.results / "landing.json"), opt)
+    lines += paper_section(load(a.results / "paper.json"))
     lines += optimal_section(opt)
     lines += campaign_section(a.results, [("nominal", 100.0), ("stretch", None), ("stretch-random", 99.0),
                                           ("noise", None), ("mass", 100.0), ("wind", None)])
     lines += verify_section(load(a.results / "verify.json"))
+    lines += closed_loop_section(load(a.results / "verify-closed-loop.json"))
     lines += cold_start_section(a.results / "full_sqp_cold_starts.txt")
+    lines += performance_section(load(a.results / "callgrind.json"), load(a.results / "micro.json"),
+                                 load(a.results / "bench-idle.json"))
     text = "\n".join(lines).rstrip() + "\n"
     if a.out:
         a.out.write_text(text)

@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
-# Writes docs/figures.md, the one page of current figures: flies the reference landing (rti, RK4 plant),
-# solves the open-loop fuel-optimal reference, runs the Monte Carlo campaigns, the verification against Ipopt
-# and the full-mode SQP cold starts, saves each run's JSON (or text) in OUT_DIR and renders the page from
-# them with scripts/figures.py (so no figure is typed by hand). The reference landing's plots go to
-# docs/figures/.
+# Writes docs/figures.md, the one page of current figures: flies the reference landing (rti, RK4 plant) and
+# the seed paper's formulation (paper), solves the open-loop fuel-optimal reference, runs the Monte Carlo
+# campaigns, the verification against Ipopt (samples, then the closed loop against Ipopt every tick), the
+# full-mode SQP cold starts and the performance groups of docs/performance.md (instructions per tick, the
+# microbenchmarks, the real-time loop idle), saves each run's JSON (or text) in OUT_DIR and renders the page
+# from them with scripts/figures.py (so no figure is typed by hand). The landings' plots go to docs/figures/.
+# The whole run takes about 40 minutes on 2 cores; start it on an otherwise idle machine (the page records
+# the load average).
 #
 # Usage: scripts/figures.sh [--quick]
-#   --quick   the reference landing and the fuel-optimal reference only (seconds); the page says what it skipped
+#   --quick   the two landings and the fuel-optimal reference only (seconds); the page says what it skipped
 # Environment: ROCKETSIM=path  use this rocketsim and skip the build
 #              RUNS=N          runs per campaign (default 200)
 #              OUT_DIR=dir     where the raw results go (default build/host-release/figures; not committed)
@@ -18,7 +21,7 @@ quick=0
 for a in "$@"; do
   case "$a" in
     --quick) quick=1 ;;
-    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
     *) echo "figures: unknown argument '$a' (expected --quick)" >&2; exit 2 ;;
   esac
 done
@@ -27,14 +30,15 @@ build=build/host-release
 if [ -z "${ROCKETSIM:-}" ]; then
   scripts/install-deps.sh host
   cmake --preset host-release >/dev/null
-  cmake --build --preset host-release --target rocketsim full_sqp_cold_starts
+  cmake --build --preset host-release --target rocketsim full_sqp_cold_starts rocket_microbench \
+    rocket_callgrind_tick
   ROCKETSIM=$build/host_sim/rocketsim
 fi
 PYTHON=${PYTHON:-/usr/bin/python3}
 RUNS=${RUNS:-200}
 OUT_DIR=${OUT_DIR:-$build/figures}
 mkdir -p "$OUT_DIR" docs/figures
-rm -f "$OUT_DIR"/*.json "$OUT_DIR"/*.txt
+rm -f "$OUT_DIR"/*.json "$OUT_DIR"/*.txt "$OUT_DIR"/*.md
 
 # What the machine was doing: figures of time are only comparable within one run of this script.
 {
@@ -53,6 +57,11 @@ echo "figures: reference landing" >&2
 "$ROCKETSIM" simulate --json --quiet --out "$OUT_DIR/landing" > "$OUT_DIR/landing.json"
 for f in trajectory panels; do  # (solve_time.png: wall clock, differs per run)
   [ -f "$OUT_DIR/landing/$f.png" ] && cp "$OUT_DIR/landing/$f.png" "docs/figures/landing-$f.png"
+done
+echo "figures: the seed paper's formulation" >&2
+"$ROCKETSIM" simulate --controller paper --json --quiet --out "$OUT_DIR/paper" > "$OUT_DIR/paper.json"
+for f in trajectory panels; do
+  [ -f "$OUT_DIR/paper/$f.png" ] && cp "$OUT_DIR/paper/$f.png" "docs/figures/paper-$f.png"
 done
 echo "figures: fuel-optimal reference" >&2
 "$ROCKETSIM" optimal --json --quiet > "$OUT_DIR/optimal.json"
@@ -74,6 +83,18 @@ if [ $quick = 0 ]; then
   "$ROCKETSIM" verify --json --quiet > "$OUT_DIR/verify.json"
   echo "figures: full-mode SQP cold starts" >&2
   "$build/bench/full_sqp_cold_starts" 200 7 200 > "$OUT_DIR/full_sqp_cold_starts.txt"
+  echo "figures: closed loop against Ipopt every tick (about 10 minutes)" >&2
+  "$ROCKETSIM" verify --samples 1 --random 0 --closed-loop --json --quiet > "$OUT_DIR/verify-closed-loop.json"
+  # Performance (docs/performance.md): one group at a time, nothing else of this script running.
+  echo "figures: instructions per tick (callgrind, twice)" >&2
+  BUILD_DIR=$build scripts/callgrind-tick.sh --twice --json > "$OUT_DIR/callgrind.json"
+  echo "figures: microbenchmarks" >&2
+  "$build/host_sim/microbench/rocket_microbench" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+    --benchmark_out="$OUT_DIR/micro-raw.json" --benchmark_out_format=json > /dev/null 2>&1
+  "$PYTHON" scripts/microbench_summary.py --json "$OUT_DIR/micro.json" "$OUT_DIR/micro-raw.json" \
+    > "$OUT_DIR/micro-summary.md"
+  echo "figures: real-time loop, idle (3000 ticks at 50 Hz)" >&2
+  "$ROCKETSIM" bench --ticks 3000 --rate 50 --json --quiet > "$OUT_DIR/bench-idle.json"
 fi
 
 "$PYTHON" scripts/figures.py "$OUT_DIR" --out docs/figures.md

@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Summary tables (markdown) of a rocket_microbench JSON file (scripts/bench.sh micro; docs/performance.md).
 
-Usage: microbench_summary.py [--cpu] [--isa ISA] MICRO.json
+Usage: microbench_summary.py [--cpu] [--isa ISA] [--json FILE] MICRO.json
   --cpu      CPU time instead of wall time throughout
+  --json FILE  also write the figures of the targets table as one JSON object (scripts/figures.py reads it)
   --isa ISA  instruction set of the flop bound: scalar, sse2, avx, avx2, avx512 (default: the build's, from
              the "isa" the benchmark records in its JSON context; avx2 when it records none)
 
@@ -113,6 +114,7 @@ def fit_slope(xs, ys):
 def main(argv):
     global TIME_FIELD
     isa_option = None
+    json_out = None
     paths = []
     args = list(argv)
     while args:
@@ -125,6 +127,11 @@ def main(argv):
                 print(f"--isa: one of {', '.join(DOUBLES_PER_VECTOR)} (got '{value}')", file=sys.stderr)
                 return 2
             isa_option = value
+        elif a == "--json" or a.startswith("--json="):
+            json_out = a.split("=", 1)[1] if "=" in a else (args.pop(0) if args else "")
+            if not json_out:
+                print("--json: a file name", file=sys.stderr)
+                return 2
         else:
             paths.append(a)
     if len(paths) != 1:
@@ -326,7 +333,7 @@ def main(argv):
         print()
 
     # Targets.
-    print("Targets (issue 6):")
+    print("Targets (docs/performance.md):")
     print()
     print("| target | measured | met |")
     print("|---|---:|---|")
@@ -345,6 +352,16 @@ def main(argv):
     row("scaling exponent of 10 IPM iterations <= 1.1", results.get("exp_ipm10"), 1.1, "{:.3f}")
     row("Ipopt worst solve / median RTI tick >= 100", results.get("ipopt_ratio_vs_median_tick"), 100.0, "{:.0f}x",
         better="ge")
+    if json_out:
+        results["time_field"] = TIME_FIELD
+        results["isa"] = isa
+        results["f64_rti_tick_us"] = {str(t): to_us(get(f"f64/rti_tick/t:{t}"))
+                                      for t in (2, 10, 20) if get(f"f64/rti_tick/t:{t}")}
+        results["context"] = {k: ctx.get(k) for k in ("cpu_model", "num_cpus", "isa", "date", "load_avg")}
+        with open(json_out, "w", encoding="utf-8") as f:
+            json.dump({k: (None if isinstance(v, float) and v != v else v) for k, v in results.items()}, f,
+                      indent=2)
+            f.write("\n")
     return 0
 
 

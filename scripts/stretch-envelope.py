@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Closed-loop landings from the stretch envelope of docs/cli.md (starts below 700 m), the figures of
-docs/results.md, "The stretch envelope".
+"""Closed-loop landings from the stretch envelope of docs/cli.md (starts below 700 m), a by-hand companion of
+the `stretch` campaign (docs/results.md, "The stretch envelope").
 
 Per start height y0 (default 300, 400, 500 and 600 m): ten fixed starts (the corners of the x, alpha, vx,
 vy, alpha_rate box that the envelope test flies, their two low-and-falling mirror images, the centre and
