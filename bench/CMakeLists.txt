@@ -6,17 +6,10 @@ if(ROCKET_SANITIZE)
   return()
 endif()
 
-# The IPM and the Riccati recursion on the test problems of tests/qp (Release): the project flags, plus an
-# AVX2/FMA build for comparison with AVX2-tuned solvers.
+# The IPM and the Riccati recursion on the test problems of tests/qp (Release, the project's host flags:
+# cmake/HostArch.cmake).
 add_executable(qp_timing qp_timing_main.cpp)
 target_link_libraries(qp_timing PRIVATE rocket_warnings rocket_firmware)
-include(CheckCXXCompilerFlag)
-check_cxx_compiler_flag("-mavx2 -mfma" ROCKET_QP_HAVE_AVX2)
-if(ROCKET_QP_HAVE_AVX2)
-  add_executable(qp_timing_avx2 qp_timing_main.cpp)
-  target_link_libraries(qp_timing_avx2 PRIVATE rocket_warnings rocket_firmware)
-  target_compile_options(qp_timing_avx2 PRIVATE -mavx2 -mfma)
-endif()
 
 # Full-mode SQP cold starts across the landing envelope (docs/design.md, "The SQP").
 add_executable(full_sqp_cold_starts full_sqp_cold_starts.cpp)

@@ -3,7 +3,8 @@
 // these sizes). It is not the flight QP, mpc::LandingOcpDims::Qp (nx = 8 with the previous inputs, NG = 5),
 // whose Riccati factorization, IPM iterations and solves rocket_microbench times (docs/performance.md). Not a
 // test: prints time per Riccati factorization + solve, per IPM iteration and per solve (cold and warm), and
-// iteration counts. Build in Release (-O3) for meaningful numbers.
+// iteration counts, and the solver's and solution's sizeof for both the test QP and the flight QP. Build in
+// Release (-O3) for meaningful numbers.
 //   qp_timing [repetitions]
 #include <algorithm>
 #include <chrono>
@@ -12,6 +13,7 @@
 #include <memory>
 #include <vector>
 
+#include "firmware/mpc/ocp_dims.hpp"
 #include "firmware/qp/ipm.hpp"
 #include "firmware/qp/qp_dims.hpp"
 #include "firmware/qp/riccati.hpp"
@@ -51,6 +53,11 @@ int main(int argc, char** argv) {
               Dims::horizon, Dims::nbx, Dims::ng);
   std::printf("sizeof(OcpQpIpm<double>) = %zu bytes, sizeof(OcpQpSolution<double>) = %zu bytes\n",
               sizeof(OcpQpIpm<double, Dims>), sizeof(OcpQpSolution<double, Dims>));
+  using FlightQp = rocket::mpc::LandingOcpDims::Qp;
+  std::printf("flight QP nx=%d nu=%d N=%d nbx=%d ng=%d: sizeof(OcpQpIpm<double>) = %zu bytes, "
+              "sizeof(OcpQpSolution<double>) = %zu bytes\n",
+              FlightQp::nx, FlightQp::nu, FlightQp::horizon, FlightQp::nbx, FlightQp::ng,
+              sizeof(OcpQpIpm<double, FlightQp>), sizeof(OcpQpSolution<double, FlightQp>));
 
   // ---- Riccati alone (equality-constrained part of the landing QP)
   {

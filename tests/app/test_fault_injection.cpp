@@ -260,7 +260,9 @@ TEST_F(Faults, RunOfFailuresReachesTheSafeLawAndTheReinitializationIsSpreadOverT
                                       : i + 1 < to_safe_law ? ControllerStatus::PreviousPlan
                                                             : ControllerStatus::SafeLaw;
     EXPECT_EQ(o.status, expected) << "tick " << i << ": " << to_string(o.status);
-    if (i + 1 > to_safe_law) EXPECT_TRUE(o.telemetry.reinitializing) << "tick " << i;
+    if (i + 1 > to_safe_law) {
+      EXPECT_TRUE(o.telemetry.reinitializing) << "tick " << i;
+    }
   }
   script.fault = QpFault::None;
   // Re-initializing: the safe law flies, each preparation takes its share of the SQP iterations.
