@@ -286,7 +286,7 @@ class SqpSolver {
                                               std::fmax(settings_.full_qp_tolerance, T(0.01) * stats_.kkt))
                                   : settings_.qp.tol_stationarity;
       qp::QpStatus qs = solve_qp(x0, cap, qp_tol, budget, !newton, newton ? settings_.newton_qp_inertia_shift : T(0));
-      if (newton && !convex_solution(qs)) {
+      if (newton && !(qs == qp::QpStatus::Solved && convex_solution(qs))) {
         // The unmodified Hessian is not positive definite on the null space of the dynamics here:
         // shift its diagonal by delta, 10 delta, ... (inertia correction), then project stage-wise.
         // The first shift is a third of the last one that worked (Ipopt's rule), at least inertia_shift.
@@ -602,7 +602,10 @@ class SqpSolver {
     for (int bt = 0; bt <= settings_.max_backtracks; ++bt) {
       trial(alpha);
       const T phi = nlp_objective(xt_, ut_) + trial_defects_l1();
-      if (std::isfinite(phi) && (phi <= phi0 - settings_.armijo * alpha * std::fmax(predicted, T(0)) + noise)) return true;
+      // Armijo on the merit; within round-off of phi0 only where the model itself predicts no more than
+      // round-off (near a solution): elsewhere a step that far short of the decrease is no step.
+      const T slack = predicted <= noise ? noise : T(0);
+      if (std::isfinite(phi) && (phi <= phi0 - settings_.armijo * alpha * std::fmax(predicted, T(0)) + slack)) return true;
       alpha *= settings_.backtrack;
     }
     return false;

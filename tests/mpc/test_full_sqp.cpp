@@ -189,5 +189,20 @@ TEST(FullSqpEnvelope, ColdStartsReachTheKktToleranceAtEveryEnvelopeStart) {
   }
 }
 
+// A cold start (random envelope point seed7_84 of bench/full_sqp_cold_starts, rounded) where the exact-Hessian
+// step is no descent direction of the merit: the line search used to take it at a step of 2^-20, accepted only
+// by the merit's round-off allowance, and repeat the same iteration (stopped at KKT 1.4e-6 after 200). The
+// allowance now applies only where the model predicts no more than round-off, so the iteration falls back to
+// the Gauss-Newton step and converges (142 iterations).
+TEST(FullSqpEnvelope, NoStepIsTakenOnTheMeritsRoundOffAllowanceAlone) {
+  const Solver::State x0 =
+      Solver::Model::augment(test::envelope_state(262.17, 772.99, 0.158, -0.87, -28.01, 0.075), model::Input<T>::Zero());
+  auto full = std::make_unique<Solver>();
+  full->configure(landing_config<T>(), SqpSettings<T>{});
+  full->cold_start(x0);
+  const SqpStatus status = full->solve(x0, 200);
+  EXPECT_EQ(status, SqpStatus::Solved) << "KKT " << full->stats().kkt << " after " << full->stats().sqp_iterations;
+}
+
 }  // namespace
 }  // namespace rocket::mpc
