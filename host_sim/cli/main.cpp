@@ -3,6 +3,7 @@
 // one-line error on stderr naming the option, file or key.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <iostream>
@@ -29,6 +30,16 @@ namespace {
 
 using rocket::sim::cli::CommandError;
 using rocket::sim::cli::ExitCode;
+
+// A finite number (CLI11's PositiveNumber, NonNegativeNumber and Range let NaN through: every comparison with it
+// is false). Checked before the range validator that follows it.
+const CLI::Validator kFinite(
+    [](std::string& value) -> std::string {
+      double v = 0.0;
+      if (!CLI::detail::lexical_cast(value, v) || !std::isfinite(v)) return "expected a finite number, got '" + value + "'";
+      return "";
+    },
+    "FINITE");
 
 // One line: newlines of library messages become "; ".
 std::string one_line(std::string s) {
@@ -92,7 +103,7 @@ int main(int argc, char** argv) {
   CLI::Option* t_max_opt =
       simulate->add_option("--t-max", t_max, "simulated time limit [s] (default: simulation.t_max)")
           ->type_name("SECONDS")
-          ->check(CLI::PositiveNumber);
+          ->check(kFinite & CLI::PositiveNumber);
   simulate->add_flag("--json", sim.json, "print the report as one JSON object on stdout");
   simulate->add_flag("--quiet", sim.quiet, "no progress messages on stderr");
   simulate->add_flag("--require-landed", sim.require_landed, "exit 3 unless the outcome is landed");
@@ -112,10 +123,14 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   verify->add_option("--every", ver.every, "trajectory sample period [s] (default 1)")
       ->type_name("SECONDS")
-      ->check(CLI::PositiveNumber);
+      ->check(kFinite & CLI::PositiveNumber);
   verify->add_option("--lead", ver.lead, "RTI closed loop before an envelope sample [s] (default 1)")
       ->type_name("SECONDS")
-      ->check(CLI::NonNegativeNumber);
+      ->check(kFinite & CLI::NonNegativeNumber);
+  verify->add_option("--sqp-tol", ver.sqp_tol,
+                     "KKT tolerance the SQP runs to (default 1e-12; 0: the flight default, 1e-8)")
+      ->type_name("TOL")
+      ->check(kFinite & CLI::Range(0.0, 1e-2));
   verify->add_flag("--closed-loop", ver.closed_loop, "also fly the RTI and Ipopt-every-tick landings and compare");
   verify->add_flag("--require-agree", ver.require_agree, "exit 3 unless every sample agrees");
   verify->add_flag("--quiet", ver.quiet, "no per-sample progress on stderr");

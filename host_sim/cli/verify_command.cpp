@@ -21,6 +21,7 @@ int run_verify_command(const VerifyCommandOptions& opt) {
   vo.trajectory_every = opt.every;
   vo.envelope_lead = opt.lead;
   vo.closed_loop = opt.closed_loop;
+  vo.sqp_kkt_tolerance = opt.sqp_tol;
   if (!opt.quiet) vo.progress = [](const std::string& line) { std::cerr << line << std::endl; };
   const verify::VerifyReport report = verify::run_verify(scenario, vo);
   if (opt.json) {

@@ -15,6 +15,7 @@ struct VerifyCommandOptions {
   double every = 1.0;            // [s] trajectory sample period
   double lead = 1.0;             // [s] RTI closed loop before an envelope sample
   bool closed_loop = false;      // also compare the RTI and Ipopt-every-tick landings
+  double sqp_tol = 1e-12;        // KKT tolerance the SQP runs to (0: the flight default, 1e-8)
   bool require_agree = false;    // exit 3 unless every sample agrees
 };
 

@@ -101,6 +101,12 @@ SampleResult compare(const mpc::OcpConfig<double>& config, ipopt::IpoptLandingSo
   ipopt::StateTrajectory x_guess = plan.states();
   const ipopt::InputTrajectory u_guess = plan.inputs();
   x_guess[0] = x0;
+  if (options.sqp_kkt_tolerance > 0.0) {
+    mpc::SqpSettings<double> s = plan.settings();
+    s.kkt_tolerance = options.sqp_kkt_tolerance;
+    s.full_qp_tolerance = 0.01 * options.sqp_kkt_tolerance;
+    plan.set_settings(s);
+  }
   auto cross = std::make_unique<Sqp>(plan);  // for the cross-check (configuration and settings of the plan)
 
   const auto t0 = std::chrono::steady_clock::now();
@@ -176,10 +182,12 @@ SampleResult compare(const mpc::OcpConfig<double>& config, ipopt::IpoptLandingSo
   const auto sqp_multipliers = std::make_unique<qp::OcpQpSolution<double, ipopt::Dims::Qp>>(plan.qp_solution());
   r.sqp_by_ipopt = reference.nlp_error_at(xs, us, *sqp_multipliers);  // the sample's problem: solved last
   r.sqp_qp_multipliers_kkt = plan.kkt_residual_at(*sqp_multipliers).max();
-  // Both tests at the looser of the two tolerances, the accuracy both solutions claim: the SQP stops at its
-  // KKT tolerance (1e-8), so Ipopt's stricter stopping rules (tol 1e-10, the unscaled *_tol) would reject
-  // every SQP solution for its precision, not for being wrong.
-  const double certify_tol = std::fmax(options.ipopt.tol, plan.settings().kkt_tolerance);
+  // Both tests at the certification level (1e-8, the flight SQP's tolerance), below which both solutions were
+  // computed (Ipopt to tol 1e-10, the SQP to options.sqp_kkt_tolerance, 1e-12): the two measures scale differently
+  // (Ipopt's scales the objective to a gradient of 100 and keeps the constraint violation absolute, the SQP's
+  // is relative to the gradient and state scales, mpc/ocp_kkt.hpp), so a solution just inside one tolerance
+  // can miss the other's by its precision alone.
+  const double certify_tol = options.certify_tolerance;
   r.sqp_by_ipopt_passed = r.sqp_converged && r.sqp_by_ipopt.error <= certify_tol;
   r.ipopt_by_sqp_passed = r.ipopt_converged && ip.multipliers != nullptr && r.cross_start_kkt <= certify_tol;
   r.cross_certified = r.sqp_by_ipopt_passed && r.ipopt_by_sqp_passed;
@@ -477,7 +485,9 @@ nlohmann::ordered_json to_json(const VerifyReport& r) {
   j["same_minimum_agree"] = r.same_minimum_agree;
   j["tolerances"] = {{"du_rel", r.options.du_tolerance},
                      {"cost_rel", r.options.cost_tolerance},
-                     {"sqp_kkt", mpc::SqpSettings<double>{}.kkt_tolerance},
+                     {"sqp_kkt", r.options.sqp_kkt_tolerance > 0.0 ? r.options.sqp_kkt_tolerance
+                                                                   : mpc::SqpSettings<double>{}.kkt_tolerance},
+                     {"certify", r.options.certify_tolerance},
                      {"no_worse_cost_rel", r.options.no_worse_tolerance},
                      {"activity", r.options.activity_tolerance},
                      {"near", r.options.near_tolerance},

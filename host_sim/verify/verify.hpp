@@ -39,6 +39,15 @@ struct VerifyOptions {
   std::uint64_t seed = 20261213;    // seed of those points
   int max_samples = 0;              // > 0: at most this many samples, evenly spread over both sets
   int sqp_max_iterations = 200;     // SqpSolver::solve cap
+  // The SQP runs to this KKT tolerance (its full-mode QPs to 1e-2 of it), as Ipopt runs to its tol (1e-10):
+  // both solutions computed well below the level they are certified at. 1e-12 in the SQP's measure is about
+  // Ipopt's 1e-10 in Ipopt's (its objective scaling to a largest gradient of 100 makes the SQP's relative
+  // measure ~100 times looser; docs/verification.md). <= 0: the flight default (SqpSettings::kkt_tolerance,
+  // 1e-8) and its QP tolerance.
+  double sqp_kkt_tolerance = 1e-12;
+  // cross_certified: each solution passes the other solver's test at this level (the flight full-mode
+  // SQP's KKT tolerance, SqpSettings::kkt_tolerance).
+  double certify_tolerance = 1e-8;
   double du_tolerance = 1e-6;       // agree: max_du_rel <= this
   double cost_tolerance = 1e-8;     // agree: cost_rel <= this
   double no_worse_tolerance = 1e-8; // no_worse: J_sqp <= J_ipopt + this * max(1, |J_ipopt|)
@@ -91,8 +100,8 @@ struct SampleResult {
   double cross_du_rel = 0.0;    // max |du| / input range, SQP-from-Ipopt against Ipopt
   double cross_cost_rel = 0.0;  // |J_cross - J_ipopt| / max(1, |J_ipopt|)
   bool cross_agree = false;
-  // Cross-certification: each converged solution passes the other solver's optimality measure at the looser
-  // of the two tolerances (max(ipopt tol, SQP kkt_tolerance) = 1e-8).
+  // Cross-certification: each converged solution passes the other solver's optimality measure at
+  // VerifyOptions::certify_tolerance (1e-8).
   ipopt::NlpError sqp_by_ipopt;      // Ipopt's test at the SQP's solution with its QP multipliers (qp_solution())
   double sqp_qp_multipliers_kkt = 0.0;  // the SQP's own KKT residual there, with those multipliers
   bool sqp_by_ipopt_passed = false;  // the SQP converged and sqp_by_ipopt.error <= that tolerance

@@ -72,6 +72,20 @@ TEST(IpoptCli, VerifyJsonSmoke) {
   // At the trajectory sample (t = 1 s) Ipopt's solution passes the SQP's test: the same NLP.
   EXPECT_TRUE(j["samples_detail"][0]["certified"]["ipopt_by_sqp"]["passed"].get<bool>())
       << j["samples_detail"][0]["certified"].dump();
+  // The SQP ran to --sqp-tol's default and the samples are certified at the flight tolerance.
+  EXPECT_EQ(j["tolerances"]["sqp_kkt"].get<double>(), 1e-12);
+  EXPECT_EQ(j["tolerances"]["certify"].get<double>(), 1e-8);
+  for (const auto& s : j["samples_detail"]) {
+    EXPECT_LE(s["sqp"]["kkt"].get<double>(), 1e-12) << s["label"];
+  }
+}
+
+TEST(IpoptCli, VerifyRejectsBadNumbers) {
+  for (const char* args : {"--sqp-tol -1", "--sqp-tol 1", "--sqp-tol nan", "--sqp-tol abc", "--every nan",
+                           "--every inf", "--lead nan", "--lead -1"}) {
+    const CliRun r = rocketsim(std::string("verify --json --samples 1 --random 0 ") + args);
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.out;
+  }
 }
 
 TEST(IpoptCli, SimulateWithIpoptController) {

@@ -327,8 +327,8 @@ void expect_near_ipopt_test(const rocket::verify::SampleResult& r, const std::st
 
 // The SQP and Ipopt both solved from the RTI plan at the state and reached the same minimum: equal cost, no worse,
 // the same active set, and Ipopt's solution passes the SQP's test (docs/verification.md).
-rocket::verify::SampleResult expect_same_minimum(const VehicleState& start, double lead, const std::string& label) {
-  rocket::verify::VerifyOptions o;
+rocket::verify::SampleResult expect_same_minimum(const VehicleState& start, double lead, const std::string& label,
+                                                 const rocket::verify::VerifyOptions& o = {}) {
   const rocket::verify::SampleResult r =
       rocket::verify::verify_from(rocket::sim::reference_scenario(), start, lead, o, "state", label);
   EXPECT_EQ(r.sqp_status, "solved") << label;
@@ -355,17 +355,23 @@ TEST(IpoptReference, AgreesWithSqpAlongReferenceLanding) {
   expect_agree(x0, 12.0, "reference t=12");
 }
 
-// Late in the descent (t = 16 s), a known miss of the agreement tolerance: both solvers reach the same minimum
-// (same active set, cost_rel 1.1e-9, each passes the other's test) but the last input's thrust differs by
-// du_rel 2.5e-6 (1.5 mN; every other input within 9e-7). u_{N-1} acts only on the terminal state and the
-// thrust's own weight is R = 1e-4 per N^2, so the SQP's KKT tolerance 1e-8 (Ipopt: 1e-10) leaves it determined
-// to ~1e-8 * scale / R. Checked, so that a fix shows here: then this sample goes back to expect_agree.
+// Late in the descent (t = 16 s) the last input's thrust is weakly determined: u_{N-1} acts only on the terminal
+// state and the thrust's own weight is R = 1e-4 per N^2, so a KKT residual eps leaves it known to about
+// eps * scale / R. Solved to the verification's 1e-12 (about Ipopt's 1e-10) both agree and pass each other's test;
+// stopped at the flight tolerance 1e-8 (`--sqp-tol 0`) the SQP reaches the same minimum with that thrust
+// 1e-6..1e-5 of the range away, which is why verify runs the SQP tighter than it certifies.
 TEST(IpoptReference, AgreesWithSqpLateInTheReferenceLanding) {
   VehicleState x0;
   x0 << 100.0, 600.0, 1.04, 0.0, 0.0, 0.0;
-  const rocket::verify::SampleResult r = expect_same_minimum(x0, 16.0, "reference t=16");
-  EXPECT_GT(r.du_rel, 1e-6) << "t = 16 agrees now: use expect_agree";
-  EXPECT_LE(r.du_rel, 1e-5);
+  const rocket::verify::SampleResult tight = expect_same_minimum(x0, 16.0, "reference t=16");
+  EXPECT_LE(tight.du_rel, 1e-6);
+  EXPECT_TRUE(tight.agree) << "du_rel " << tight.du_rel << " cost_rel " << tight.cost_rel;
+  EXPECT_TRUE(tight.cross_certified) << "Ipopt's error at the SQP's point " << tight.sqp_by_ipopt.error;
+  rocket::verify::VerifyOptions flight;
+  flight.sqp_kkt_tolerance = 0.0;  // the flight default, 1e-8
+  const rocket::verify::SampleResult loose = expect_same_minimum(x0, 16.0, "reference t=16, flight tolerance", flight);
+  EXPECT_GT(loose.du_rel, 1e-6);
+  EXPECT_LE(loose.du_rel, 1e-5);
 }
 
 // Inside the envelope both solvers converge, often to different local minima of the non-convex NLP from
