@@ -128,14 +128,6 @@ add_library(rocket_bench STATIC bench/bench_stats.cpp bench/bench_runner.cpp ben
 target_link_libraries(rocket_bench PUBLIC rocket_sim rocket_landing_f64 PRIVATE rocket_warnings)
 target_sources(rocketsim PRIVATE cli/bench_command.cpp)
 target_link_libraries(rocketsim PRIVATE rocket_bench)
-if(NOT ROCKET_SANITIZE)  # instruction counts of a sanitizer build mean nothing
-  add_executable(rocket_callgrind_tick bench/callgrind_tick.cpp)  # scripts/callgrind-tick.sh
-  target_link_libraries(rocket_callgrind_tick PRIVATE rocket_bench rocket_warnings)
-endif()
-find_package(benchmark QUIET)  # Google Benchmark (libbenchmark-dev): rocket_microbench, not part of ctest
-if(benchmark_FOUND AND NOT ROCKET_SANITIZE)  # timings of a sanitizer build mean nothing
-  add_subdirectory(microbench)
-endif()
 if(TARGET PkgConfig::IPOPT)
   target_link_libraries(rocketsim PRIVATE rocket_verify)
   target_compile_definitions(rocketsim PRIVATE ROCKET_HAVE_IPOPT=1)

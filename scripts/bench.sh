@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The performance figures of docs/performance.md, one command per figure group:
 #
-#   scripts/bench.sh micro      Google Benchmark kernels (host_sim/microbench/): model, RK4 sensitivities,
+#   scripts/bench.sh micro      Google Benchmark kernels (bench/microbench/): model, RK4 sensitivities,
 #                               Riccati factorization / solve, IPM iterations, QP, RTI prepare / feedback /
 #                               tick, full SQP, in double and float; horizon sweep N = 10..200; Ipopt on the
 #                               same OCP and states. Medians of REPS repetitions (default 5); writes
@@ -55,7 +55,7 @@ case "$group" in
     configure rocket_microbench
     mkdir -p "$out"
     echo "== micro: $(conditions)" | tee "$out/micro-conditions.txt" >&2
-    "$build/host_sim/microbench/rocket_microbench" --benchmark_filter="$filter" \
+    "$build/bench/microbench/rocket_microbench" --benchmark_filter="$filter" \
       --benchmark_repetitions="$reps" --benchmark_report_aggregates_only=true \
       --benchmark_out="$out/micro.json" --benchmark_out_format=json >&2
     "$py" "$root/scripts/microbench_summary.py" "$out/micro.json" | tee "$out/micro-summary.md"

@@ -2,7 +2,7 @@
 # Instructions per control tick (valgrind callgrind), a machine-independent regression figure
 # (docs/performance.md). Runs the reference landing in closed loop (firmware RTI controller, RK4 plant,
 # 50 Hz, restarted at touchdown) under callgrind with collection only inside the controller's step()
-# (host_sim/bench/callgrind_tick.cpp: CALLGRIND_TOGGLE_COLLECT around step(), one dump per tick) and prints
+# (bench/callgrind_tick.cpp: CALLGRIND_TOGGLE_COLLECT around step(), one dump per tick) and prints
 # the instructions per tick: median, p99, max, min. The controller runs without a clock, so the counts are
 # the same on every run (--twice checks that).
 #
@@ -29,7 +29,7 @@ if [ ! -f "$build/build.ninja" ]; then
   (cd "$root" && cmake --preset host-release >&2)
 fi
 cmake --build "$build" --target rocket_callgrind_tick >&2
-exe="$build/host_sim/rocket_callgrind_tick"
+exe="$build/bench/rocket_callgrind_tick"
 
 count_once() {  # prints the per-tick instruction counts, one per line, in tick order
   local work

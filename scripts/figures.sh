@@ -89,7 +89,7 @@ if [ $quick = 0 ]; then
   echo "figures: instructions per tick (callgrind, twice)" >&2
   BUILD_DIR=$build scripts/callgrind-tick.sh --twice --json > "$OUT_DIR/callgrind.json"
   echo "figures: microbenchmarks" >&2
-  "$build/host_sim/microbench/rocket_microbench" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+  "$build/bench/microbench/rocket_microbench" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
     --benchmark_out="$OUT_DIR/micro-raw.json" --benchmark_out_format=json > /dev/null 2>&1
   "$PYTHON" scripts/microbench_summary.py --json "$OUT_DIR/micro.json" "$OUT_DIR/micro-raw.json" \
     > "$OUT_DIR/micro-summary.md"

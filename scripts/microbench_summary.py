@@ -56,7 +56,7 @@ def isa_of_context(ctx):
 
 
 def riccati_factorize_flops(nx, nu, horizon):
-    """riccati_factorize_flops() of host_sim/microbench/micro_kernels.hpp, the count of its flops counter."""
+    """riccati_factorize_flops() of bench/microbench/micro_kernels.hpp, the count of its flops counter."""
     nz = nx + nu
     chol = sum(2 * j + 2 + (nu - 1 - j) * (2 * j + 1) for j in range(nu))
     tri = 2 * (nx * nu * (nu - 1) + nu * (nx + 1))

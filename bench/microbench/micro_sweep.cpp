@@ -1,5 +1,5 @@
 // Horizon sweep N in {10, 25, 50, 200} (N = 100 is registered by micro_f64.cpp), h = 0.1 s, double.
-#include "host_sim/microbench/micro_kernels.hpp"
+#include "bench/microbench/micro_kernels.hpp"
 
 namespace rocket::microbench {
 namespace {

@@ -1,5 +1,5 @@
 // Single-precision kernels at the landing sizes (N = 100), as the Cortex-M4F build runs them.
-#include "host_sim/microbench/micro_kernels.hpp"
+#include "bench/microbench/micro_kernels.hpp"
 
 namespace rocket::microbench {
 namespace {

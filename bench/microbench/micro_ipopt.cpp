@@ -6,7 +6,7 @@
 #include <cmath>
 #include <memory>
 
-#include "host_sim/microbench/ipopt_samples.hpp"
+#include "bench/microbench/ipopt_samples.hpp"
 
 namespace rocket::microbench {
 namespace {

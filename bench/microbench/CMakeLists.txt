@@ -1,5 +1,6 @@
 # rocket_microbench: Google Benchmark kernels of the controller (docs/performance.md; scripts/bench.sh micro).
-# Not part of ctest. Built with the project flags of the build type (host-release: -O3, x86-64 baseline SSE2).
+# Not part of ctest. Built with the project flags of the build type (host-release: -O3, the host instruction set
+# of cmake/HostArch.cmake).
 # One firmware instantiation per translation unit: micro_f64 (double, N = 100), micro_f32 (float, N = 100),
 # micro_sweep (double, N = 10, 25, 50, 200); micro_ipopt only when Ipopt is found.
 add_executable(rocket_microbench micro_main.cpp micro_f64.cpp micro_f32.cpp micro_sweep.cpp)

@@ -1,7 +1,7 @@
 // Double-precision kernels at the landing sizes (N = 100), the N = 100 point of the horizon sweep, and the
 // Ipopt comparison samples (one firmware instantiation in this translation unit).
-#include "host_sim/microbench/ipopt_samples.hpp"
-#include "host_sim/microbench/micro_kernels.hpp"
+#include "bench/microbench/ipopt_samples.hpp"
+#include "bench/microbench/micro_kernels.hpp"
 
 namespace rocket::microbench {
 

@@ -15,7 +15,7 @@
 #include "firmware/model/rk4_integrator.hpp"
 #include "firmware/qp/ipm.hpp"
 #include "firmware/qp/riccati.hpp"
-#include "host_sim/microbench/reference_samples.hpp"
+#include "bench/microbench/reference_samples.hpp"
 
 namespace rocket::microbench {
 
