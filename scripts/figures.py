@@ -74,10 +74,13 @@ def landing_section(d, opt):
     it = d.get("iterations") or {}
     rows.append(["IPM iterations per tick: median, p99, max", f"{fmt(it.get('median'))}, {fmt(it.get('p99'))}, "
                  f"{fmt(it.get('max'))}", ""])
-    for key, name in (("solve_us", "tick (prepare + feedback) [µs]"), ("feedback_us", "feedback [µs]")):
+    # Targets of docs/tick-contract.md ("Host figures"), wall clock on this machine.
+    for key, name, med_max, top_max, top in (("solve_us", "tick (prepare + feedback) [µs]", 300.0, 1000.0, "max"),
+                                             ("feedback_us", "feedback [µs]", 5.0, 20.0, "p99")):
         s = d.get(key) or {}
+        ok = s.get("median", 1e9) <= med_max and s.get(top, 1e9) <= top_max
         rows.append([f"{name}: median, p99, max", f"{fmt(s.get('median'))}, {fmt(s.get('p99'))}, {fmt(s.get('max'))}",
-                     "wall clock, this machine"])
+                     f"median ≤ {fmt(med_max)}, {top} ≤ {fmt(top_max)} (wall clock, this machine): " + met(ok)])
     lines += table(rows, ["figure", "value", "target"])
     lines += ["", "![The reference landing](figures/landing-trajectory.png)", ""]
     return lines
@@ -193,7 +196,9 @@ def closed_loop_section(d):
             ["largest position deviation [m], at t [s]", f"{fmt(dev)}, {fmt(cl.get('max_deviation_t'))}",
              "≤ 0.5 m: " + met(dev is not None and dev <= 0.5)],
             ["Ipopt iterations per tick: median, max", f"{fmt(ip.get('median'))}, {fmt(ip.get('max'))}", ""],
-            ["step time median: ipopt / rti", f"{fmt(cl.get('median_ratio'))}×", "wall clock, this machine"]]
+            ["step time median: Ipopt solve [ms], RTI feedback [µs]",
+             f"{fmt((cl.get('ipopt_solve_us') or {}).get('median', 0.0) / 1e3)}, "
+             f"{fmt((cl.get('rti_solve_us') or {}).get('median'))}", "wall clock, this machine"]]
     return lines + table(rows, ["figure", "value", "target"]) + [""]
 
 
