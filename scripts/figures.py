@@ -49,6 +49,11 @@ def table(rows, header):
     return out
 
 
+def touchdown_state(td):
+    return (f"{fmt(td.get('x_err'))} m, {fmt(td.get('vx'))} m/s, {fmt(td.get('vy'))} m/s, "
+            f"{fmt(td.get('alpha'))} rad")
+
+
 def landing_section(d, opt):
     lines = ["## Reference landing", "",
              "`rocketsim simulate --json` (built-in reference scenario, `rti` controller, RK4 plant, 50 Hz).", ""]
@@ -59,8 +64,7 @@ def landing_section(d, opt):
     rows = [
         ["outcome", d.get("outcome"), ""],
         ["touchdown t [s]", fmt(td.get("t")), "≤ 22 s: " + met(td.get("t", 1e9) <= 22.0)],
-        ["touchdown x − x_pad, vx, vy, α", f"{fmt(td.get('x_err'))} m, {fmt(td.get('vx'))} m/s, "
-         f"{fmt(td.get('vy'))} m/s, {fmt(td.get('alpha'))} rad", "inside the scenario's tolerances"],
+        ["touchdown x − x_pad, vx, vy, α", touchdown_state(td), "inside the scenario's tolerances"],
         ["thrust impulse ∫F dt [N s]", fmt(fuel), ""],
     ]
     if opt and opt.get("solved") and fuel:
@@ -96,8 +100,7 @@ def paper_section(d):
     rows = [
         ["outcome", d.get("outcome")],
         ["touchdown t [s]", fmt(td.get("t"))],
-        ["touchdown x − x_pad, vx, vy, α", f"{fmt(td.get('x_err'))} m, {fmt(td.get('vx'))} m/s, "
-         f"{fmt(td.get('vy'))} m/s, {fmt(td.get('alpha'))} rad"],
+        ["touchdown x − x_pad, vx, vy, α", touchdown_state(td)],
         ["thrust impulse ∫F dt [N s]", fmt(d.get("fuel_impulse"))],
         ["status counts", ", ".join(f"{k} {v}" for k, v in (d.get("status_counts") or {}).items() if v)],
     ]

@@ -242,81 +242,75 @@ void bm_qp(benchmark::State& st) {
   st.counters["qp_it"] = it;
 }
 
-template <typename T, typename Dims>
-void bm_prepare(benchmark::State& st) {
-  const Sample<T, Dims>& s = sample_for<T, Dims>(st);
+// Times call(solver) on a copy of the sample's solver, restored (untimed) before every call; after the loop,
+// record(solver) sets the counters from the last call's statistics.
+template <typename T, typename Dims, typename Call, typename Record>
+void time_solver_call(benchmark::State& st, const Sample<T, Dims>& s, Call call, Record record) {
   auto solver = std::make_unique<mpc::SqpSolver<T, Dims>>(*s.solver);
-  int it = 0;
   for (auto _ : st) {
     st.PauseTiming();
     *solver = *s.solver;
     st.ResumeTiming();
-    const mpc::SqpStatus status = solver->prepare(s.solver->predicted_state());
-    benchmark::DoNotOptimize(status);
-    it = solver->stats().qp_iterations;
+    benchmark::DoNotOptimize(call(*solver));
   }
-  st.counters["qp_it"] = it;
+  record(*solver);
+}
+
+template <typename T, typename Dims>
+void count_qp_iterations(benchmark::State& st, const mpc::SqpSolver<T, Dims>& solver) {
+  st.counters["qp_it"] = solver.stats().qp_iterations;
+}
+
+template <typename T, typename Dims>
+void bm_prepare(benchmark::State& st) {
+  const Sample<T, Dims>& s = sample_for<T, Dims>(st);
+  time_solver_call(
+      st, s, [&](mpc::SqpSolver<T, Dims>& solver) { return solver.prepare(s.solver->predicted_state()); },
+      [&](const mpc::SqpSolver<T, Dims>& solver) { count_qp_iterations(st, solver); });
 }
 
 // feedback() on the prepared sample (the solver is restored, untimed, before every call).
 template <typename T, typename Dims>
 void bm_feedback(benchmark::State& st) {
   const Sample<T, Dims>& s = sample_for<T, Dims>(st);
-  auto solver = std::make_unique<mpc::SqpSolver<T, Dims>>(*s.solver);
-  int it = 0;
-  for (auto _ : st) {
-    st.PauseTiming();
-    *solver = *s.solver;
-    st.ResumeTiming();
-    const mpc::SqpStatus status = solver->feedback(s.x_next);
-    benchmark::DoNotOptimize(status);
-    it = solver->stats().qp_iterations;
-  }
-  st.counters["qp_it"] = it;
+  time_solver_call(
+      st, s, [&](mpc::SqpSolver<T, Dims>& solver) { return solver.feedback(s.x_next); },
+      [&](const mpc::SqpSolver<T, Dims>& solver) { count_qp_iterations(st, solver); });
 }
 
 // One RTI tick as the flight controller runs it: feedback(x), shift(tick), prepare(x_predicted) (here the
 // plan's own state at the next tick).
 template <typename T, typename Dims>
 void bm_rti_tick(benchmark::State& st, const Sample<T, Dims>& s) {
-  auto solver = std::make_unique<mpc::SqpSolver<T, Dims>>(*s.solver);
   const T dt = static_cast<T>(1.0 / kTickRateHz);
-  int it = 0;
-  for (auto _ : st) {
-    st.PauseTiming();
-    *solver = *s.solver;
-    st.ResumeTiming();
-    const mpc::SqpStatus fs = solver->feedback(s.x_next);
-    benchmark::DoNotOptimize(fs);
-    solver->shift(dt);
-    const mpc::SqpStatus ps = solver->prepare(solver->states()[0]);
-    benchmark::DoNotOptimize(ps);
-    it = solver->stats().qp_iterations;
-  }
-  st.counters["qp_it"] = it;
+  time_solver_call(
+      st, s,
+      [&](mpc::SqpSolver<T, Dims>& solver) {
+        const mpc::SqpStatus fs = solver.feedback(s.x_next);
+        benchmark::DoNotOptimize(fs);
+        solver.shift(dt);
+        return solver.prepare(solver.states()[0]);
+      },
+      [&](const mpc::SqpSolver<T, Dims>& solver) { count_qp_iterations(st, solver); });
 }
 
 // Full SQP to the KKT tolerance at the sample's next measurement: warm (range(1) = 1: from the shifted
 // iterate and multipliers, as the full-SQP controller) or cold (0: cold_start() guess, as at power-up).
 template <typename T, typename Dims>
 void bm_full_sqp(benchmark::State& st, const Sample<T, Dims>& s, bool warm) {
-  auto solver = std::make_unique<mpc::SqpSolver<T, Dims>>(*s.solver);
-  int sqp_it = 0, qp_it = 0;
-  int solved = 0;
-  for (auto _ : st) {
-    st.PauseTiming();
-    *solver = *s.solver;
-    st.ResumeTiming();
-    if (!warm) solver->cold_start(s.x_next);
-    const mpc::SqpStatus status = solver->solve(s.x_next);
-    benchmark::DoNotOptimize(status);
-    sqp_it = solver->stats().sqp_iterations;
-    qp_it = solver->stats().qp_iterations;
-    solved = status == mpc::SqpStatus::Solved ? 1 : 0;
-  }
-  st.counters["sqp_it"] = sqp_it;
-  st.counters["qp_it"] = qp_it;
-  st.counters["solved"] = solved;
+  mpc::SqpStatus status = mpc::SqpStatus::Solved;
+  time_solver_call(
+      st, s,
+      [&](mpc::SqpSolver<T, Dims>& solver) {
+        if (!warm) solver.cold_start(s.x_next);
+        status = solver.solve(s.x_next);
+        return status;
+      },
+      [&](const mpc::SqpSolver<T, Dims>& solver) {
+        st.counters["sqp_it"] = solver.stats().sqp_iterations;
+        count_qp_iterations(st, solver);
+        st.counters["solved"] = status == mpc::SqpStatus::Solved ? 1 : 0;
+      });
 }
 
 // The kernels of one precision at the landing sizes, on every sample tick.
