@@ -5,7 +5,7 @@
 # full-mode SQP cold starts and the performance groups of docs/performance.md (instructions per tick, the
 # microbenchmarks, the real-time loop idle), saves each run's JSON (or text) in OUT_DIR and renders the page
 # from them with scripts/figures.py (so no figure is typed by hand). The landings' plots go to docs/figures/.
-# The whole run takes about 40 minutes on 2 cores; start it on an otherwise idle machine (the page records
+# The whole run takes about 30 minutes on 2 cores; start it on an otherwise idle machine (the page records
 # the load average).
 #
 # Usage: scripts/figures.sh [--quick]
