@@ -10,7 +10,8 @@
 #
 # Usage: scripts/figures.sh [--quick]
 #   --quick   the two landings and the fuel-optimal reference only (seconds); the page says what it skipped
-# Environment: ROCKETSIM=path  use this rocketsim and skip the build
+# Environment: ROCKETSIM=path  use this rocketsim and skip the build (the performance groups still run
+#                              scripts/bench.sh and scripts/callgrind-tick.sh on build/host-release)
 #              RUNS=N          runs per campaign (default 200)
 #              OUT_DIR=dir     where the raw results go (default build/host-release/figures; not committed)
 #              PYTHON=path     python3 with matplotlib (default /usr/bin/python3)
@@ -89,12 +90,11 @@ if [ $quick = 0 ]; then
   echo "figures: instructions per tick (callgrind, twice)" >&2
   BUILD_DIR=$build scripts/callgrind-tick.sh --twice --json > "$OUT_DIR/callgrind.json"
   echo "figures: microbenchmarks" >&2
-  "$build/bench/microbench/rocket_microbench" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
-    --benchmark_out="$OUT_DIR/micro-raw.json" --benchmark_out_format=json > /dev/null 2>&1
-  "$PYTHON" scripts/microbench_summary.py --json "$OUT_DIR/micro.json" "$OUT_DIR/micro-raw.json" \
-    > "$OUT_DIR/micro-summary.md"
+  BUILD_DIR=$build OUT=$OUT_DIR/bench REPS=5 scripts/bench.sh micro > /dev/null 2>&1
+  "$PYTHON" scripts/microbench_summary.py --json "$OUT_DIR/micro.json" "$OUT_DIR/bench/micro.json" > /dev/null
   echo "figures: real-time loop, idle (3000 ticks at 50 Hz)" >&2
-  "$ROCKETSIM" bench --ticks 3000 --rate 50 --json --quiet > "$OUT_DIR/bench-idle.json"
+  BUILD_DIR=$build OUT=$OUT_DIR/bench TICKS=3000 RATE=50 scripts/bench.sh idle > /dev/null 2>&1
+  cp "$OUT_DIR/bench/idle/summary.json" "$OUT_DIR/bench-idle.json"
 fi
 
 "$PYTHON" scripts/figures.py "$OUT_DIR" --out docs/figures.md

@@ -485,8 +485,7 @@ nlohmann::ordered_json to_json(const VerifyReport& r) {
   j["same_minimum_agree"] = r.same_minimum_agree;
   j["tolerances"] = {{"du_rel", r.options.du_tolerance},
                      {"cost_rel", r.options.cost_tolerance},
-                     {"sqp_kkt", r.options.sqp_kkt_tolerance > 0.0 ? r.options.sqp_kkt_tolerance
-                                                                   : mpc::SqpSettings<double>{}.kkt_tolerance},
+                     {"sqp_kkt", r.options.effective_sqp_kkt_tolerance()},
                      {"certify", r.options.certify_tolerance},
                      {"no_worse_cost_rel", r.options.no_worse_tolerance},
                      {"activity", r.options.activity_tolerance},

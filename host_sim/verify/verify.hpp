@@ -20,6 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "firmware/mpc/sqp_settings.hpp"
 #include "host_sim/common/types.hpp"
 #include "host_sim/ipopt/ipopt_solver.hpp"
 #include "host_sim/scenario/scenario.hpp"
@@ -45,6 +46,10 @@ struct VerifyOptions {
   // measure ~100 times looser; docs/verification.md). <= 0: the flight default (SqpSettings::kkt_tolerance,
   // 1e-8) and its QP tolerance.
   double sqp_kkt_tolerance = 1e-12;
+  // The KKT tolerance the SQP runs to: sqp_kkt_tolerance, or the flight default where that is <= 0.
+  double effective_sqp_kkt_tolerance() const {
+    return sqp_kkt_tolerance > 0.0 ? sqp_kkt_tolerance : mpc::SqpSettings<double>{}.kkt_tolerance;
+  }
   // cross_certified: each solution passes the other solver's test at this level (the flight full-mode
   // SQP's KKT tolerance, SqpSettings::kkt_tolerance).
   double certify_tolerance = 1e-8;
