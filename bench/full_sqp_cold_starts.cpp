@@ -70,9 +70,9 @@ int main(int argc, char** argv) {
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     const mpc::SqpStats<T>& st = solver->stats();
     const auto& x = start.state;
-    std::printf("%-30s [%7.2f %7.2f %6.3f %6.2f %6.2f %6.3f] %-18s %4d it  KKT %.2e  corr %4d  J %.6e  %7.1f ms\n",
+    std::printf("%-30s [%7.2f %7.2f %6.3f %6.2f %6.2f %6.3f] %-18s %4d it  KKT %.2e  corr %4d  soc %4d/%4d  J %.6e  %7.1f ms\n",
                 start.name.c_str(), x[0], x[1], x[2], x[3], x[4], x[5], mpc::to_string(status), st.sqp_iterations,
-                st.kkt, st.hessian_corrections, st.objective, ms);
+                st.kkt, st.hessian_corrections, st.second_order_accepted, st.second_order_corrections, st.objective, ms);
     ms_all.push_back(ms);
     if (status == mpc::SqpStatus::Solved) {
       ++converged;

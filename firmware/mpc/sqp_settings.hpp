@@ -51,6 +51,10 @@ struct SqpSettings {
   T newton_qp_inertia_shift = T(1e-4);                  // full mode: the IPM's per-iteration inertia correction in
                                                         // ... the unmodified exact-Hessian QP (qp::OcpQpSettings)
   T full_qp_tolerance = is_double ? T(1e-10) : T(1e-5); // full mode: all four QP tolerances
+  int max_second_order_corrections = 4;                 // full mode without a budget (pre-flight): where the full
+                                                        // ... step is rejected and raises the defects, at most this
+                                                        // ... many corrections (0: off; SqpSolver::line_search),
+  T second_order_defect_cut = T(0.99);                  // ... each to cut them by this factor
   T merit_noise = is_double ? T(1e-11) : T(1e-5);       // relative merit change treated as round-off
   T hessian_min_eigenvalue = is_double ? T(1e-8) : T(1e-5);  // projection floor, relative to max(1, |H|)
   qp::OcpQpSettings<T> qp = sqp_qp_settings<T>();                            // settings of every QP solve

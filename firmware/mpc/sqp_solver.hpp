@@ -48,6 +48,8 @@ struct SqpStats {
   T max_defect = T(0);       // [state units] largest |F(x_k, u_k) - x_{k+1}| before the last step
   T step = T(0);             // last line-search step length (1 for RTI)
   int hessian_corrections = 0;  // full mode: QPs redone with a shifted or projected exact Hessian, or Gauss-Newton
+  int second_order_corrections = 0;  // full mode: corrections tried (line search, rejected full steps)
+  int second_order_accepted = 0;     // ... and accepted
   bool feedback_qp = false;  // advanced-step RTI: this feedback solved a QP (a fallback from the first-order correction)
   qp::QpStatus qp_status = qp::QpStatus::InvalidInput;  // status of the last QP
 };
@@ -236,26 +238,29 @@ class SqpSolver {
   [[nodiscard]] ROCKET_NOINLINE SqpStatus solve(const State& x0, WorkBudget& budget, int max_iterations = -1) {
     int cap = budget.sqp_iterations < settings_.max_iterations ? budget.sqp_iterations : settings_.max_iterations;
     if (max_iterations >= 0 && max_iterations < cap) cap = max_iterations;
-    return solve_within(x0, cap, cap < settings_.max_iterations, budget);
+    return solve_within(x0, cap, cap < settings_.max_iterations, budget, false);
   }
 
   // Full mode: SQP to the KKT tolerance with an L1-merit backtracking line search, without a work budget
   // (pre-flight). max_iterations < 0 uses settings.max_iterations.
   [[nodiscard]] ROCKET_NOINLINE SqpStatus solve(const State& x0, int max_iterations = -1) {
     WorkBudget unlimited;
-    return solve_within(x0, max_iterations >= 0 ? max_iterations : settings_.max_iterations, false, unlimited);
+    return solve_within(x0, max_iterations >= 0 ? max_iterations : settings_.max_iterations, false, unlimited, true);
   }
 
  private:
   // The full mode's iterations; cap_sqp SQP iterations (budget_caps: the tick's budget set it, and reaching
-  // it is BudgetExhausted rather than MaxIterations).
-  [[nodiscard]] ROCKET_NOINLINE SqpStatus solve_within(const State& x0, int cap_sqp, bool budget_caps, WorkBudget& budget) {
+  // it is BudgetExhausted rather than MaxIterations). second_order: the line search's second-order
+  // corrections (pre-flight only: their rollouts are outside a tick's budget of IPM iterations).
+  [[nodiscard]] ROCKET_NOINLINE SqpStatus solve_within(const State& x0, int cap_sqp, bool budget_caps, WorkBudget& budget,
+                                                       bool second_order) {
     if (!x0.allFinite()) return SqpStatus::InvalidInput;
     apply_feedback_correction();
     prepared_ = false;
     stats_ = SqpStats<T>{};
     x_[0] = x0;
     last_shift_ = T(0);
+    second_order_ = second_order;
     for (int it = 0;; ++it) {
       bool newton = false;  // this iteration's QP has the unmodified exact Hessian
       if (!linearize(false)) return SqpStatus::NonFinite;
@@ -591,22 +596,64 @@ class SqpSolver {
   // Backtracking line search on the weighted L1 merit phi = J + sum_k w_k' |defect_k| along the QP
   // step: one weight per defect component, kept above its multiplier (Powell's update: weights may
   // come down, never below margin * |pi|). On success the trial point xt_, ut_ is accepted with
-  // step length alpha.
+  // step length alpha. Where the full step is rejected and raises the defects
+  // (the Maratos effect: the dynamics' curvature, not the direction, spoils it), second-order corrections are
+  // tried first (Nocedal & Wright 18.3; Ipopt's, on the QP's last factorization): the full step moved by the
+  // QP solution's first-order response to shifting each offset b_k by the nonlinear remainder
+  // F(z_k) - (A x_k + B u_k + b_k) at the last corrected point, accepted as a full step on the same Armijo
+  // test; otherwise the search backtracks along the QP step.
   bool line_search(bool first, T model_at_iterate, T& alpha) {
     update_merit_weights(first);
     const T defect_l1 = weighted_defects_l1(defects_);
     const T phi0 = stats_.objective + defect_l1;
     const T predicted = model_at_iterate - qp_sol_.objective + defect_l1;  // QP model decrease
     const T noise = settings_.merit_noise * std::fmax(T(1), std::fabs(phi0));
+    // Armijo on the merit; within round-off of phi0 only where the model itself predicts no more than
+    // round-off (near a solution): elsewhere a step that far short of the decrease is no step.
+    const T slack = predicted <= noise ? noise : T(0);
+    const auto acceptable = [&](T phi, T a) {
+      return std::isfinite(phi) && phi <= phi0 - settings_.armijo * a * std::fmax(predicted, T(0)) + slack;
+    };
     alpha = T(1);
     for (int bt = 0; bt <= settings_.max_backtracks; ++bt) {
       trial(alpha);
-      const T phi = nlp_objective(xt_, ut_) + trial_defects_l1();
-      // Armijo on the merit; within round-off of phi0 only where the model itself predicts no more than
-      // round-off (near a solution): elsewhere a step that far short of the decrease is no step.
-      const T slack = predicted <= noise ? noise : T(0);
-      if (std::isfinite(phi) && (phi <= phi0 - settings_.armijo * alpha * std::fmax(predicted, T(0)) + slack)) return true;
+      const T trial_defects = trial_defects_l1();
+      const T phi = nlp_objective(xt_, ut_) + trial_defects;
+      if (acceptable(phi, alpha)) return true;
+      if (bt == 0 && second_order_ && trial_defects > defect_l1 && second_order_correction(acceptable, trial_defects))
+        return true;
       alpha *= settings_.backtrack;
+    }
+    return false;
+  }
+
+  // The corrections of line_search(): true (trial point and the primal part of qp_sol_ = the corrected
+  // full step) when one is accepted, else false with qp_sol_ as it was. xt_, ut_ hold the full step on
+  // entry. A further correction follows only where the last one cut the defects by at least the factor
+  // second_order_defect_cut (Ipopt's kappa_soc); inputs are kept within their bounds.
+  template <typename Acceptable>
+  bool second_order_correction(Acceptable&& acceptable, T full_step_defects) {
+    T last_defects = full_step_defects;
+    for (int c = 0; c < settings_.max_second_order_corrections; ++c) {
+      for (std::size_t k = 0; k < Ns; ++k) {
+        const State next = Model::template step<Dims::substeps>(xt_[k], ut_[k], params_, config_.interval);
+        soc_db_[k] = next - (data_.A[k] * xt_[k] + data_.B[k] * ut_[k] + data_.b[k]);
+      }
+      if (!qp_.offset_sensitivity(soc_db_, du_, dx_)) return false;
+      ++stats_.second_order_corrections;
+      for (std::size_t k = 0; k <= Ns; ++k) {
+        xt_[k] = qp_sol_.x[k] + dx_[k];
+        if (k < Ns) ut_[k] = (qp_sol_.u[k] + du_[k]).cwiseMax(data_.lbu[k]).cwiseMin(data_.ubu[k]);
+      }
+      const T defects = trial_defects_l1();
+      if (acceptable(nlp_objective(xt_, ut_) + defects, T(1))) {
+        ++stats_.second_order_accepted;
+        qp_sol_.x = xt_;
+        qp_sol_.u = ut_;
+        return true;
+      }
+      if (!(defects <= settings_.second_order_defect_cut * last_defects)) return false;
+      last_defects = defects;
     }
     return false;
   }
@@ -655,6 +702,8 @@ class SqpSolver {
   InputTrajectory prox_center_{};  // [N, rad] the inputs of the linearization the prox is centred at
   QpSolution qp_sol_{};       // last QP solution (the warm start of the next QP)
   QpSolution multipliers_{};  // full mode: multiplier iterate (damped like the primal step)
+  std::array<State, Ns> soc_db_{};     // full mode: offset shifts of a second-order correction
+  bool second_order_ = false;          // full mode: this solve may take second-order corrections
   qp::OcpQpIpm<T, QpDims> qp_{};
   SqpStats<T> stats_{};
   T last_shift_ = T(0);       // full mode: the last diagonal shift that made the exact-Hessian QP convex

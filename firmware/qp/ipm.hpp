@@ -117,6 +117,24 @@ class OcpQpIpm {
     riccati_gain_rollout(rws_, dx0, du, dx);
   }
 
+  // First-order change (du, dx) of the last solution for a change db of the dynamics offsets b_k, the
+  // barrier terms frozen (the last Newton factorization: one backward and one forward substitution with
+  // zero gradient; dx[0] = 0). False without a factorization. Overwrites the factorization's vector
+  // terms and the step scratch, not the gains (x0_sensitivity() is unaffected).
+  ROCKET_NOINLINE bool offset_sensitivity(const std::array<Vec<NX>, Ns>& db, std::array<Vec<NU>, Ns>& du,
+                                          std::array<Vec<NX>, Ns + 1>& dx) {
+    if (!have_factorization_) return false;
+    auto& w = ws_;
+    const Vec<NX> zero_x0 = Vec<NX>::Zero();
+    riccati_backward(rws_, db, [](std::size_t, Vec<NZ>& gk) { gk.setZero(); });
+    riccati_forward(rws_, db, zero_x0, w.dz, w.dpi, [](std::size_t) {});
+    for (std::size_t k = 0; k <= Ns; ++k) {
+      if (k < Ns) du[k] = w.dz[k].template head<NU>();
+      dx[k] = w.dz[k].template tail<NX>();
+    }
+    return true;
+  }
+
   // K_0 of the last factorization (u_0 ~ u_0* + K_0 (x0 - x0*)); zero before the first solve.
   const Eigen::Matrix<T, NU, NX>& feedback_gain0() const { return rws_.K[0]; }
 

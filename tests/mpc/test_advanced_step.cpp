@@ -32,10 +32,15 @@ struct Prepared : ::testing::Test {
   static const Solver& prepared() {
     static const std::unique_ptr<Solver> s = [] {
       auto p = std::make_unique<Solver>();
-      p->configure(landing_config<T>(), SqpSettings<T>{});
+      // The prepared and the fallback QPs solved tightly: the comparisons below are between first-order
+      // predictions and QP solutions, not between two solves' tolerances (rti_qp_tolerance = 1e-6 moves the
+      // inputs by ~1e-5 of their ranges).
+      SqpSettings<T> settings;
+      settings.rti_qp_tolerance = T(1e-10);
+      p->configure(landing_config<T>(), settings);
       const State x0 = ocp(100, 600, 1.04, 0, 0, 0);
       p->cold_start(x0);
-      EXPECT_TRUE(usable(p->solve(x0, 30)));
+      EXPECT_EQ(p->solve(x0), SqpStatus::Solved);
       p->shift(0.02);
       EXPECT_TRUE(usable(p->prepare(p->states()[0])));
       return p;
@@ -78,19 +83,17 @@ TEST_F(Prepared, FeedbackIsTheQpSolutionToFirstOrder) {
   const State direction = ocp(0.4, -0.3, 0.004, 0.1, -0.1, 0.004);  // [m, m, rad, m/s, m/s, rad/s]
   const Input u_star = prepared().inputs()[0];
   const T change = input_distance(qp_at(x_hat + direction), u_star);
-  // The perturbation moves the QP's solution by more than two QP solves of one problem disagree (1e-4, see
-  // PreparedWithProx below), so the errors below are not tolerance noise.
+  // The perturbation moves the QP's solution by far more than two tight solves of one problem disagree.
   ASSERT_GT(change, 1e-4);
-  // The first-order correction captures most of that move, and its error shrinks faster than the step.
+  // The fallback QP is the prepared QP at another x0, and a QP's solution is piecewise affine in x0: while no
+  // row changes activity the first-order correction is that solution, up to the barrier's smoothing and the
+  // solves' tolerance (scaled residuals 1e-10, measured 2026-12-24: 3.9e-8 of the change at the step, 1.3e-8 at
+  // half of it). An active-set change or a wrong gain leaves an error of the order of the change itself;
+  // 1e-6 of it stands between the two.
   const T err1 = input_distance(tangential_at(x_hat + direction), qp_at(x_hat + direction));
   const T err_half = input_distance(tangential_at(x_hat + 0.5 * direction), qp_at(x_hat + 0.5 * direction));
-  // The tangential predictor's error is second order in the step (the active set unchanged): err ~ c |dx|^2
-  // against change ~ g |dx|. 0.2 is the requirement that it remove at least 80 % of the move at this step.
-  EXPECT_LT(err1, 0.2 * change);
-  // Halving the step divides a second-order error by 4 and a first-order one (an active-set change, a wrong
-  // gain) by 2: below 0.5 err1 it is better than first order. The 1e-6 is the QP's own share, each solve
-  // stopping at scaled residuals of rti_qp_tolerance = 1e-6.
-  EXPECT_LT(err_half, 0.5 * err1 + 1e-6);
+  EXPECT_LT(err1, 1e-6 * change);
+  EXPECT_LT(err_half, 1e-6 * change);
   RecordProperty("relative_change", std::to_string(change));
   RecordProperty("relative_error", std::to_string(err1));
 }

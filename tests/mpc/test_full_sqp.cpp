@@ -204,5 +204,36 @@ TEST(FullSqpEnvelope, NoStepIsTakenOnTheMeritsRoundOffAllowanceAlone) {
   EXPECT_EQ(status, SqpStatus::Solved) << "KKT " << full->stats().kkt << " after " << full->stats().sqp_iterations;
 }
 
+// Cold starts (random envelope points seed7_23 and seed7_188 of bench/full_sqp_cold_starts, rounded) that end
+// in the flat valley of the thrust: the full step along it raises the dynamics' defects (their curvature), the
+// L1 merit rejects it and the line search creeps at steps of 2^-5..2^-10. Measured 2026-12-24: with the
+// line search's second-order corrections 135 and 43 iterations; without, 200 and not within 200 (KKT 5.6e-5).
+// Off (max_second_order_corrections = 0), none is tried.
+TEST(FullSqpEnvelope, SecondOrderCorrectionsTakeTheFullStepsTheMeritRejects) {
+  const std::vector<test::EnvelopeStart> starts = {
+      {"seed7_23", test::envelope_state(665.10, 772.28, 0.865, -15.10, 3.21, 0.089)},
+      {"seed7_188", test::envelope_state(509.54, 865.34, -0.028, 19.73, -20.20, 0.095)}};
+  auto full = std::make_unique<Solver>();
+  for (const test::EnvelopeStart& start : starts) {
+    const Solver::State x0 = Solver::Model::augment(start.state, model::Input<T>::Zero());
+    full->configure(landing_config<T>(), SqpSettings<T>{});
+    full->cold_start(x0);
+    const SqpStatus status = full->solve(x0, 200);
+    const SqpStats<T>& st = full->stats();
+    std::printf("%-10s %-18s %3d iterations, KKT %.2e, second-order corrections %d of %d accepted\n",
+                start.name.c_str(), to_string(status), st.sqp_iterations, static_cast<double>(st.kkt),
+                st.second_order_accepted, st.second_order_corrections);
+    EXPECT_EQ(status, SqpStatus::Solved) << start.name << ": KKT " << st.kkt;
+    EXPECT_GT(st.second_order_accepted, 0) << start.name;
+
+    SqpSettings<T> off;
+    off.max_second_order_corrections = 0;
+    full->configure(landing_config<T>(), off);
+    full->cold_start(x0);
+    (void)full->solve(x0, 50);
+    EXPECT_EQ(full->stats().second_order_corrections, 0) << start.name;
+  }
+}
+
 }  // namespace
 }  // namespace rocket::mpc

@@ -1,4 +1,7 @@
-// IPM on the landing QP (N = 100): inactive-constraint solve vs dense KKT, cold start, iteration cap, warm start, x0 sensitivity.
+// IPM on the landing QP (N = 100): inactive-constraint solve vs dense KKT, cold start, iteration cap, warm start, x0 and
+// dynamics-offset sensitivities.
+#include <cmath>
+
 #include "tests/qp/ipm_test_util.hpp"
 
 namespace rocket::qp::test {
@@ -148,6 +151,55 @@ TEST(QpIpm, X0SensitivityMatchesFiniteDifferences) {
   // mu ~1e-10) bends the solution by far less.
   EXPECT_LT(err / scale, 1e-6);
   EXPECT_EQ(dx[0], dx0);
+}
+
+// The response to a shift db of the dynamics offsets (the full SQP's second-order correction), on the same
+// inactive-row QP as above: against central differences of two solves with b +- eps db.
+TEST(QpIpm, OffsetSensitivityMatchesFiniteDifferences) {
+  using Dims = OcpQpDims<6, 2, 100, 2, 2>;
+  constexpr std::size_t Ns = 100;
+  auto d = random_ocp<Dims>(1101u);
+  random_general_rows(d, 1102u);
+  for (auto& l : d.lbu) l.setConstant(-1e2);
+  for (auto& l : d.ubu) l.setConstant(1e2);
+  for (std::size_t k = 0; k <= Ns; ++k) {
+    d.lbx[k].setConstant(-1e2);
+    d.ubx[k].setConstant(1e2);
+    d.lg[k].setConstant(-1e2);
+    d.ug[k].setConstant(1e2);
+  }
+  Solver<Dims> s;
+  std::array<Eigen::Matrix<double, 6, 1>, Ns> db;
+  for (auto& v : db) v.setZero();
+  std::array<Eigen::Matrix<double, 2, 1>, Ns> du;
+  std::array<Eigen::Matrix<double, 6, 1>, Ns + 1> dx;
+  EXPECT_FALSE(s.ipm->offset_sensitivity(db, du, dx));  // no factorization before a solve
+  ASSERT_EQ(s.solve(d, tight_settings()), QpStatus::Solved);
+  ASSERT_EQ(kkt_errors(d, *s.sol).active, 0);
+  for (std::size_t k = 0; k < Ns; ++k)
+    for (int i = 0; i < 6; ++i) db[k](i) = 0.1 * std::sin(0.7 * static_cast<double>(k) + 1.3 * i);
+  ASSERT_TRUE(s.ipm->offset_sensitivity(db, du, dx));
+
+  const double eps = 1e-4;
+  auto dp = d, dm = d;
+  for (std::size_t k = 0; k < Ns; ++k) {
+    dp.b[k] += eps * db[k];
+    dm.b[k] -= eps * db[k];
+  }
+  Solver<Dims> sp, sm;
+  ASSERT_EQ(sp.solve(dp, tight_settings()), QpStatus::Solved);
+  ASSERT_EQ(sm.solve(dm, tight_settings()), QpStatus::Solved);
+  double err = 0.0, scale = 1e-3;
+  for (std::size_t k = 0; k < Ns; ++k) {
+    const Eigen::Vector2d fd_u = (sp.sol->u[k] - sm.sol->u[k]) / (2 * eps);
+    const Eigen::Matrix<double, 6, 1> fd_x = (sp.sol->x[k + 1] - sm.sol->x[k + 1]) / (2 * eps);
+    err = std::max({err, (fd_u - du[k]).lpNorm<Eigen::Infinity>(), (fd_x - dx[k + 1]).lpNorm<Eigen::Infinity>()});
+    scale = std::max({scale, fd_u.lpNorm<Eigen::Infinity>(), fd_x.lpNorm<Eigen::Infinity>()});
+  }
+  // The same bound as X0SensitivityMatchesFiniteDifferences: the solution is affine in b while no row is
+  // active, so only each solve's distance from its exact solution remains (1e-6 of the scale).
+  EXPECT_LT(err / scale, 1e-6);
+  EXPECT_TRUE(dx[0].isZero(0.0));
 }
 
 }  // namespace
