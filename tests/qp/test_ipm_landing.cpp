@@ -107,19 +107,27 @@ TEST(QpIpm, WarmStartFromShiftedSolutionNeedsFewerIterations) {
   }
 }
 
-TEST(QpIpm, X0SensitivityMatchesFiniteDifferences) {
-  using Dims = OcpQpDims<6, 2, 100, 2, 2>;
-  constexpr std::size_t Ns = 100;
-  auto d = random_ocp<Dims>(1101u);
+// The sensitivity tests' QP: random landing-sized data with every row bounded at +-100, far from the
+// solution, so that no row is active.
+using SensitivityDims = OcpQpDims<6, 2, 100, 2, 2>;
+OcpQpData<double, SensitivityDims> inactive_row_qp() {
+  auto d = random_ocp<SensitivityDims>(1101u);
   random_general_rows(d, 1102u);
   for (auto& l : d.lbu) l.setConstant(-1e2);
   for (auto& l : d.ubu) l.setConstant(1e2);
-  for (std::size_t k = 0; k <= Ns; ++k) {
+  for (std::size_t k = 0; k < d.lbx.size(); ++k) {
     d.lbx[k].setConstant(-1e2);
     d.ubx[k].setConstant(1e2);
     d.lg[k].setConstant(-1e2);
     d.ug[k].setConstant(1e2);
   }
+  return d;
+}
+
+TEST(QpIpm, X0SensitivityMatchesFiniteDifferences) {
+  using Dims = SensitivityDims;
+  constexpr std::size_t Ns = 100;
+  auto d = inactive_row_qp();
   Solver<Dims> s;
   ASSERT_EQ(s.solve(d, tight_settings()), QpStatus::Solved);
   ASSERT_EQ(kkt_errors(d, *s.sol).active, 0);
@@ -156,18 +164,9 @@ TEST(QpIpm, X0SensitivityMatchesFiniteDifferences) {
 // The response to a shift db of the dynamics offsets (the full SQP's second-order correction), on the same
 // inactive-row QP as above: against central differences of two solves with b +- eps db.
 TEST(QpIpm, OffsetSensitivityMatchesFiniteDifferences) {
-  using Dims = OcpQpDims<6, 2, 100, 2, 2>;
+  using Dims = SensitivityDims;
   constexpr std::size_t Ns = 100;
-  auto d = random_ocp<Dims>(1101u);
-  random_general_rows(d, 1102u);
-  for (auto& l : d.lbu) l.setConstant(-1e2);
-  for (auto& l : d.ubu) l.setConstant(1e2);
-  for (std::size_t k = 0; k <= Ns; ++k) {
-    d.lbx[k].setConstant(-1e2);
-    d.ubx[k].setConstant(1e2);
-    d.lg[k].setConstant(-1e2);
-    d.ug[k].setConstant(1e2);
-  }
+  auto d = inactive_row_qp();
   Solver<Dims> s;
   std::array<Eigen::Matrix<double, 6, 1>, Ns> db;
   for (auto& v : db) v.setZero();
