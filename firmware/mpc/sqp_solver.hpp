@@ -260,7 +260,6 @@ class SqpSolver {
     stats_ = SqpStats<T>{};
     x_[0] = x0;
     last_shift_ = T(0);
-    second_order_ = second_order;
     for (int it = 0;; ++it) {
       bool newton = false;  // this iteration's QP has the unmodified exact Hessian
       if (!linearize(false)) return SqpStatus::NonFinite;
@@ -316,7 +315,7 @@ class SqpSolver {
       if (!qp_usable(qs)) return SqpStatus::QpFailed;
 
       T alpha = T(1);
-      bool accepted = line_search(it == 0, model_at_iterate, alpha);
+      bool accepted = line_search(it == 0, model_at_iterate, alpha, second_order);
       if (!accepted && exact_in_data_) {
         // The exact-Hessian step (shifted or projected far from the unmodified Hessian) is not a
         // descent direction of the merit here: redo this iteration with the Gauss-Newton Hessian.
@@ -328,7 +327,7 @@ class SqpSolver {
         has_duals_ = true;
         qs = solve_qp(x0, cap, qp_tol, budget);
         if (!qp_usable(qs)) return SqpStatus::QpFailed;
-        accepted = line_search(false, model_at_iterate, alpha);
+        accepted = line_search(false, model_at_iterate, alpha, second_order);
       }
       if (!accepted) return SqpStatus::LineSearchFailed;
       x_ = xt_;
@@ -601,8 +600,8 @@ class SqpSolver {
   // tried first (Nocedal & Wright 18.3; Ipopt's, on the QP's last factorization): the full step moved by the
   // QP solution's first-order response to shifting each offset b_k by the nonlinear remainder
   // F(z_k) - (A x_k + B u_k + b_k) at the last corrected point, accepted as a full step on the same Armijo
-  // test; otherwise the search backtracks along the QP step.
-  bool line_search(bool first, T model_at_iterate, T& alpha) {
+  // test (second_order: allowed); otherwise the search backtracks along the QP step.
+  bool line_search(bool first, T model_at_iterate, T& alpha, bool second_order) {
     update_merit_weights(first);
     const T defect_l1 = weighted_defects_l1(defects_);
     const T phi0 = stats_.objective + defect_l1;
@@ -620,7 +619,7 @@ class SqpSolver {
       const T trial_defects = trial_defects_l1();
       const T phi = nlp_objective(xt_, ut_) + trial_defects;
       if (acceptable(phi, alpha)) return true;
-      if (bt == 0 && second_order_ && trial_defects > defect_l1 && second_order_correction(acceptable, trial_defects))
+      if (bt == 0 && second_order && trial_defects > defect_l1 && second_order_correction(acceptable, trial_defects))
         return true;
       alpha *= settings_.backtrack;
     }
@@ -629,17 +628,16 @@ class SqpSolver {
 
   // The corrections of line_search(): true (trial point and the primal part of qp_sol_ = the corrected
   // full step) when one is accepted, else false with qp_sol_ as it was. xt_, ut_ hold the full step on
-  // entry. A further correction follows only where the last one cut the defects by at least the factor
-  // second_order_defect_cut (Ipopt's kappa_soc); inputs are kept within their bounds.
+  // entry and trial_next_ its rollout. A further correction follows only where the last one cut the
+  // defects by at least the factor second_order_defect_cut (Ipopt's kappa_soc); inputs are kept within
+  // their bounds.
   template <typename Acceptable>
   bool second_order_correction(Acceptable&& acceptable, T full_step_defects) {
     T last_defects = full_step_defects;
     for (int c = 0; c < settings_.max_second_order_corrections; ++c) {
-      for (std::size_t k = 0; k < Ns; ++k) {
-        const State next = Model::template step<Dims::substeps>(xt_[k], ut_[k], params_, config_.interval);
-        soc_db_[k] = next - (data_.A[k] * xt_[k] + data_.B[k] * ut_[k] + data_.b[k]);
-      }
-      if (!qp_.offset_sensitivity(soc_db_, du_, dx_)) return false;
+      // the rollout of the last trial point becomes its remainders, in place
+      for (std::size_t k = 0; k < Ns; ++k) trial_next_[k] -= data_.A[k] * xt_[k] + data_.B[k] * ut_[k] + data_.b[k];
+      if (!qp_.offset_sensitivity(trial_next_, du_, dx_)) return false;
       ++stats_.second_order_corrections;
       for (std::size_t k = 0; k <= Ns; ++k) {
         xt_[k] = qp_sol_.x[k] + dx_[k];
@@ -678,11 +676,12 @@ class SqpSolver {
     for (std::size_t k = 0; k < Ns; ++k) ut_[k] = u_[k] + alpha * (qp_sol_.u[k] - u_[k]);
   }
 
-  T trial_defects_l1() const {
+  // Weighted L1 defects of the trial point; keeps its rollout F(xt_k, ut_k) in trial_next_.
+  T trial_defects_l1() {
     T s = T(0);
     for (std::size_t k = 0; k < Ns; ++k) {
-      const State next = Model::template step<Dims::substeps>(xt_[k], ut_[k], params_, config_.interval);
-      s += merit_weights_[k].dot((next - xt_[k + 1]).cwiseAbs());
+      trial_next_[k] = Model::template step<Dims::substeps>(xt_[k], ut_[k], params_, config_.interval);
+      s += merit_weights_[k].dot((trial_next_[k] - xt_[k + 1]).cwiseAbs());
     }
     return s;
   }
@@ -702,8 +701,7 @@ class SqpSolver {
   InputTrajectory prox_center_{};  // [N, rad] the inputs of the linearization the prox is centred at
   QpSolution qp_sol_{};       // last QP solution (the warm start of the next QP)
   QpSolution multipliers_{};  // full mode: multiplier iterate (damped like the primal step)
-  std::array<State, Ns> soc_db_{};     // full mode: offset shifts of a second-order correction
-  bool second_order_ = false;          // full mode: this solve may take second-order corrections
+  std::array<State, Ns> trial_next_{};  // full mode: F(xt_k, ut_k) of the last trial point (trial_defects_l1)
   qp::OcpQpIpm<T, QpDims> qp_{};
   SqpStats<T> stats_{};
   T last_shift_ = T(0);       // full mode: the last diagonal shift that made the exact-Hessian QP convex

@@ -124,6 +124,20 @@ OcpQpData<double, SensitivityDims> inactive_row_qp() {
   return d;
 }
 
+// Largest deviation err of a sensitivity (du, dx) from the central difference of the solutions sp, sm at
+// +- eps along its direction, and the largest |entry| scale of that difference (both raised, never lowered).
+void central_difference_deviation(const OcpQpSolution<double, SensitivityDims>& sp,
+                                  const OcpQpSolution<double, SensitivityDims>& sm, double eps,
+                                  const std::array<Eigen::Matrix<double, 2, 1>, 100>& du,
+                                  const std::array<Eigen::Matrix<double, 6, 1>, 101>& dx, double& err, double& scale) {
+  for (std::size_t k = 0; k < du.size(); ++k) {
+    const Eigen::Vector2d fd_u = (sp.u[k] - sm.u[k]) / (2 * eps);
+    const Eigen::Matrix<double, 6, 1> fd_x = (sp.x[k + 1] - sm.x[k + 1]) / (2 * eps);
+    err = std::max({err, (fd_u - du[k]).lpNorm<Eigen::Infinity>(), (fd_x - dx[k + 1]).lpNorm<Eigen::Infinity>()});
+    scale = std::max({scale, fd_u.lpNorm<Eigen::Infinity>(), fd_x.lpNorm<Eigen::Infinity>()});
+  }
+}
+
 TEST(QpIpm, X0SensitivityMatchesFiniteDifferences) {
   using Dims = SensitivityDims;
   constexpr std::size_t Ns = 100;
@@ -146,12 +160,7 @@ TEST(QpIpm, X0SensitivityMatchesFiniteDifferences) {
   ASSERT_EQ(sp.solve(dp, tight_settings()), QpStatus::Solved);
   ASSERT_EQ(sm.solve(dm, tight_settings()), QpStatus::Solved);
   double err = 0.0, scale = 1e-3;
-  for (std::size_t k = 0; k < Ns; ++k) {
-    const Eigen::Vector2d fd_u = (sp.sol->u[k] - sm.sol->u[k]) / (2 * eps);
-    const Eigen::Matrix<double, 6, 1> fd_x = (sp.sol->x[k + 1] - sm.sol->x[k + 1]) / (2 * eps);
-    err = std::max({err, (fd_u - du[k]).lpNorm<Eigen::Infinity>(), (fd_x - dx[k + 1]).lpNorm<Eigen::Infinity>()});
-    scale = std::max({scale, fd_u.lpNorm<Eigen::Infinity>(), fd_x.lpNorm<Eigen::Infinity>()});
-  }
+  central_difference_deviation(*sp.sol, *sm.sol, eps, du, dx, err, scale);
   // No row is active, so the exact solution is affine in x0 and the central difference exact; what remains is
   // each solve's distance from its exact solution, ~1e-10 |z| at its tolerance (1e-10, relative) for this
   // well-conditioned QP, divided by the step 2 eps: 2 x 1e-10 / (2 x 1e-4) = 1e-6 |z|, 1e-6 of the scale as
@@ -189,12 +198,7 @@ TEST(QpIpm, OffsetSensitivityMatchesFiniteDifferences) {
   ASSERT_EQ(sp.solve(dp, tight_settings()), QpStatus::Solved);
   ASSERT_EQ(sm.solve(dm, tight_settings()), QpStatus::Solved);
   double err = 0.0, scale = 1e-3;
-  for (std::size_t k = 0; k < Ns; ++k) {
-    const Eigen::Vector2d fd_u = (sp.sol->u[k] - sm.sol->u[k]) / (2 * eps);
-    const Eigen::Matrix<double, 6, 1> fd_x = (sp.sol->x[k + 1] - sm.sol->x[k + 1]) / (2 * eps);
-    err = std::max({err, (fd_u - du[k]).lpNorm<Eigen::Infinity>(), (fd_x - dx[k + 1]).lpNorm<Eigen::Infinity>()});
-    scale = std::max({scale, fd_u.lpNorm<Eigen::Infinity>(), fd_x.lpNorm<Eigen::Infinity>()});
-  }
+  central_difference_deviation(*sp.sol, *sm.sol, eps, du, dx, err, scale);
   // The same bound as X0SensitivityMatchesFiniteDifferences: the solution is affine in b while no row is
   // active, so only each solve's distance from its exact solution remains (1e-6 of the scale).
   EXPECT_LT(err / scale, 1e-6);
