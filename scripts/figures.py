@@ -70,6 +70,9 @@ def landing_section(d, opt):
     if opt and opt.get("solved") and fuel:
         ratio = fuel / opt["fuel_impulse"]
         rows.append(["… against `rocketsim optimal`", f"{ratio:.2f}×", "≤ 1.2×: " + met(ratio <= 1.2)])
+    flight = (opt or {}).get("flight_rows") or {}
+    if flight.get("solved") and fuel:
+        rows.append(["… against its optimum with every flight row", f"{fuel / flight['fuel_impulse']:.2f}×", ""])
     rows += [
         ["nozzle reversals, total variation [rad]", f"{d.get('nozzle_reversals')}, {fmt(d.get('nozzle_total_variation'))}",
          "total variation ≤ 4 rad: " + met(d.get("nozzle_total_variation", 1e9) <= 4.0)],
@@ -112,11 +115,14 @@ def paper_section(d):
 def optimal_section(opt):
     lines = ["## Fuel-optimal reference", "",
              "`rocketsim optimal --json`: the open-loop optimum from the reference start with the flight "
-             "formulation's touchdown rows and the thrust margin, and the bare bound (input bounds only).", ""]
+             "formulation's touchdown rows and the thrust margin, the bare bound (input bounds only), and the "
+             "optimum that keeps every row of the flight plan (also the glide-slope cone and the lateral-speed "
+             "limit).", ""]
     if opt is None:
         return lines + ["Not run.", ""]
     rows = []
-    for name, o in (("with the touchdown rows and margin", opt), ("bare bound", opt.get("bare"))):
+    for name, o in (("with the touchdown rows and margin", opt), ("bare bound", opt.get("bare")),
+                    ("with every flight row and margin", opt.get("flight_rows"))):
         if o:
             rows.append([name, o.get("status"), fmt(o.get("fuel_impulse")), fmt(o.get("touchdown_t")),
                          fmt(o.get("thrust_max_used"))])

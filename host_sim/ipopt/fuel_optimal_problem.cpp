@@ -49,6 +49,19 @@ FuelOptimalProblem margin_problem(const sim::Scenario& scenario, int nodes) {
   return p;
 }
 
+FuelOptimalProblem flight_rows_problem(const sim::Scenario& scenario, int nodes) {
+  const mpc::OcpConfig<double> landing = sim::ocp_config_from_scenario<double>(scenario, true);
+  FuelOptimalProblem p = margin_problem(scenario, nodes);
+  p.name = "flight_rows";
+  p.glide_slope_rows = landing.glide_slope_enabled();
+  p.glide_slope = landing.glide_slope;
+  p.glide_offset = landing.glide_offset;
+  p.lateral_speed_rows = landing.lateral_speed_enabled();
+  p.lateral_speed_gain = landing.lateral_speed_gain;
+  p.lateral_speed_min = landing.lateral_speed_min;
+  return p;
+}
+
 FuelOptimalProblem bare_problem(const sim::Scenario& scenario, int nodes) {
   const mpc::OcpConfig<double> landing = sim::ocp_config_from_scenario<double>(scenario, true);
   const FuelOptimalProblem margin = margin_problem(scenario, nodes);

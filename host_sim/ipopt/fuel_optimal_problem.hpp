@@ -9,6 +9,8 @@
 //               y_k >= 0                       (ground_row)          k = 1..N
 //               vy_k >= -(sink_rate_gain y_k + sink_rate_min)  (sink_rate_row), k = 1..N-1 (k = N: below)
 //               h_low(x_k) >= 0, both base corners                  k = 1..N-1 (no contact before T)
+//               |x_k - pad_x| <= glide_slope y_k + glide_offset    (glide_slope_rows), k = 1..N-1
+//               |vx_k| <= lateral_speed_gain y_k + lateral_speed_min (lateral_speed_rows), k = 1..N-1
 //               x_N = [pad_x, 0, 0, 0, vy_N, 0], -touchdown_vy <= vy_N <= 0
 //               t_lower <= T <= t_upper
 // The touchdown is the first contact of the lowest base corner (docs/conventions.md): y is the height of the
@@ -51,6 +53,12 @@ struct FuelOptimalProblem {
   bool sink_rate_row = false;               // vy_k >= -(sink_rate_gain y_k + sink_rate_min)
   double sink_rate_gain = 0.0;              // [1/s]
   double sink_rate_min = 0.0;               // [m/s]
+  bool glide_slope_rows = false;            // the glide-slope cone
+  double glide_slope = 0.0;                 // [-]
+  double glide_offset = 0.0;                // [m]
+  bool lateral_speed_rows = false;          // the lateral-speed limit
+  double lateral_speed_gain = 0.0;          // [1/s]
+  double lateral_speed_min = 0.0;           // [m/s]
   double touchdown_vy = 0.0;                // [m/s] vy_N in [-touchdown_vy, 0]
   double t_lower = 0.0;                     // [s] bounds of T
   double t_upper = 0.0;                     // [s]
@@ -71,6 +79,10 @@ struct FuelOptimalTrajectory {
 // kThrustMargin * thrust_max, the terminal vy window [-min(sink_rate_min, touchdown.vy), 0] and
 // T <= touchdown.t_max.
 FuelOptimalProblem margin_problem(const sim::Scenario& scenario, int nodes);
+
+// The margin problem with the rest of the flight formulation's path rows: the glide-slope cone and the
+// lateral-speed limit where [formulation.landing] enables them. The least fuel the flight rows allow.
+FuelOptimalProblem flight_rows_problem(const sim::Scenario& scenario, int nodes);
 
 // The same start, pad and terminal conditions with only the input bounds (full thrust_max) and
 // |alpha| <= max(kBareAlphaMax, the margin problem's bound); no sink-rate row, no y >= 0 (the corner rows

@@ -35,6 +35,12 @@ nlohmann::ordered_json constraints_json(const FuelOptimalProblem& p) {
           {"sink_rate_row", p.sink_rate_row},
           {"sink_rate_gain", p.sink_rate_row ? nlohmann::ordered_json(p.sink_rate_gain) : nullptr},
           {"sink_rate_min", p.sink_rate_row ? nlohmann::ordered_json(p.sink_rate_min) : nullptr},
+          {"glide_slope_rows", p.glide_slope_rows},
+          {"glide_slope", number_or_null(p.glide_slope_rows, p.glide_slope)},
+          {"glide_offset", number_or_null(p.glide_slope_rows, p.glide_offset)},
+          {"lateral_speed_rows", p.lateral_speed_rows},
+          {"lateral_speed_gain", number_or_null(p.lateral_speed_rows, p.lateral_speed_gain)},
+          {"lateral_speed_min", number_or_null(p.lateral_speed_rows, p.lateral_speed_min)},
           {"touchdown_vy", p.touchdown_vy},
           {"t_lower", p.t_lower},
           {"t_upper", p.t_upper}};
@@ -76,6 +82,8 @@ std::string describe(const FuelOptimalProblem& p) {
                   sim::format_short(p.alpha_max, 4) + " rad";
   if (p.sink_rate_row) s += ", sink-rate row";
   if (p.ground_row) s += ", y >= 0";
+  if (p.glide_slope_rows) s += ", glide slope";
+  if (p.lateral_speed_rows) s += ", lateral speed";
   return s;
 }
 
@@ -144,7 +152,8 @@ FuelOptimalReport run_fuel_optimal(const sim::Scenario& scenario, const std::str
   rep.options = fuel_optimal_ipopt_options();
   rep.margin_problem = margin_problem(scenario, nodes);
   rep.bare_problem = bare_problem(scenario, nodes);
-  for (const FuelOptimalProblem* p : {&rep.margin_problem, &rep.bare_problem}) {
+  rep.flight_rows_problem = flight_rows_problem(scenario, nodes);
+  for (const FuelOptimalProblem* p : {&rep.margin_problem, &rep.bare_problem, &rep.flight_rows_problem}) {
     const std::string why = check_problem(*p);
     if (!why.empty()) throw std::invalid_argument(why);
   }
@@ -179,9 +188,14 @@ FuelOptimalReport run_fuel_optimal(const sim::Scenario& scenario, const std::str
   if (rep.margin.solved && (!rep.bare.solved || rep.bare.fuel_impulse > rep.margin.fuel_impulse)) {
     attempt(rep.bare_problem, rep.bare, rep.margin.trajectory, "optimal");
   }
+  attempt(rep.flight_rows_problem, rep.flight_rows, free_fall_brake_guess(rep.flight_rows_problem), "guess");
+  if (!rep.flight_rows.solved && rep.margin.solved) {
+    attempt(rep.flight_rows_problem, rep.flight_rows, rep.margin.trajectory, "optimal");
+  }
   rep.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   rep.margin_touchdown = check_touchdown(rep.margin_problem, rep.margin, rep.tolerances);
   rep.bare_touchdown = check_touchdown(rep.bare_problem, rep.bare, rep.tolerances);
+  rep.flight_rows_touchdown = check_touchdown(rep.flight_rows_problem, rep.flight_rows, rep.tolerances);
   return rep;
 }
 
@@ -195,6 +209,7 @@ nlohmann::ordered_json to_json(const FuelOptimalReport& r) {
   head["thrust_margin"] = kThrustMargin;
   head.update(j);
   head["bare"] = result_json(r.bare_problem, r.bare, r.bare_touchdown);
+  head["flight_rows"] = result_json(r.flight_rows_problem, r.flight_rows, r.flight_rows_touchdown);
   head["wall_s_total"] = r.wall_s;
   head["ipopt_options"] = {{"tol", r.options.tol},
                            {"constr_viol_tol", r.options.constr_viol_tol},
@@ -211,6 +226,7 @@ void print_fuel_optimal_summary(std::ostream& out, const FuelOptimalReport& r) {
       << "    nodes " << r.nodes << "    RK4 substeps " << r.substeps << '\n';
   print_result(out, "optimal", r.margin_problem, r.margin);
   print_result(out, "bare", r.bare_problem, r.bare);
+  print_result(out, "flight_rows", r.flight_rows_problem, r.flight_rows);
 }
 
 void write_fuel_optimal_outputs(const std::string& dir, const FuelOptimalReport& r) {
@@ -225,6 +241,9 @@ void write_fuel_optimal_outputs(const std::string& dir, const FuelOptimalReport&
   }
   if (r.bare.solved) {
     write_file(root / "bare.csv", [&](std::ostream& out) { write_trajectory_csv(out, r.bare.trajectory); });
+  }
+  if (r.flight_rows.solved) {
+    write_file(root / "flight_rows.csv", [&](std::ostream& out) { write_trajectory_csv(out, r.flight_rows.trajectory); });
   }
   write_file(root / "summary.json", [&](std::ostream& out) { out << to_json(r).dump(2) << '\n'; });
 }

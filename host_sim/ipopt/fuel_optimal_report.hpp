@@ -33,19 +33,23 @@ struct FuelOptimalReport {
   sim::TouchdownConfig tolerances;
   FuelOptimalProblem margin_problem;
   FuelOptimalProblem bare_problem;
+  FuelOptimalProblem flight_rows_problem;
   FuelOptimalResult margin;
   FuelOptimalResult bare;
+  FuelOptimalResult flight_rows;
   TouchdownCheck margin_touchdown;
   TouchdownCheck bare_touchdown;
+  TouchdownCheck flight_rows_touchdown;
   IpoptOptions options;
-  double wall_s = 0.0;        // [s] both solves
+  double wall_s = 0.0;        // [s] all solves
 };
 
-// Poses both problems (throws std::invalid_argument with check_problem's message when one cannot be posed)
-// and solves them, each first from its free-fall-then-brake guess; then the margin problem from the bare
-// solution if it did not converge, and the bare problem from the margin solution (feasible for it: the bare
-// problem is a relaxation) if it did not converge or ended above the margin problem's fuel. Each result is the
-// converged solve of least fuel. `progress` (optional) receives one line per solve.
+// Poses the three problems (throws std::invalid_argument with check_problem's message when one cannot be
+// posed) and solves them, each first from its free-fall-then-brake guess; then the margin problem from the bare
+// solution if it did not converge, the bare problem from the margin solution (feasible for it: the bare
+// problem is a relaxation) if it did not converge or ended above the margin problem's fuel, and the
+// flight-rows problem from the margin solution if it did not converge. Each result is the converged solve of
+// least fuel. `progress` (optional) receives one line per solve.
 FuelOptimalReport run_fuel_optimal(const sim::Scenario& scenario, const std::string& scenario_file, int nodes,
                                    const std::function<void(const std::string&)>& progress = {});
 
@@ -57,7 +61,7 @@ nlohmann::ordered_json to_json(const FuelOptimalReport& report);
 // One line per result (and one for the scenario), as the other subcommands print.
 void print_fuel_optimal_summary(std::ostream& out, const FuelOptimalReport& report);
 
-// DIR/optimal.csv and DIR/bare.csv (solved problems only): t, x, y, alpha, vx, vy, alpha_rate, thrust, nozzle,
+// DIR/optimal.csv, DIR/bare.csv and DIR/flight_rows.csv (solved problems only): t, x, y, alpha, vx, vy, alpha_rate, thrust, nozzle,
 // one row per node (the input held from that node on; empty at the last node), and DIR/summary.json.
 // Throws std::runtime_error when DIR cannot be written.
 void write_fuel_optimal_outputs(const std::string& dir, const FuelOptimalReport& report);

@@ -23,17 +23,38 @@ std::size_t idx(int i) { return static_cast<std::size_t>(i); }
 FuelOptimalTnlp::FuelOptimalTnlp(const FuelOptimalProblem& problem)
     : problem_(problem), params_(model::model_parameters(problem.vehicle)), N_(problem.nodes) {
   for (int k = 1; k < N_; ++k) {
-    if (problem_.sink_rate_row) rows_.push_back({true, k, 0.0});
+    if (problem_.sink_rate_row) rows_.push_back({RowKind::SinkRate, k, 0.0});
   }
   for (int k = 1; k < N_; ++k) {
-    rows_.push_back({false, k, -1.0});
-    if (problem_.vehicle.width > 0.0) rows_.push_back({false, k, 1.0});  // w = 0: the two corners coincide
+    rows_.push_back({RowKind::Corner, k, -1.0});
+    if (problem_.vehicle.width > 0.0) rows_.push_back({RowKind::Corner, k, 1.0});  // w = 0: the corners coincide
+  }
+  for (int k = 1; k < N_; ++k) {
+    for (const double side : {-1.0, 1.0}) {
+      if (problem_.glide_slope_rows) rows_.push_back({RowKind::GlideSlope, k, side});
+      if (problem_.lateral_speed_rows) rows_.push_back({RowKind::LateralSpeed, k, side});
+    }
   }
   // Jacobian: defect 0 ([B_0], dF/dh, -I), defects k >= 1 ([A_k B_k], dF/dh, -I), two entries per link and
   // per path row.
   nnz_jac_ = NX * (NU + 1) + NX + (N_ - 1) * (NX * (NZ + 1) + NX) + 2 * (N_ - 1) + 2 * static_cast<int>(rows_.size());
   // Hessian (lower triangle): the dense [u_0; h_0] block and the dense [x_k; u_k; h_k] blocks.
   nnz_hess_ = (NU + 1) * (NU + 2) / 2 + (N_ - 1) * kStage * (kStage + 1) / 2;
+}
+
+FuelOptimalTnlp::LinearRow FuelOptimalTnlp::linear_row(const PathRow& r) const {
+  const FuelOptimalProblem& p = problem_;
+  switch (r.kind) {
+    case RowKind::SinkRate:
+      return {gen::kVy, p.sink_rate_gain, 1.0, 0.0, -p.sink_rate_min};
+    case RowKind::GlideSlope:
+      return {gen::kX, p.glide_slope, -r.side, -r.side * p.pad_x, -p.glide_offset};
+    case RowKind::LateralSpeed:
+      return {gen::kVx, p.lateral_speed_gain, -r.side, 0.0, -p.lateral_speed_min};
+    case RowKind::Corner:
+      break;
+  }
+  return {};
 }
 
 void FuelOptimalTnlp::set_guess(const FuelOptimalTrajectory& guess) {
@@ -99,7 +120,7 @@ bool FuelOptimalTnlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt:
     g_u[i] = 0.0;
   }
   for (std::size_t j = 0; j < rows_.size(); ++j) {
-    g_l[path_row(j)] = rows_[j].sink_rate ? -p.sink_rate_min : 0.0;
+    g_l[path_row(j)] = rows_[j].kind == RowKind::Corner ? 0.0 : linear_row(rows_[j]).lower;
     g_u[path_row(j)] = kInf;
   }
   return true;
@@ -148,8 +169,12 @@ bool FuelOptimalTnlp::eval_g(Ipopt::Index n, const Ipopt::Number* x, bool /*new_
   for (std::size_t j = 0; j < rows_.size(); ++j) {
     const PathRow& r = rows_[j];
     const model::State<double> s = state_at(x, r.node);
-    g[path_row(j)] =
-        r.sink_rate ? s[gen::kVy] + problem_.sink_rate_gain * s[gen::kY] : corner_height(s, problem_.vehicle, r.side);
+    if (r.kind == RowKind::Corner) {
+      g[path_row(j)] = corner_height(s, problem_.vehicle, r.side);
+    } else {
+      const LinearRow l = linear_row(r);
+      g[path_row(j)] = l.coefficient_y * s[gen::kY] + l.coefficient_other * s[l.other] - l.offset;
+    }
   }
   return true;
 }
@@ -191,7 +216,7 @@ bool FuelOptimalTnlp::eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool /*
       jCol[e] = x_index(r.node) + gen::kY;
       ++e;
       iRow[e] = path_row(j);
-      jCol[e] = x_index(r.node) + (r.sink_rate ? gen::kVy : gen::kAlpha);
+      jCol[e] = x_index(r.node) + (r.kind == RowKind::Corner ? gen::kAlpha : linear_row(r).other);
       ++e;
     }
     return e == nnz_jac_;
@@ -218,9 +243,10 @@ bool FuelOptimalTnlp::eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool /*
     values[e++] = 1.0;
   }
   for (const PathRow& r : rows_) {
-    if (r.sink_rate) {
-      values[e++] = problem_.sink_rate_gain;
-      values[e++] = 1.0;
+    if (r.kind != RowKind::Corner) {
+      const LinearRow l = linear_row(r);
+      values[e++] = l.coefficient_y;
+      values[e++] = l.coefficient_other;
     } else {
       // d/dalpha [y + (L/2)(1 - cos alpha) + side (w/2) sin alpha]
       const double alpha = x[x_index(r.node) + gen::kAlpha];
@@ -261,7 +287,7 @@ bool FuelOptimalTnlp::eval_h(Ipopt::Index n, const Ipopt::Number* x, bool /*new_
   std::vector<double> alpha_curvature(idx(N_) + 1, 0.0);  // per node
   for (std::size_t j = 0; j < rows_.size(); ++j) {
     const PathRow& r = rows_[j];
-    if (r.sink_rate) continue;
+    if (r.kind != RowKind::Corner) continue;  // linear
     const double alpha = x[x_index(r.node) + gen::kAlpha];
     alpha_curvature[idx(r.node)] += lambda[path_row(j)] * (0.5 * problem_.vehicle.length * ::rocket::math::cos(alpha) -
                                                           r.side * 0.5 * problem_.vehicle.width * ::rocket::math::sin(alpha));

@@ -75,13 +75,26 @@ class FuelOptimalTnlp final : public Ipopt::TNLP {
                          Ipopt::IpoptCalculatedQuantities* ip_cq) override;
 
  private:
-  // One path row at node k (1..N-1): the sink rate, or the height of one base corner,
-  // corner_height(x_k, vehicle, side) >= 0 with side -1 or +1.
+  // One path row at node k (1..N-1): the height of one base corner, corner_height(x_k, vehicle, side) >= 0
+  // (side -1 or +1, nonlinear in alpha), or a row linear in y and one other state,
+  //   coefficient_y y + coefficient_other s[other] - offset >= lower, where
+  //   sink rate      vy + sink_rate_gain y >= -sink_rate_min
+  //   glide slope    glide_slope y - side (x - pad_x) >= -glide_offset           (side -1 and +1)
+  //   lateral speed  lateral_speed_gain y - side vx >= -lateral_speed_min        (side -1 and +1)
+  enum class RowKind { Corner, SinkRate, GlideSlope, LateralSpeed };
   struct PathRow {
-    bool sink_rate = false;
+    RowKind kind = RowKind::Corner;
     int node = 0;
     double side = 0.0;
   };
+  struct LinearRow {      // the linear rows' terms (not Corner)
+    int other = 0;        // index of the state besides y
+    double coefficient_y = 0.0;
+    double coefficient_other = 0.0;
+    double offset = 0.0;  // subtracted from the value
+    double lower = 0.0;   // g_l
+  };
+  LinearRow linear_row(const PathRow& r) const;
 
   model::State<double> state_at(const Ipopt::Number* v, int k) const;  // x_k (k = 0: x0)
   model::Input<double> input_at(const Ipopt::Number* v, int k) const;  // u_k

@@ -1,5 +1,5 @@
 // The fuel-optimal reference of `rocketsim optimal` (host_sim/ipopt/fuel_optimal_*): the interval derivatives
-// of the RK4 step, Ipopt's derivative checker on the free-final-time NLP, and the reference scenario's two
+// of the RK4 step, Ipopt's derivative checker on the free-final-time NLP, and the reference scenario's three
 // solutions against the dynamics, their bounds and terminal conditions, the momentum bound, each other and the
 // simulator's own plant.
 #include <gtest/gtest.h>
@@ -125,6 +125,13 @@ TEST(FuelOptimalDerivatives, IpoptCheckerFindsNoErrorWithEveryRow) {
   expect_checker_clean(p, "fuel_optimal_margin_checker.log");
 }
 
+TEST(FuelOptimalDerivatives, IpoptCheckerFindsNoErrorWithTheFlightRows) {
+  FuelOptimalProblem p = rocket::ipopt::flight_rows_problem(rocket::sim::reference_scenario(), 6);
+  ASSERT_TRUE(p.glide_slope_rows);
+  ASSERT_TRUE(p.lateral_speed_rows);
+  expect_checker_clean(p, "fuel_optimal_flight_rows_checker.log");
+}
+
 TEST(FuelOptimalDerivatives, IpoptCheckerFindsNoErrorOnTheBareProblem) {
   expect_checker_clean(rocket::ipopt::bare_problem(rocket::sim::reference_scenario(), 6),
                        "fuel_optimal_bare_checker.log");
@@ -159,6 +166,12 @@ void expect_feasible(const FuelOptimalProblem& p, const FuelOptimalResult& r) {
       if (p.sink_rate_row) {
         EXPECT_GE(s[gen::kVy], -(p.sink_rate_gain * s[gen::kY] + p.sink_rate_min) - tol) << p.name << " node " << k;
       }
+      if (p.glide_slope_rows) {
+        EXPECT_LE(std::fabs(s[gen::kX] - p.pad_x), p.glide_slope * s[gen::kY] + p.glide_offset + tol) << k;
+      }
+      if (p.lateral_speed_rows) {
+        EXPECT_LE(std::fabs(s[gen::kVx]), p.lateral_speed_gain * s[gen::kY] + p.lateral_speed_min + tol) << k;
+      }
     }
   }
   // Terminal: on the pad, upright, at rest but for a sink rate inside the window.
@@ -180,16 +193,19 @@ TEST(FuelOptimal, ReferenceSolutionsSatisfyDynamicsBoundsAndTerminalConditions) 
   const FuelOptimalReport& rep = reference_report();
   expect_feasible(rep.margin_problem, rep.margin);
   expect_feasible(rep.bare_problem, rep.bare);
+  expect_feasible(rep.flight_rows_problem, rep.flight_rows);
   EXPECT_DOUBLE_EQ(rep.margin_problem.thrust_max, 0.85 * rocket::sim::reference_scenario().vehicle.thrust_max);
   EXPECT_DOUBLE_EQ(rep.bare_problem.thrust_max, rocket::sim::reference_scenario().vehicle.thrust_max);
   EXPECT_TRUE(rep.margin_touchdown.within_tolerances);
   EXPECT_TRUE(rep.bare_touchdown.within_tolerances);
+  EXPECT_TRUE(rep.flight_rows_touchdown.within_tolerances);
 }
 
 TEST(FuelOptimal, FuelIsAtLeastTheMomentumBound) {
   const FuelOptimalReport& rep = reference_report();
-  for (const auto* pr : {&rep.margin, &rep.bare}) {
-    const FuelOptimalProblem& p = pr == &rep.margin ? rep.margin_problem : rep.bare_problem;
+  for (const auto* pr : {&rep.margin, &rep.bare, &rep.flight_rows}) {
+    const FuelOptimalProblem& p =
+        pr == &rep.margin ? rep.margin_problem : (pr == &rep.bare ? rep.bare_problem : rep.flight_rows_problem);
     ASSERT_TRUE(pr->solved);
     const FuelOptimalTrajectory& t = pr->trajectory;
     const double m = p.vehicle.mass;
@@ -214,6 +230,25 @@ TEST(FuelOptimal, BareBoundIsBelowTheMarginProblemAndLandsSooner) {
   EXPECT_LE(rep.bare.fuel_impulse, rep.margin.fuel_impulse);
   // With more thrust and no sink-rate limit the bare landing brakes later and harder.
   EXPECT_LE(rep.bare.touchdown_t, rep.margin.touchdown_t);
+}
+
+TEST(FuelOptimal, FlightRowsCostAtLeastTheMarginProblem) {
+  const FuelOptimalReport& rep = reference_report();
+  ASSERT_TRUE(rep.margin.solved);
+  ASSERT_TRUE(rep.flight_rows.solved);
+  // The flight-rows problem is the margin problem with more rows: the margin problem is its relaxation, and
+  // the reference start lies 300 m beside the pad, where the cone and the lateral-speed limit bind.
+  EXPECT_EQ(rep.flight_rows_problem.thrust_max, rep.margin_problem.thrust_max);
+  EXPECT_EQ(rep.flight_rows_problem.alpha_max, rep.margin_problem.alpha_max);
+  EXPECT_GT(rep.flight_rows.fuel_impulse, rep.margin.fuel_impulse);
+  // and the margin problem's solution violates them: it travels sideways near the ground
+  bool outside = false;
+  const FuelOptimalProblem& f = rep.flight_rows_problem;
+  for (const State& s : rep.margin.trajectory.x) {
+    outside = outside || std::fabs(s[gen::kX] - f.pad_x) > f.glide_slope * s[gen::kY] + f.glide_offset ||
+              std::fabs(s[gen::kVx]) > f.lateral_speed_gain * s[gen::kY] + f.lateral_speed_min;
+  }
+  EXPECT_TRUE(outside);
 }
 
 // The plan, flown open loop on the simulator's RK4 plant (1 ms steps, contact at the lowest base corner),
@@ -242,6 +277,7 @@ TEST(FuelOptimal, PlansLandOnTheSimulatorPlant) {
   const FuelOptimalReport& rep = reference_report();
   expect_plant_lands(rep.margin_problem, rep.margin);
   expect_plant_lands(rep.bare_problem, rep.bare);
+  expect_plant_lands(rep.flight_rows_problem, rep.flight_rows);
 }
 
 TEST(FuelOptimal, ProblemsReadTheLandingFormulation) {
@@ -259,6 +295,25 @@ TEST(FuelOptimal, ProblemsReadTheLandingFormulation) {
   EXPECT_EQ(m.touchdown_vy, 0.1);
   EXPECT_EQ(m.t_upper, s.touchdown.t_max);
   EXPECT_TRUE(m.ground_row);
+  EXPECT_FALSE(m.glide_slope_rows);
+  EXPECT_FALSE(m.lateral_speed_rows);
+  s.formulation.landing.glide_slope = 0.8;
+  s.formulation.landing.glide_offset = 0.4;
+  s.formulation.landing.lateral_speed_gain = 0.3;
+  s.formulation.landing.lateral_speed_min = 0.07;
+  const FuelOptimalProblem f = rocket::ipopt::flight_rows_problem(s, 50);
+  EXPECT_TRUE(f.glide_slope_rows);
+  EXPECT_EQ(f.glide_slope, 0.8);
+  EXPECT_EQ(f.glide_offset, 0.4);
+  EXPECT_TRUE(f.lateral_speed_rows);
+  EXPECT_EQ(f.lateral_speed_gain, 0.3);
+  EXPECT_EQ(f.lateral_speed_min, 0.07);
+  EXPECT_EQ(f.sink_rate_gain, 0.4);
+  EXPECT_EQ(f.thrust_max, m.thrust_max);
+  s.formulation.landing.glide_slope = 0.0;  // off
+  s.formulation.landing.lateral_speed_gain = 0.0;
+  EXPECT_FALSE(rocket::ipopt::flight_rows_problem(s, 50).glide_slope_rows);
+  EXPECT_FALSE(rocket::ipopt::flight_rows_problem(s, 50).lateral_speed_rows);
   const FuelOptimalProblem b = rocket::ipopt::bare_problem(s, 50);
   EXPECT_FALSE(b.sink_rate_row);
   EXPECT_FALSE(b.ground_row);

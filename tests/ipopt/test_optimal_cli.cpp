@@ -36,7 +36,12 @@ TEST(OptimalCli, JsonHasTheContractFields) {
   }
   for (const char* key : {"fuel_impulse", "touchdown_t", "status", "iterations", "wall_s", "thrust_max_used"}) {
     EXPECT_TRUE(j["bare"].contains(key)) << "bare." << key;
+    EXPECT_TRUE(j["flight_rows"].contains(key)) << "flight_rows." << key;
   }
+  EXPECT_TRUE(j["flight_rows"]["problem"]["glide_slope_rows"].get<bool>());
+  EXPECT_TRUE(j["flight_rows"]["problem"]["lateral_speed_rows"].get<bool>());
+  EXPECT_FALSE(j["problem"]["glide_slope_rows"].get<bool>());
+  EXPECT_TRUE(j["problem"]["glide_slope"].is_null());
   EXPECT_EQ(j["nodes"], 40);
   EXPECT_DOUBLE_EQ(j["thrust_max_used"].get<double>(), 0.85 * 600.0);  // the reference vehicle's 600 N
   EXPECT_DOUBLE_EQ(j["bare"]["thrust_max_used"].get<double>(), 600.0);
@@ -55,12 +60,14 @@ TEST(OptimalCli, SummaryHasOneLinePerResult) {
   std::istringstream in(r.out);
   std::vector<std::string> lines;
   for (std::string line; std::getline(in, line);) lines.push_back(line);
-  ASSERT_EQ(lines.size(), 3U) << r.out;
+  ASSERT_EQ(lines.size(), 4U) << r.out;
   EXPECT_EQ(lines[0].rfind("scenario", 0), 0U) << lines[0];
   EXPECT_EQ(lines[1].rfind("optimal", 0), 0U) << lines[1];
   EXPECT_EQ(lines[2].rfind("bare", 0), 0U) << lines[2];
   EXPECT_NE(lines[1].find("fuel_impulse"), std::string::npos);
   EXPECT_NE(lines[2].find("status solved"), std::string::npos);
+  EXPECT_EQ(lines[3].rfind("flight_rows", 0), 0U) << lines[3];
+  EXPECT_NE(lines[3].find("glide slope, lateral speed"), std::string::npos) << lines[3];
 }
 
 TEST(OptimalCli, BadNodesExit2) {
@@ -90,7 +97,7 @@ TEST(OptimalCli, NoSolutionIsAStatusNotANumber) {
   const CliRun r = rocketsim("optimal --json --quiet --nodes 40 --scenario " + short_time);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
-  for (const nlohmann::json* p : {&j, &j["bare"]}) {
+  for (const nlohmann::json* p : {&j, &j["bare"], &j["flight_rows"]}) {
     EXPECT_NE((*p)["status"], "solved");
     EXPECT_FALSE((*p)["solved"].get<bool>());
     EXPECT_TRUE((*p)["fuel_impulse"].is_null());
@@ -106,7 +113,7 @@ TEST(OptimalCli, OutWritesTheTrajectories) {
   std::filesystem::remove_all(out);
   const CliRun r = rocketsim("optimal --quiet --nodes 40 --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* name : {"optimal.csv", "bare.csv"}) {
+  for (const char* name : {"optimal.csv", "bare.csv", "flight_rows.csv"}) {
     std::ifstream in(out / name);
     ASSERT_TRUE(in) << name;
     std::string header;
