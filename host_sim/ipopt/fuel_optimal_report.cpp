@@ -33,8 +33,8 @@ nlohmann::ordered_json constraints_json(const FuelOptimalProblem& p) {
           {"alpha_max", p.alpha_max},
           {"ground_row", p.ground_row},
           {"sink_rate_row", p.sink_rate_row},
-          {"sink_rate_gain", p.sink_rate_row ? nlohmann::ordered_json(p.sink_rate_gain) : nullptr},
-          {"sink_rate_min", p.sink_rate_row ? nlohmann::ordered_json(p.sink_rate_min) : nullptr},
+          {"sink_rate_gain", number_or_null(p.sink_rate_row, p.sink_rate_gain)},
+          {"sink_rate_min", number_or_null(p.sink_rate_row, p.sink_rate_min)},
           {"glide_slope_rows", p.glide_slope_rows},
           {"glide_slope", number_or_null(p.glide_slope_rows, p.glide_slope)},
           {"glide_offset", number_or_null(p.glide_slope_rows, p.glide_offset)},
@@ -243,7 +243,8 @@ void write_fuel_optimal_outputs(const std::string& dir, const FuelOptimalReport&
     write_file(root / "bare.csv", [&](std::ostream& out) { write_trajectory_csv(out, r.bare.trajectory); });
   }
   if (r.flight_rows.solved) {
-    write_file(root / "flight_rows.csv", [&](std::ostream& out) { write_trajectory_csv(out, r.flight_rows.trajectory); });
+    write_file(root / "flight_rows.csv",
+               [&](std::ostream& out) { write_trajectory_csv(out, r.flight_rows.trajectory); });
   }
   write_file(root / "summary.json", [&](std::ostream& out) { out << to_json(r).dump(2) << '\n'; });
 }

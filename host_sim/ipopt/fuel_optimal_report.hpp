@@ -61,8 +61,9 @@ nlohmann::ordered_json to_json(const FuelOptimalReport& report);
 // One line per result (and one for the scenario), as the other subcommands print.
 void print_fuel_optimal_summary(std::ostream& out, const FuelOptimalReport& report);
 
-// DIR/optimal.csv, DIR/bare.csv and DIR/flight_rows.csv (solved problems only): t, x, y, alpha, vx, vy, alpha_rate, thrust, nozzle,
-// one row per node (the input held from that node on; empty at the last node), and DIR/summary.json.
+// DIR/optimal.csv, DIR/bare.csv and DIR/flight_rows.csv (solved problems only): t, x, y, alpha, vx, vy,
+// alpha_rate, thrust, nozzle, one row per node (the input held from that node on; empty at the last node),
+// and DIR/summary.json.
 // Throws std::runtime_error when DIR cannot be written.
 void write_fuel_optimal_outputs(const std::string& dir, const FuelOptimalReport& report);
 

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <utility>
 
 #include "firmware/model/rk4_integrator.hpp"
 #include "firmware/model/vehicle_params.hpp"
@@ -137,6 +138,15 @@ TEST(FuelOptimalDerivatives, IpoptCheckerFindsNoErrorOnTheBareProblem) {
                        "fuel_optimal_bare_checker.log");
 }
 
+// The glide-slope cone and the lateral-speed limit at s, each where `p` has it, to within tol.
+bool within_flight_rows(const FuelOptimalProblem& p, const State& s, double tol) {
+  const bool cone = !p.glide_slope_rows ||
+                    std::fabs(s[gen::kX] - p.pad_x) <= p.glide_slope * s[gen::kY] + p.glide_offset + tol;
+  const bool lateral = !p.lateral_speed_rows ||
+                       std::fabs(s[gen::kVx]) <= p.lateral_speed_gain * s[gen::kY] + p.lateral_speed_min + tol;
+  return cone && lateral;
+}
+
 // Every constraint of `p` at the result, to the solver's tolerances (constr_viol_tol 1e-9) with margin.
 void expect_feasible(const FuelOptimalProblem& p, const FuelOptimalResult& r) {
   ASSERT_TRUE(r.solved) << p.name << ": " << r.status;
@@ -166,12 +176,7 @@ void expect_feasible(const FuelOptimalProblem& p, const FuelOptimalResult& r) {
       if (p.sink_rate_row) {
         EXPECT_GE(s[gen::kVy], -(p.sink_rate_gain * s[gen::kY] + p.sink_rate_min) - tol) << p.name << " node " << k;
       }
-      if (p.glide_slope_rows) {
-        EXPECT_LE(std::fabs(s[gen::kX] - p.pad_x), p.glide_slope * s[gen::kY] + p.glide_offset + tol) << k;
-      }
-      if (p.lateral_speed_rows) {
-        EXPECT_LE(std::fabs(s[gen::kVx]), p.lateral_speed_gain * s[gen::kY] + p.lateral_speed_min + tol) << k;
-      }
+      EXPECT_TRUE(within_flight_rows(p, s, tol)) << p.name << " node " << k;
     }
   }
   // Terminal: on the pad, upright, at rest but for a sink rate inside the window.
@@ -203,9 +208,10 @@ TEST(FuelOptimal, ReferenceSolutionsSatisfyDynamicsBoundsAndTerminalConditions) 
 
 TEST(FuelOptimal, FuelIsAtLeastTheMomentumBound) {
   const FuelOptimalReport& rep = reference_report();
-  for (const auto* pr : {&rep.margin, &rep.bare, &rep.flight_rows}) {
-    const FuelOptimalProblem& p =
-        pr == &rep.margin ? rep.margin_problem : (pr == &rep.bare ? rep.bare_problem : rep.flight_rows_problem);
+  const std::pair<const FuelOptimalProblem*, const FuelOptimalResult*> solved[] = {
+      {&rep.margin_problem, &rep.margin}, {&rep.bare_problem, &rep.bare}, {&rep.flight_rows_problem, &rep.flight_rows}};
+  for (const auto& [problem, pr] : solved) {
+    const FuelOptimalProblem& p = *problem;
     ASSERT_TRUE(pr->solved);
     const FuelOptimalTrajectory& t = pr->trajectory;
     const double m = p.vehicle.mass;
@@ -243,10 +249,8 @@ TEST(FuelOptimal, FlightRowsCostAtLeastTheMarginProblem) {
   EXPECT_GT(rep.flight_rows.fuel_impulse, rep.margin.fuel_impulse);
   // and the margin problem's solution violates them: it travels sideways near the ground
   bool outside = false;
-  const FuelOptimalProblem& f = rep.flight_rows_problem;
   for (const State& s : rep.margin.trajectory.x) {
-    outside = outside || std::fabs(s[gen::kX] - f.pad_x) > f.glide_slope * s[gen::kY] + f.glide_offset ||
-              std::fabs(s[gen::kVx]) > f.lateral_speed_gain * s[gen::kY] + f.lateral_speed_min;
+    outside = outside || !within_flight_rows(rep.flight_rows_problem, s, 0.0);
   }
   EXPECT_TRUE(outside);
 }
