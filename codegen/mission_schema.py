@@ -175,6 +175,7 @@ FORMULATION_CONSTRAINT_KEYS = (
     "glide_offset",
     "lateral_speed_gain",
     "lateral_speed_min",
+    "lateral_speed_onset",
     "braking_gain",
     "braking_min",
     "braking_soft_l1",
@@ -204,6 +205,7 @@ FORMULATION = Table(
         "glide_offset": NONNEG,  # [m]
         "lateral_speed_gain": NONNEG,  # [1/s]
         "lateral_speed_min": NONNEG,  # [m/s]
+        "lateral_speed_onset": NONNEG,  # [s]
         "braking_gain": NONNEG,  # [1/s]
         "braking_min": NONNEG,  # [m/s]
         "braking_soft_l1": NONNEG,
@@ -269,6 +271,7 @@ def _formulation_defaults(form):
     out["glide_offset"] = form.get("glide_offset", 0.0)
     out["lateral_speed_gain"] = form.get("lateral_speed_gain", 0.0)
     out["lateral_speed_min"] = form.get("lateral_speed_min", 0.0)
+    out["lateral_speed_onset"] = form.get("lateral_speed_onset", 0.0)
     out["braking_gain"] = form.get("braking_gain", 0.0)
     out["braking_min"] = form.get("braking_min", 0.0)
     out["soft_l1"] = form.get("soft_l1", DEFAULT_SOFT_WEIGHT)

@@ -2,7 +2,7 @@
 // Generated from codegen/missions/reference.toml by codegen/generate.py. DO NOT EDIT.
 // To change it, edit the mission file or codegen/*.py and run
 // `cmake --build <build> --target regenerate` (docs/adding-a-vehicle.md).
-// inputs-sha256: 062e3e5036c6bb40c36894badc468c8f1fc3f8fc0d6d0ae287904b8ecf9891cf
+// inputs-sha256: 07666f1dc405123bb07d01cd1c8a97f1f75cf51bae48feb82389b18bb9d9b24b
 // (SHA-256 over the mission file bytes and the generator sources codegen/*.py)
 #pragma once
 
@@ -55,6 +55,7 @@ struct FormulationDefaults {
   double glide_offset;          // [m]
   double lateral_speed_gain;    // [1/s] soft rows |vx| <= lateral_speed_gain * y + lateral_speed_min, if > 0
   double lateral_speed_min;     // [m/s]
+  double lateral_speed_onset;   // [s] the lateral-speed rows act at the nodes with k h >= onset (and k >= 1)
   double braking_gain;          // [1/s] soft row vy >= -(braking_gain * y + braking_min), if > 0
   double braking_min;           // [m/s]
   double braking_soft_l1;       // L1 penalty on the braking row's slack
@@ -116,6 +117,7 @@ inline constexpr FormulationDefaults kPaperFormulation{
     0.0,                                                   // glide_offset
     0.0,                                                   // lateral_speed_gain
     0.0,                                                   // lateral_speed_min
+    0.0,                                                   // lateral_speed_onset
     0.0,                                                   // braking_gain
     0.0,                                                   // braking_min
     1000.0,                                                // braking_soft_l1
@@ -145,6 +147,7 @@ inline constexpr FormulationDefaults kLandingFormulation{
     0.3,                                   // glide_offset
     0.25,                                  // lateral_speed_gain
     0.05,                                  // lateral_speed_min
+    0.5,                                   // lateral_speed_onset
     0.0,                                   // braking_gain
     0.0,                                   // braking_min
     1000.0,                                // braking_soft_l1

@@ -2,7 +2,7 @@
 // Generated from codegen/missions/reference.toml by codegen/generate.py. DO NOT EDIT.
 // To change it, edit the mission file or codegen/*.py and run
 // `cmake --build <build> --target regenerate` (docs/adding-a-vehicle.md).
-// inputs-sha256: 062e3e5036c6bb40c36894badc468c8f1fc3f8fc0d6d0ae287904b8ecf9891cf
+// inputs-sha256: 07666f1dc405123bb07d01cd1c8a97f1f75cf51bae48feb82389b18bb9d9b24b
 // (SHA-256 over the mission file bytes and the generator sources codegen/*.py)
 #pragma once
 

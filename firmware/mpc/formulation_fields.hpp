@@ -49,6 +49,7 @@ void for_each_ocp_config_field(A& a, B& b, F&& f) {
   f(a.glide_offset, b.glide_offset);              // [m]
   f(a.lateral_speed_gain, b.lateral_speed_gain);  // [1/s]
   f(a.lateral_speed_min, b.lateral_speed_min);    // [m/s]
+  f(a.lateral_speed_onset, b.lateral_speed_onset);  // [s]
   f(a.braking_gain, b.braking_gain);              // [1/s]
   f(a.braking_min, b.braking_min);                // [m/s]
   f(a.braking_soft_l1, b.braking_soft_l1);

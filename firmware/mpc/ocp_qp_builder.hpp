@@ -108,12 +108,16 @@ void set_constant_terms(const OcpConfig<T>& c, qp::OcpQpData<T, typename Dims::Q
         d.ug[sk][2] = c.glide_offset - xp;
       }
       if constexpr (Dims::ng >= 5) {
-        // rows 3, 4: +-vx - gain * y <= lateral_speed_min
+        // rows 3, 4: +-vx - gain * y <= lateral_speed_min, from the node at lateral_speed_onset on. The first
+        // nodes' lateral speed is the estimate's: a row there that the plan cannot meet by tilting in time is
+        // met by climbing (the row loosens with y), a thrust spike near the pad against a noisy estimate.
+        const bool lateral = active && c.lateral_speed_enabled() &&
+                             static_cast<T>(k) * c.interval >= c.lateral_speed_onset * (T(1) - T(1e-9));
         d.C[sk](3, gen::kVx) = T(1);
         d.C[sk](3, gen::kY) = -c.lateral_speed_gain;
         d.C[sk](4, gen::kVx) = T(-1);
         d.C[sk](4, gen::kY) = -c.lateral_speed_gain;
-        if (active && c.lateral_speed_enabled()) d.ug[sk][3] = d.ug[sk][4] = c.lateral_speed_min;
+        if (lateral) d.ug[sk][3] = d.ug[sk][4] = c.lateral_speed_min;
       }
       d.Zl_g[sk].setConstant(c.soft_l2);
       d.Zu_g[sk].setConstant(c.soft_l2);

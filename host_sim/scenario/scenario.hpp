@@ -68,6 +68,7 @@ struct FormulationConfig {
   double glide_offset = 0.0;          // [m]
   double lateral_speed_gain = 0.0;    // [1/s] soft limit (active if > 0) |vx| <= lateral_speed_gain * y + lateral_speed_min
   double lateral_speed_min = 0.0;     // [m/s]
+  double lateral_speed_onset = 0.0;   // [s] the rows act at the nodes k >= 1 with k h >= onset
   double braking_gain = 0.0;          // [1/s] soft row (active if > 0) vy >= -(braking_gain * y + braking_min)
   double braking_min = 0.0;           // [m/s]
   double braking_soft_l1 = 0.0;       // L1 penalty on the braking row's slack

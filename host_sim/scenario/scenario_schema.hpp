@@ -121,6 +121,7 @@ void visit_fields(Self& c, V&& v) {
   v("glide_offset", c.glide_offset, at_least(0.0));
   v("lateral_speed_gain", c.lateral_speed_gain, at_least(0.0));
   v("lateral_speed_min", c.lateral_speed_min, at_least(0.0));
+  v("lateral_speed_onset", c.lateral_speed_onset, at_least(0.0));
   v("braking_gain", c.braking_gain, at_least(0.0));
   v("braking_min", c.braking_min, at_least(0.0));
   v("braking_soft_l1", c.braking_soft_l1, at_least(0.0));

@@ -256,8 +256,8 @@ TEST_F(CodegenCli, AbsentOptionalConstraintKeysMeanDisabled) {
   while (std::getline(in, line)) {
     bool optional = false;
     for (const char* key : {"y_ref", "ground_floor", "alpha_max", "sink_rate_gain", "sink_rate_min",
-                            "glide_slope", "glide_offset", "lateral_speed_gain", "lateral_speed_min", "braking_gain",
-                            "braking_min", "braking_soft_l1", "braking_soft_l2", "soft_l1", "soft_l2", "thrust_floor"}) {
+                            "glide_slope", "glide_offset", "lateral_speed_gain", "lateral_speed_min",
+                            "lateral_speed_onset", "braking_gain", "braking_min", "braking_soft_l1", "braking_soft_l2", "soft_l1", "soft_l2", "thrust_floor"}) {
       optional = optional || line.rfind(std::string(key) + " ", 0) == 0;
     }
     if (!optional) text += line + "\n";
@@ -270,6 +270,7 @@ TEST_F(CodegenCli, AbsentOptionalConstraintKeysMeanDisabled) {
   EXPECT_TRUE(has_field(block, "false", "alpha_bound_enabled")) << block;
   EXPECT_TRUE(has_field(block, "false", "sink_rate_enabled")) << block;
   EXPECT_TRUE(has_field(block, "0.0", "glide_slope")) << block;
+  EXPECT_TRUE(has_field(block, "0.0", "lateral_speed_onset")) << block;
   EXPECT_TRUE(has_field(block, "1000.0", "soft_l1")) << block;
   EXPECT_TRUE(has_field(block, "1000.0", "soft_l2")) << block;
   EXPECT_TRUE(has_field(block, "0.0", "thrust_floor")) << block;

@@ -190,11 +190,14 @@ TEST(IpoptReference, ProblemSize) {
   constexpr int N = rocket::ipopt::kHorizon;
   constexpr int NX = rocket::ipopt::Dims::nx, NU = rocket::ipopt::Dims::nu;
   // Soft sides per stage 1..N: y lower, alpha lower + upper, sink-rate lower, two cone uppers = 6, and the
-  // two lateral-speed uppers when that limit is on.
+  // two lateral-speed uppers at the stages from lateral_speed_onset on (the mission: 0.5 s, stage 5 of h 0.1 s).
   ASSERT_TRUE(c.glide_slope_enabled() && c.sink_rate_enabled && c.ground_floor_enabled && c.alpha_bound_enabled);
-  const int sides = 6 + (c.lateral_speed_enabled() ? 2 : 0);
-  EXPECT_EQ(solver.constraint_count(), N * NX + N * sides);
-  EXPECT_EQ(solver.variable_count(), N * (NX + NU) + N * sides);
+  ASSERT_TRUE(c.lateral_speed_enabled());
+  ASSERT_EQ(c.interval, 0.1);
+  ASSERT_EQ(c.lateral_speed_onset, 0.5);
+  const int sides = 6 * N + 2 * (N - 4);
+  EXPECT_EQ(solver.constraint_count(), N * NX + sides);
+  EXPECT_EQ(solver.variable_count(), N * (NX + NU) + sides);
 }
 
 TEST(IpoptReference, ObjectiveIsTheNlpObjective) {

@@ -1,5 +1,5 @@
 // Constant QP terms of the landing formulation (firmware/mpc/ocp_qp_builder.hpp): the input bounds and
-// the glide-slope and lateral-speed rows.
+// the glide-slope, lateral-speed and braking rows.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -88,6 +88,26 @@ TEST(OcpQpBuilder, LateralSpeedRowsBoundVxByHeight) {
   }
 }
 
+TEST(OcpQpBuilder, LateralSpeedRowsActFromTheirOnset) {
+  OcpConfig<double> c = landing_config<double>();
+  c.lateral_speed_gain = 0.25;
+  c.interval = 0.1;
+  static LateralQpData d;
+  for (const double onset : {0.0, 0.5, 0.45, 1e3}) {
+    c.lateral_speed_onset = onset;
+    set_constant_terms<double, LateralDims>(c, d);
+    // first node with k h >= onset, never node 0 (x_0 is data): 1, 5, 5 (0.45 s falls between nodes), none
+    const int first = onset == 0.0 ? 1 : onset == 1e3 ? LateralDims::horizon + 1 : 5;
+    for (int k = 0; k <= LateralDims::horizon; ++k) {
+      const auto sk = static_cast<std::size_t>(k);
+      EXPECT_EQ(std::isfinite(d.ug[sk][3]), k >= first) << "onset " << onset << " node " << k;
+      EXPECT_EQ(std::isfinite(d.ug[sk][4]), k >= first) << "onset " << onset << " node " << k;
+      if (k >= 1) EXPECT_EQ(d.lg[sk][0], -c.sink_rate_min) << "the other rows act from node 1: node " << k;
+      EXPECT_EQ(d.C[sk](3, gen::kY), -c.lateral_speed_gain) << "the row's coefficients stay: node " << k;
+    }
+  }
+}
+
 // The braking row (6 general rows): vy + gain y >= -min, at y = 100 m with gain 0.13, min 16: vy >= -29 m/s.
 using BrakingDims = OcpDims<Dims::horizon, Dims::substeps, kLandingStateBounds, 6>;
 using BrakingQpData = qp::OcpQpData<double, BrakingDims::Qp>;
@@ -96,6 +116,7 @@ TEST(OcpQpBuilder, BrakingRowBoundsTheSinkRateByHeight) {
   OcpConfig<double> c = landing_config<double>();
   c.braking_gain = 0.13;
   c.braking_min = 16.0;
+  c.lateral_speed_onset = 0.0;  // the lateral-speed rows at every node from 1 on
   static BrakingQpData d;
   set_constant_terms<double, BrakingDims>(c, d);
   Eigen::Matrix<double, BrakingDims::nx, 1> x = Eigen::Matrix<double, BrakingDims::nx, 1>::Zero();

@@ -93,6 +93,7 @@ void expect_same(const mpc::OcpConfig<double>& a, const mpc::OcpConfig<double>& 
   EXPECT_EQ(a.glide_offset, b.glide_offset);
   EXPECT_EQ(a.lateral_speed_gain, b.lateral_speed_gain);
   EXPECT_EQ(a.lateral_speed_min, b.lateral_speed_min);
+  EXPECT_EQ(a.lateral_speed_onset, b.lateral_speed_onset);
   EXPECT_EQ(a.soft_l1, b.soft_l1);
   EXPECT_EQ(a.soft_l2, b.soft_l2);
   EXPECT_EQ(a.thrust_floor, b.thrust_floor);
@@ -119,6 +120,7 @@ TEST(OcpFromScenario, ScenarioValuesReachTheConfiguration) {
   s.formulation.landing.fuel_weight = 0.02;
   s.formulation.landing.lateral_speed_gain = 0.3;  // mapped even where the compiled rows cannot hold it
   s.formulation.landing.lateral_speed_min = 0.07;
+  s.formulation.landing.lateral_speed_onset = 0.8;
   const mpc::OcpConfig<double> c = ocp_config_from_scenario<double>(s, true);
   EXPECT_EQ(c.vehicle.mass, 42.0);
   EXPECT_EQ(c.pad_x(), 250.0);
@@ -129,6 +131,7 @@ TEST(OcpFromScenario, ScenarioValuesReachTheConfiguration) {
   EXPECT_EQ(c.fuel_weight, 0.02);
   EXPECT_EQ(c.lateral_speed_gain, 0.3);
   EXPECT_EQ(c.lateral_speed_min, 0.07);
+  EXPECT_EQ(c.lateral_speed_onset, 0.8);
   EXPECT_FALSE(c.glide_slope_enabled());
   EXPECT_TRUE(mpc::landing_config<double>().glide_slope_enabled());
 }
