@@ -111,6 +111,7 @@ void set_constant_terms(const OcpConfig<T>& c, qp::OcpQpData<T, typename Dims::Q
         // rows 3, 4: +-vx - gain * y <= lateral_speed_min, from the node at lateral_speed_onset on. The first
         // nodes' lateral speed is the estimate's: a row there that the plan cannot meet by tilting in time is
         // met by climbing (the row loosens with y), a thrust spike near the pad against a noisy estimate.
+        // The relative 1e-9 keeps a node whose time equals the onset (5 x 0.1 against 0.5) despite round-off.
         const bool lateral = active && c.lateral_speed_enabled() &&
                              static_cast<T>(k) * c.interval >= c.lateral_speed_onset * (T(1) - T(1e-9));
         d.C[sk](3, gen::kVx) = T(1);

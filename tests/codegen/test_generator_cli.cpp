@@ -257,7 +257,8 @@ TEST_F(CodegenCli, AbsentOptionalConstraintKeysMeanDisabled) {
     bool optional = false;
     for (const char* key : {"y_ref", "ground_floor", "alpha_max", "sink_rate_gain", "sink_rate_min",
                             "glide_slope", "glide_offset", "lateral_speed_gain", "lateral_speed_min",
-                            "lateral_speed_onset", "braking_gain", "braking_min", "braking_soft_l1", "braking_soft_l2", "soft_l1", "soft_l2", "thrust_floor"}) {
+                            "lateral_speed_onset", "braking_gain", "braking_min", "braking_soft_l1",
+                            "braking_soft_l2", "soft_l1", "soft_l2", "thrust_floor"}) {
       optional = optional || line.rfind(std::string(key) + " ", 0) == 0;
     }
     if (!optional) text += line + "\n";
