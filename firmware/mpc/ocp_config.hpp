@@ -38,7 +38,7 @@ struct OcpConfig {
   T lateral_speed_gain;                // [1/s] soft rows |vx| <= lateral_speed_gain * y + lateral_speed_min, if > 0
   T lateral_speed_min;                 // [m/s] (the lateral speed the plan may touch down with)
   T lateral_speed_onset;               // [s] the lateral-speed rows act at the nodes k >= 1 with k h >= onset
-  T braking_gain;                      // [1/s] soft row vy >= -(braking_gain * y + braking_min), if > 0 (6 rows)
+  T braking_gain;                      // [1/s] soft chord vy >= -(braking_gain * y + braking_min), if > 0 (set_descent_row)
   T braking_min;                       // [m/s]
   T braking_soft_l1;                   // L1 penalty on the braking row's slack (a preference: below soft_l1)
   T braking_soft_l2;                   // L2 penalty on the braking row's slack

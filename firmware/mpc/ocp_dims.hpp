@@ -25,15 +25,11 @@ struct OcpDims {
   static_assert(NR >= 0 && NR <= gen::ModelDims::nu, "at most one previous-input state per input");
 };
 
-// Landing: bounds on height and attitude; rows for the sink rate and the two glide-slope half-planes, and
-// with 5 rows also the two sides of the lateral-speed limit (OcpConfig::lateral_speed_enabled()), with 6 the
-// braking row (OcpConfig::braking_enabled()). The mission leaves the braking row off, so it is not compiled: with
-// it the host tick costs about 5 % more (median 318 against 304 us over four alternating runs of the reference
-// landing), though 10 rows with the inputs pad to the same 12 as 9.
+// Landing: bounds on height and attitude; rows for the descent rate (the sink-rate limit or the braking chord,
+// mpc/ocp_qp_builder.hpp: set_descent_row) and the two glide-slope half-planes, and with 5 rows also the two
+// sides of the lateral-speed limit (OcpConfig::lateral_speed_enabled()).
 inline constexpr int kLandingStateBounds = 2;   // y >= floor, |alpha| <= alpha_max
-inline constexpr int kLandingGeneralRows = 5;   // sink rate, cone left, cone right, +vx, -vx (the lateral-speed limit)
-static_assert(gen::kLandingFormulation.braking_gain == 0.0 || kLandingGeneralRows >= 6,
-              "the mission's braking row needs 6 general rows");
+inline constexpr int kLandingGeneralRows = 5;   // descent rate, cone left, cone right, +vx, -vx (the lateral-speed limit)
 // Both previous inputs (the rate weights of either input are runtime settings; the mission weighs the nozzle's
 // only). Also the faster layout with AVX: nx 8 (7 x 7 doubles are not a whole number of SIMD packets, so Eigen
 // does not vectorize the Riccati blocks): 10 % less per IPM iteration than nx 7 on a random QP of these sizes.

@@ -3,7 +3,8 @@
 // The QP is written in absolute variables (its solution is the next iterate):
 //   x_{k+1} = A_k x_k + B_k u_k + b_k,   b_k = F(xbar_k, ubar_k) - A_k xbar_k - B_k ubar_k.
 // Cost and constraints are quadratic / linear in (x, u), so with a Gauss-Newton Hessian only the
-// dynamics change between iterations; set_constant_terms() runs once per configuration.
+// dynamics and the descent-rate row's piece (set_descent_row) change between iterations;
+// set_constant_terms() runs once per configuration.
 
 #include <algorithm>
 #include <cmath>
@@ -51,6 +52,53 @@ void set_stage_cost(int k, const OcpConfig<T>& c, qp::OcpQpData<T, typename Dims
   }
 }
 
+// Row 0 of the landing layout, the descent-rate row vy + gain y >= -min: of its two pieces, the sink-rate
+// limit (sink_rate_gain, sink_rate_min; the exact-penalty weights soft_l1, soft_l2) and the braking chord
+// (braking_gain, braking_min; its own, lower weights: a preference, not a safety bound), the one with the lower
+// speed limit at the node's height, chosen per node at the linearization point (set_descent_row). Together they
+// bound vy >= -min(sink_rate_gain y + sink_rate_min, braking_gain y + braking_min): the intersection of the two
+// half-planes, so a solution whose nodes keep off the junction height also solves the NLP with both rows.
+enum class DescentPiece : unsigned char { SinkRate, Braking };
+
+template <typename T>
+struct DescentRow {
+  bool enabled = false;  // false: the piece is off in the formulation
+  T gain = T(0);         // [1/s] coefficient of y
+  T min = T(0);          // [m/s] vy >= -(gain y + min)
+  T l1 = T(0);           // slack penalties
+  T l2 = T(0);
+};
+
+template <typename T>
+DescentRow<T> descent_row(const OcpConfig<T>& c, DescentPiece p) {
+  if (p == DescentPiece::SinkRate) return {c.sink_rate_enabled, c.sink_rate_gain, c.sink_rate_min, c.soft_l1, c.soft_l2};
+  return {c.braking_enabled(), c.braking_gain, c.braking_min, c.braking_soft_l1, c.braking_soft_l2};
+}
+
+// The piece that holds row 0 at height y [m]: the enabled one with the lower speed limit (the sink rate when
+// both are off or at equal limits).
+template <typename T>
+DescentPiece descent_piece_at(const OcpConfig<T>& c, T y) {
+  const DescentRow<T> sink = descent_row(c, DescentPiece::SinkRate);
+  const DescentRow<T> brake = descent_row(c, DescentPiece::Braking);
+  if (!brake.enabled) return DescentPiece::SinkRate;
+  if (!sink.enabled) return DescentPiece::Braking;
+  return brake.gain * y + brake.min < sink.gain * y + sink.min ? DescentPiece::Braking : DescentPiece::SinkRate;
+}
+
+// Row 0 of stage k (k >= 1) with the piece that holds at height y [m].
+template <typename T, typename Dims>
+void set_descent_row(int k, const OcpConfig<T>& c, T y, qp::OcpQpData<T, typename Dims::Qp>& d) {
+  static_assert(Dims::ng >= 3, "the descent-rate row is row 0 of the landing layout");
+  const auto sk = static_cast<std::size_t>(k);
+  const DescentRow<T> r = descent_row(c, descent_piece_at(c, y));
+  d.C[sk](0, gen::kVy) = T(1);
+  d.C[sk](0, gen::kY) = r.gain;
+  d.lg[sk][0] = (k > 0 && r.enabled) ? -r.min : -std::numeric_limits<T>::infinity();  // x_0 is data
+  d.zl_g[sk][0] = d.zu_g[sk][0] = r.l1;
+  d.Zl_g[sk][0] = d.Zu_g[sk][0] = r.l2;
+}
+
 template <typename T, typename Dims>
 void set_constant_terms(const OcpConfig<T>& c, qp::OcpQpData<T, typename Dims::Qp>& d) {
   constexpr int N = Dims::horizon;
@@ -83,16 +131,13 @@ void set_constant_terms(const OcpConfig<T>& c, qp::OcpQpData<T, typename Dims::Q
     static_assert(Dims::nbx == 0, "unknown state-bound layout");
   }
 
-  if constexpr (Dims::ng == 3 || Dims::ng == 5 || Dims::ng == 6) {  // landing: sink rate, glide-slope cone; 5: lateral speed; 6: braking
+  if constexpr (Dims::ng == 3 || Dims::ng == 5) {  // landing: descent rate, glide-slope cone; 5: lateral speed
     for (int i = 0; i < Dims::ng; ++i) d.soft_g[static_cast<std::size_t>(i)] = true;
     const T xp = c.pad_x();
     for (int k = 0; k <= N; ++k) {
       const auto sk = static_cast<std::size_t>(k);
       d.C[sk].setZero();
       if (k < N) d.D[sk].setZero();
-      // row 0: vy + gain * y >= -sink_rate_min
-      d.C[sk](0, gen::kVy) = T(1);
-      d.C[sk](0, gen::kY) = c.sink_rate_gain;
       // rows 1, 2: +-(x - xp) - slope * y <= offset
       d.C[sk](1, gen::kX) = T(1);
       d.C[sk](1, gen::kY) = -c.glide_slope;
@@ -102,7 +147,6 @@ void set_constant_terms(const OcpConfig<T>& c, qp::OcpQpData<T, typename Dims::Q
       const bool cone = active && c.glide_slope_enabled();
       d.lg[sk].setConstant(-inf);
       d.ug[sk].setConstant(inf);
-      if (active && c.sink_rate_enabled) d.lg[sk][0] = -c.sink_rate_min;
       if (cone) {
         d.ug[sk][1] = c.glide_offset + xp;
         d.ug[sk][2] = c.glide_offset - xp;
@@ -124,17 +168,8 @@ void set_constant_terms(const OcpConfig<T>& c, qp::OcpQpData<T, typename Dims::Q
       d.Zu_g[sk].setConstant(c.soft_l2);
       d.zl_g[sk].setConstant(c.soft_l1);
       d.zu_g[sk].setConstant(c.soft_l1);
-      if constexpr (Dims::ng == 6) {
-        // row 5: vy + braking_gain * y >= -braking_min (a speed cap that tightens with height), with its own
-        // penalties: a preference, not a safety bound. From a state already past it the row cannot hold over the
-        // first nodes, and an exact-penalty weight (soft_l1) would then rank its violation above every other
-        // term of the plan (attitude included).
-        d.C[sk](5, gen::kVy) = T(1);
-        d.C[sk](5, gen::kY) = c.braking_gain;
-        if (active && c.braking_enabled()) d.lg[sk][5] = -c.braking_min;
-        d.zl_g[sk][5] = d.zu_g[sk][5] = c.braking_soft_l1;
-        d.Zl_g[sk][5] = d.Zu_g[sk][5] = c.braking_soft_l2;
-      }
+      // row 0: the descent-rate row, its piece at y = 0 until a linearization point chooses (SqpSolver::linearize)
+      set_descent_row<T, Dims>(k, c, T(0), d);
     }
   } else {
     static_assert(Dims::ng == 0, "unknown general-constraint layout");
@@ -229,11 +264,26 @@ T formulation_cost(const OcpConfig<T>& c, const XArray& x, const UArray& u) {
 }
 
 // The NLP objective: the formulation's cost plus the soft penalties at their optimal slacks, independent of
-// the Hessian in the QP data.
+// the Hessian in the QP data and of the descent-rate row's pieces in it: the NLP holds both pieces at every
+// node k >= 1 (the QP the one of the linearization point's height, set_descent_row).
 template <typename T, typename Dims, typename XArray, typename UArray>
 T nlp_objective(const OcpConfig<T>& c, const qp::OcpQpData<T, typename Dims::Qp>& d, const XArray& x,
                 const UArray& u) {
-  return formulation_cost<T, Dims>(c, x, u) + qp::ocp_qp_optimal_slack_penalties(d, x, u);
+  if constexpr (Dims::ng >= 3) {
+    T J = formulation_cost<T, Dims>(c, x, u) + qp::ocp_qp_optimal_slack_penalties(d, x, u, 0);
+    for (const DescentPiece p : {DescentPiece::SinkRate, DescentPiece::Braking}) {
+      const DescentRow<T> r = descent_row(c, p);
+      if (!r.enabled) continue;
+      for (int k = 1; k <= Dims::horizon; ++k) {
+        const auto& xk = x[static_cast<std::size_t>(k)];
+        const T violation = -r.min - (xk[gen::kVy] + r.gain * xk[gen::kY]);  // [m/s]
+        if (violation > T(0)) J += qp::slack_penalty(violation, r.l1, r.l2);
+      }
+    }
+    return J;
+  } else {
+    return formulation_cost<T, Dims>(c, x, u) + qp::ocp_qp_optimal_slack_penalties(d, x, u);
+  }
 }
 
 }  // namespace rocket::mpc

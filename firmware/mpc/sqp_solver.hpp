@@ -469,8 +469,8 @@ class SqpSolver {
     return mpc::nlp_objective<T, Dims>(config_, data_, x, u);
   }
 
-  // A, B, b of every interval and the defects F(x_k, u_k) - x_{k+1} at the current iterate; with
-  // exact = true also the exact-Hessian stage costs from the current multipliers.
+  // A, B, b of every interval, the defects F(x_k, u_k) - x_{k+1} and the descent-rate row's pieces at the
+  // current iterate; with exact = true also the exact-Hessian stage costs from the current multipliers.
   bool linearize(bool exact) {
     remove_rti_prox();
     restore_gauss_newton_costs();
@@ -482,6 +482,13 @@ class SqpSolver {
       max_defect = std::fmax(max_defect, defects_[k].cwiseAbs().maxCoeff());
     }
     stats_.max_defect = max_defect;
+    if constexpr (Dims::ng >= 3) {
+      if (config_.braking_enabled()) {  // the descent-rate row's piece of each node at its height
+        for (int k = 1; k <= N; ++k) {
+          set_descent_row<T, Dims>(k, config_, x_[static_cast<std::size_t>(k)][gen::kY], data_);
+        }
+      }
+    }
     if (exact) add_exact_hessian();
     return std::isfinite(max_defect);
   }

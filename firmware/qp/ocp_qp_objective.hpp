@@ -58,9 +58,10 @@ T ocp_qp_slack_penalties(const OcpQpData<T, Dims>& d, const OcpQpSolution<T, Dim
   return J;
 }
 
-// The penalties with the optimal slacks at (x, u): s = max(0, violation) on each present soft side.
+// The penalties with the optimal slacks at (x, u): s = max(0, violation) on each present soft side (but
+// those of general row skip_row, if >= 0).
 template <typename T, typename Dims, typename XArray, typename UArray>
-T ocp_qp_optimal_slack_penalties(const OcpQpData<T, Dims>& d, const XArray& x, const UArray& u) {
+T ocp_qp_optimal_slack_penalties(const OcpQpData<T, Dims>& d, const XArray& x, const UArray& u, int skip_row = -1) {
   constexpr std::size_t Ns = static_cast<std::size_t>(Dims::horizon);
   auto side = [](T violation, T l1, T l2) { return violation > T(0) ? slack_penalty(violation, l1, l2) : T(0); };
   T J = T(0);
@@ -75,7 +76,7 @@ T ocp_qp_optimal_slack_penalties(const OcpQpData<T, Dims>& d, const XArray& x, c
       Eigen::Matrix<T, Dims::ng, 1> row = d.C[k] * x[k];  // C x + D u (ng)
       if (k < Ns) row += d.D[k] * u[k];
       for (int i = 0; i < Dims::ng; ++i) {
-        if (!d.soft_g[static_cast<std::size_t>(i)]) continue;
+        if (!d.soft_g[static_cast<std::size_t>(i)] || i == skip_row) continue;
         if (d.lg[k][i] > -kBoundInfinity<T>) J += side(d.lg[k][i] - row[i], d.zl_g[k][i], d.Zl_g[k][i]);
         if (d.ug[k][i] < kBoundInfinity<T>) J += side(row[i] - d.ug[k][i], d.zu_g[k][i], d.Zu_g[k][i]);
       }

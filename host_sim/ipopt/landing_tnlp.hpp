@@ -41,6 +41,9 @@ struct ConstraintSide {
   int slack = -1;      // variable index of the slack (-1: hard side)
   bool state_bound = true;  // a state bound (QP idxbx entry `index`) or a general row (QP row `index`)
   int index = 0;
+  // The descent-rate row (general row 0) has one side per enabled piece (mpc::DescentPiece; the QP holds the
+  // piece of the node's height, ocp_qp_builder.hpp), -1 on every other side.
+  int piece = -1;
   std::vector<std::pair<int, double>> terms;  // (variable index, coefficient)
 };
 
@@ -165,6 +168,17 @@ OcpTnlp<D>::OcpTnlp(const mpc::OcpConfig<double>& config)
     }
     for (int i = 0; i < D::ng; ++i) {
       const std::size_t si = tnlp_detail::idx(i);
+      if (D::ng >= 3 && i == 0) {  // the descent-rate row: both pieces, each a linear side of its own
+        for (const mpc::DescentPiece p : {mpc::DescentPiece::SinkRate, mpc::DescentPiece::Braking}) {
+          const mpc::DescentRow<double> r = mpc::descent_row(config_, p);
+          if (!r.enabled) continue;
+          std::vector<std::pair<int, double>> terms{{x_index(k) + gen::kVy, 1.0}};
+          if (r.gain != 0.0) terms.emplace_back(x_index(k) + gen::kY, r.gain);
+          add_side(k, true, d.soft_g[si], -r.min, r.l1, r.l2, std::move(terms), false, i);
+          sides_.back().piece = static_cast<int>(p);
+        }
+        continue;
+      }
       std::vector<std::pair<int, double>> terms;
       for (int j = 0; j < NX; ++j) {
         if (d.C[sk](i, j) != 0.0) terms.emplace_back(x_index(k) + j, d.C[sk](i, j));
@@ -226,7 +240,20 @@ Input OcpTnlp<D>::input_at(const Ipopt::Number* v, int k) const { return Eigen::
 
 template <typename D>
 double OcpTnlp<D>::objective_at(const StateTrajectory& x, const InputTrajectory& u) const {
-  return mpc::nlp_objective<double, D>(config_, *data_, x, u);
+  std::vector<double> v(tnlp_detail::idx(N * NZ), 0.0);  // the shooting variables
+  for (int k = 0; k < N; ++k) {
+    Eigen::Map<Input>(v.data() + u_index(k)) = u[tnlp_detail::idx(k)];
+    Eigen::Map<State>(v.data() + x_index(k + 1)) = x[tnlp_detail::idx(k + 1)];
+  }
+  double J = mpc::formulation_cost<double, D>(config_, x, u);
+  for (const ConstraintSide& s : sides_) {  // each soft side at its optimal slack
+    if (!s.soft) continue;
+    double value = 0.0;
+    for (const auto& [var, coef] : s.terms) value += coef * v[tnlp_detail::idx(var)];
+    const double violation = s.lower ? s.bound - value : value - s.bound;
+    if (violation > 0.0) J += qp::slack_penalty(violation, s.l1, s.l2);
+  }
+  return J;
 }
 
 template <typename D>
@@ -523,7 +550,7 @@ void OcpTnlp<D>::solution_multipliers(qp::OcpQpSolution<double, typename D::Qp>&
     if (s.state_bound) {
       (s.lower ? m.lam_lbx : m.lam_ubx)[sk][s.index] = v;
     } else {
-      (s.lower ? m.lam_lg : m.lam_ug)[sk][s.index] = v;
+      (s.lower ? m.lam_lg : m.lam_ug)[sk][s.index] += v;  // the descent-rate row: the sum over its pieces
     }
   }
 }
@@ -556,8 +583,10 @@ void OcpTnlp<D>::point_from(const StateTrajectory& x, const InputTrajectory& u,
   for (std::size_t j = 0; j < sides_.size(); ++j) {
     const ConstraintSide& s = sides_[j];
     const std::size_t sk = tnlp_detail::idx(s.stage);
-    const double lam = s.state_bound ? (s.lower ? m.lam_lbx : m.lam_ubx)[sk][s.index]
-                                     : (s.lower ? m.lam_lg : m.lam_ug)[sk][s.index];
+    double lam = s.state_bound ? (s.lower ? m.lam_lbx : m.lam_ubx)[sk][s.index]
+                               : (s.lower ? m.lam_lg : m.lam_ug)[sk][s.index];
+    // The descent-rate row's multiplier belongs to the piece the QP holds at this node's height.
+    if (s.piece >= 0 && s.piece != static_cast<int>(mpc::descent_piece_at(config_, x[sk][gen::kY]))) lam = 0.0;
     p.lambda[tnlp_detail::idx(N * NX) + j] = s.lower ? -lam : lam;
     if (!s.soft) continue;
     double value = 0.0;

@@ -1,7 +1,8 @@
 // Constant QP terms of the landing formulation (firmware/mpc/ocp_qp_builder.hpp): the input bounds and
-// the glide-slope, lateral-speed and braking rows.
+// the glide-slope, lateral-speed and descent-rate rows.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "firmware/mpc/ocp_config.hpp"
@@ -102,42 +103,86 @@ TEST(OcpQpBuilder, LateralSpeedRowsActFromTheirOnset) {
       const auto sk = static_cast<std::size_t>(k);
       EXPECT_EQ(std::isfinite(d.ug[sk][3]), k >= first) << "onset " << onset << " node " << k;
       EXPECT_EQ(std::isfinite(d.ug[sk][4]), k >= first) << "onset " << onset << " node " << k;
-      if (k >= 1) EXPECT_EQ(d.lg[sk][0], -c.sink_rate_min) << "the other rows act from node 1: node " << k;
+      if (k >= 1) {
+        EXPECT_EQ(d.lg[sk][0], -c.sink_rate_min) << "the other rows act from node 1: node " << k;
+      }
       EXPECT_EQ(d.C[sk](3, gen::kY), -c.lateral_speed_gain) << "the row's coefficients stay: node " << k;
     }
   }
 }
 
-// The braking row (6 general rows): vy + gain y >= -min, at y = 100 m with gain 0.13, min 16: vy >= -29 m/s.
-using BrakingDims = OcpDims<Dims::horizon, Dims::substeps, kLandingStateBounds, 6>;
-using BrakingQpData = qp::OcpQpData<double, BrakingDims::Qp>;
-
-TEST(OcpQpBuilder, BrakingRowBoundsTheSinkRateByHeight) {
+// The descent-rate row (row 0) with the braking chord vy >= -(0.13 y + 16): the two pieces meet at
+// y* = (16 - sink_rate_min) / (sink_rate_gain - 0.13); the row holds the sink-rate piece below y*, the braking
+// chord above, each with its own penalties.
+OcpConfig<double> braking_config() {
   OcpConfig<double> c = landing_config<double>();
   c.braking_gain = 0.13;
   c.braking_min = 16.0;
-  c.lateral_speed_onset = 0.0;  // the lateral-speed rows at every node from 1 on
-  static BrakingQpData d;
-  set_constant_terms<double, BrakingDims>(c, d);
-  Eigen::Matrix<double, BrakingDims::nx, 1> x = Eigen::Matrix<double, BrakingDims::nx, 1>::Zero();
+  c.braking_soft_l1 = 1e3;
+  c.braking_soft_l2 = 1e2;
+  return c;
+}
+
+TEST(OcpQpBuilder, DescentRowHoldsTheTighterPieceAtTheNodesHeight) {
+  const OcpConfig<double> c = braking_config();
+  const double y_junction = (c.braking_min - c.sink_rate_min) / (c.sink_rate_gain - c.braking_gain);  // [m]
+  EXPECT_EQ(descent_piece_at(c, 0.0), DescentPiece::SinkRate);
+  EXPECT_EQ(descent_piece_at(c, y_junction - 1e-6), DescentPiece::SinkRate);
+  EXPECT_EQ(descent_piece_at(c, y_junction + 1e-6), DescentPiece::Braking);
+  EXPECT_EQ(descent_piece_at(c, 600.0), DescentPiece::Braking);
+  static QpData d;  // large: not on the stack
+  set_constant_terms<double, Dims>(c, d);
+  for (int k = 1; k <= Dims::horizon; ++k) {  // no iterate yet: the piece at y = 0
+    EXPECT_EQ(d.lg[static_cast<std::size_t>(k)][0], -c.sink_rate_min) << "node " << k;
+  }
+  set_descent_row<double, Dims>(3, c, 100.0, d);  // at y = 100 m: vy >= -29 m/s, the braking penalties
+  Eigen::Matrix<double, Dims::nx, 1> x = Eigen::Matrix<double, Dims::nx, 1>::Zero();
   x[gen::kY] = 100.0;
   for (const double vy : {-28.9, -29.1}) {
     x[gen::kVy] = vy;
-    const double row = (d.C[5] * x)[5];
-    EXPECT_EQ(row >= d.lg[5][5], vy >= -29.0) << "vy " << vy;
+    EXPECT_EQ((d.C[3] * x)[0] >= d.lg[3][0], vy >= -29.0) << "vy " << vy;
   }
-  EXPECT_FALSE(std::isfinite(d.lg[0][5])) << "x_0 is data: no row";
-  EXPECT_FALSE(std::isfinite(d.ug[5][5])) << "a lower bound only";
-  for (int k = 1; k <= BrakingDims::horizon; ++k) {  // the other rows as with 5
-    const auto sk = static_cast<std::size_t>(k);
-    EXPECT_EQ(d.lg[sk][0], -c.sink_rate_min) << "node " << k;
-    EXPECT_EQ(d.ug[sk][3], c.lateral_speed_min) << "node " << k;
+  EXPECT_EQ(d.zl_g[3][0], c.braking_soft_l1);
+  EXPECT_EQ(d.Zl_g[3][0], c.braking_soft_l2);
+  EXPECT_EQ(d.zl_g[3][1], c.soft_l1) << "the other rows keep theirs";
+  set_descent_row<double, Dims>(3, c, 10.0, d);  // back below the junction: the sink rate's
+  EXPECT_EQ(d.lg[3][0], -c.sink_rate_min);
+  EXPECT_EQ(d.C[3](0, gen::kY), c.sink_rate_gain);
+  EXPECT_EQ(d.zl_g[3][0], c.soft_l1);
+  set_descent_row<double, Dims>(0, c, 100.0, d);
+  EXPECT_FALSE(std::isfinite(d.lg[0][0])) << "x_0 is data: no row";
+  OcpConfig<double> off = c;
+  off.braking_gain = 0.0;
+  EXPECT_EQ(descent_piece_at(off, 600.0), DescentPiece::SinkRate) << "the chord off: the sink rate everywhere";
+}
+
+// The NLP objective penalizes both pieces at every node whatever piece the QP data holds.
+TEST(OcpQpBuilder, NlpObjectivePenalizesBothDescentPiecesIndependentlyOfTheData) {
+  const OcpConfig<double> c = braking_config();
+  static QpData d;
+  set_constant_terms<double, Dims>(c, d);
+  static std::array<Eigen::Matrix<double, Dims::nx, 1>, Dims::horizon + 1> x;
+  static std::array<Eigen::Matrix<double, Dims::nu, 1>, Dims::horizon> u;
+  for (int k = 0; k <= Dims::horizon; ++k) {
+    auto& xk = x[static_cast<std::size_t>(k)];
+    xk.setZero();
+    xk[gen::kX] = c.pad_x();
+    xk[gen::kY] = 100.0;
+    xk[gen::kVy] = -28.0;  // both pieces hold at 100 m (-29 and -60.3 m/s)
+    if (k < Dims::horizon) u[static_cast<std::size_t>(k)] << 300.0, 0.0;
   }
-  c.braking_gain = 0.0;  // off
-  set_constant_terms<double, BrakingDims>(c, d);
-  for (int k = 0; k <= BrakingDims::horizon; ++k) {
-    EXPECT_FALSE(std::isfinite(d.lg[static_cast<std::size_t>(k)][5])) << "node " << k;
-  }
+  const double J0 = nlp_objective<double, Dims>(c, d, x, u);
+  x[4][gen::kVy] = -30.0;  // the braking chord violated by 1 m/s at node 4
+  const double J1 = nlp_objective<double, Dims>(c, d, x, u);
+  const double dJ_cost = formulation_cost<double, Dims>(c, x, u);
+  x[4][gen::kVy] = -28.0;
+  const double expected = qp::slack_penalty(1.0, c.braking_soft_l1, c.braking_soft_l2);
+  EXPECT_NEAR(J1 - J0 - (dJ_cost - formulation_cost<double, Dims>(c, x, u)), expected,
+              1e-12 * std::fabs(J0) + 1e-9 * expected);
+  set_descent_row<double, Dims>(4, c, 100.0, d);  // the data's piece does not change it
+  x[4][gen::kVy] = -30.0;
+  const double J2 = nlp_objective<double, Dims>(c, d, x, u);
+  EXPECT_DOUBLE_EQ(J2, J1);
 }
 
 TEST(OcpQpBuilder, PaperFormulationHasNoThrustFloor) {
