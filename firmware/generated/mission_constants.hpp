@@ -2,7 +2,7 @@
 // Generated from codegen/missions/reference.toml by codegen/generate.py. DO NOT EDIT.
 // To change it, edit the mission file or codegen/*.py and run
 // `cmake --build <build> --target regenerate` (docs/adding-a-vehicle.md).
-// inputs-sha256: 07666f1dc405123bb07d01cd1c8a97f1f75cf51bae48feb82389b18bb9d9b24b
+// inputs-sha256: 4e327ca803159b25fc53830a8139ea0518ad2231a6ba87ef8ce22fe71c691491
 // (SHA-256 over the mission file bytes and the generator sources codegen/*.py)
 #pragma once
 
@@ -131,11 +131,11 @@ inline constexpr FormulationDefaults kPaperFormulation{
 
 inline constexpr FormulationDefaults kLandingFormulation{
     0.1,                                   // interval
-    {0.3, 0.03, 30.0, 2.0, 1.0, 30.0},     // Q
+    {0.404, 0.1, 30.0, 4.48, 2.0, 30.0},   // Q
     {0.0001, 3.0},                         // R
     {1.0, 1.0, 100.0, 10.0, 10.0, 100.0},  // Qf
     {0.0, 0.0},                            // Rf
-    -60.0,                                 // y_ref
+    -80.0,                                 // y_ref
     true,                                  // ground_floor_enabled
     -0.1,                                  // ground_floor
     true,                                  // alpha_bound_enabled
@@ -148,8 +148,8 @@ inline constexpr FormulationDefaults kLandingFormulation{
     0.25,                                  // lateral_speed_gain
     0.05,                                  // lateral_speed_min
     0.5,                                   // lateral_speed_onset
-    0.0,                                   // braking_gain
-    0.0,                                   // braking_min
+    0.0891,                                // braking_gain
+    20.7,                                  // braking_min
     1000.0,                                // braking_soft_l1
     100.0,                                 // braking_soft_l2
     1000000.0,                             // soft_l1

@@ -61,7 +61,12 @@ struct SqpSettings {
   RtiScheme rti_scheme = RtiScheme::AdvancedStep;      // RTI: where the QP is solved (see RtiScheme)
   int rti_qp_max_iterations = 20;                       // RTI: cap of one warm-started QP (the tick's own
                                                         // ... budget, mpc::WorkBudget, bounds all of them)
-  T rti_qp_tolerance = is_double ? T(1e-6) : T(1e-5);   // RTI: all four QP tolerances (<= 0: settings.qp's)
+  // RTI: all four QP tolerances (<= 0: settings.qp's). One Gauss-Newton step per tick: accuracy beyond the
+  // linearization's is not used. Reference landing (N = 100), IPM iterations per tick median / mean: 9 / 8.1 at
+  // 1e-6 (the QPs that need more than rti_close_start_after keep the far start), 4 / 5.4 at 1e-5, 3 / 4.6 at
+  // 3e-5, the same landing (8 061, 8 059, 8 059 N s, touchdown 24.89 s); 200 runs of each campaign at 3e-5 as
+  // at 1e-5 but for stretch-random (200 against 199 landed) and stretch (193 against 194).
+  T rti_qp_tolerance = T(3e-5);
   // RTI warm start of the IPM (replacing settings.qp's warm_start_floor / warm_start_mu): a start near the
   // boundary converges in few iterations when the active set carries over from the last tick, and stalls
   // when it changes. So: near (close_*) after an RTI QP that was solved within rti_close_start_after IPM

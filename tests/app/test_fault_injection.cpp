@@ -344,8 +344,10 @@ TEST_F(Faults, ClockJumpingForwardStopsTheRtiQpInsideItsIterations) {
   s.budget_ns = 10'000'000;  // 10 ms of the 20 ms tick
   configure(s);
   fly_nominal(5);
-  fake.jump = 1'000'000'000;  // one second forward, inside the tick's preparation (after a few readings)
-  fake.jump_at_call = 8;
+  // One second forward inside the RTI QP's iterations: at reading 5 (4 and 5 stop the QP; at 3 the jump comes
+  // before it; at 8 after it, a QP that converges within its first iterations).
+  fake.jump = 1'000'000'000;
+  fake.jump_at_call = 5;
   const auto late = nominal();
   EXPECT_TRUE(late.telemetry.overrun);
   EXPECT_TRUE(on_own_solve(late.status));

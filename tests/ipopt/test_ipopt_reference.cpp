@@ -189,12 +189,27 @@ TEST(IpoptReference, ProblemSize) {
   rocket::ipopt::IpoptLandingSolver solver(c);
   constexpr int N = rocket::ipopt::kHorizon;
   constexpr int NX = rocket::ipopt::Dims::nx, NU = rocket::ipopt::Dims::nu;
-  // Soft sides per stage 1..N: y lower, alpha lower + upper, sink-rate lower, two cone uppers = 6, and the
-  // two lateral-speed uppers at the stages from lateral_speed_onset on (the mission: 0.5 s, stage 5 of h 0.1 s).
+  // Soft sides per stage 1..N: y lower, alpha lower + upper, the descent-rate row's two pieces (the sink rate and
+  // the braking chord, each a lower side), two cone uppers = 7, and the two lateral-speed uppers at the stages
+  // from lateral_speed_onset on (the mission: 0.5 s, stage 5 of h 0.1 s).
   ASSERT_TRUE(c.glide_slope_enabled() && c.sink_rate_enabled && c.ground_floor_enabled && c.alpha_bound_enabled);
-  ASSERT_TRUE(c.lateral_speed_enabled());
+  ASSERT_TRUE(c.lateral_speed_enabled() && c.braking_enabled());
   ASSERT_EQ(c.interval, 0.1);
   ASSERT_EQ(c.lateral_speed_onset, 0.5);
+  const int sides = 7 * N + 2 * (N - 4);
+  EXPECT_EQ(solver.constraint_count(), N * NX + sides);
+  EXPECT_EQ(solver.variable_count(), N * (NX + NU) + sides);
+}
+
+// Without the braking chord (a piece of the descent-rate row, mpc::set_descent_row) one soft side per stage less.
+TEST(IpoptReference, ProblemSizeWithoutTheBrakingChord) {
+  rocket::sim::Scenario s = rocket::sim::reference_scenario();
+  s.formulation.landing.braking_gain = 0.0;
+  const auto c = rocket::sim::ocp_config_from_scenario<double>(s, true);
+  ASSERT_FALSE(c.braking_enabled());
+  rocket::ipopt::IpoptLandingSolver solver(c);
+  constexpr int N = rocket::ipopt::kHorizon;
+  constexpr int NX = rocket::ipopt::Dims::nx, NU = rocket::ipopt::Dims::nu;
   const int sides = 6 * N + 2 * (N - 4);
   EXPECT_EQ(solver.constraint_count(), N * NX + sides);
   EXPECT_EQ(solver.variable_count(), N * (NX + NU) + sides);
@@ -240,7 +255,9 @@ TEST(IpoptReference, NlpErrorIsIpoptsTest) {
   const rocket::ipopt::NlpError e = rocket::ipopt::nlp_error(*tnlp, raw, options);
   EXPECT_TRUE(e.passed) << e.error;
   EXPECT_LE(e.error, options.tol);
-  EXPECT_LE(e.dual_inf, dual * (1.0 + 1e-6) + 1e-14);  // the x-part is Ipopt's; the s-part 0 here
+  // The x-part is Ipopt's (the s-part is 0 here), up to the order of the sums: a slack's gradient sums terms of
+  // soft_l1 = 1e6, whose ulp is 1.2e-10.
+  EXPECT_LE(e.dual_inf, dual * (1.0 + 1e-6) + 4.0 * std::numeric_limits<double>::epsilon() * c.soft_l1);
   // Ipopt moves the bound of a slack that comes within machine precision of it by slack_move * max(1, |bound|)
   // (slack_move = eps^0.75 = 1.8e-12) and measures that row's violation against the moved bound; nlp_error
   // measures against the bound itself (with the alpha bound 1.1 active: 2.0e-12 against Ipopt's 2.3e-13). So

@@ -34,7 +34,7 @@ struct Prepared : ::testing::Test {
       auto p = std::make_unique<Solver>();
       // The prepared and the fallback QPs solved tightly: the comparisons below are between first-order
       // predictions and QP solutions, not between two solves' tolerances (rti_qp_tolerance = 1e-6 moves the
-      // inputs by ~1e-5 of their ranges).
+      // inputs by ~1e-5 of their ranges, the default 1e-5 by more).
       SqpSettings<T> settings;
       settings.rti_qp_tolerance = T(1e-10);
       p->configure(landing_config<T>(), settings);
@@ -80,15 +80,15 @@ TEST_F(Prepared, FeedbackAtThePredictedStateIsThePreparedSolutionBitForBit) {
 
 TEST_F(Prepared, FeedbackIsTheQpSolutionToFirstOrder) {
   const State x_hat = prepared().predicted_state();
-  const State direction = ocp(0.4, -0.3, 0.004, 0.1, -0.1, 0.004);  // [m, m, rad, m/s, m/s, rad/s]
+  const State direction = ocp(0.2, -0.15, 0.002, 0.05, -0.05, 0.002);  // [m, m, rad, m/s, m/s, rad/s]
   const Input u_star = prepared().inputs()[0];
   const T change = input_distance(qp_at(x_hat + direction), u_star);
   // The perturbation moves the QP's solution by far more than two tight solves of one problem disagree.
   ASSERT_GT(change, 1e-4);
   // The fallback QP is the prepared QP at another x0, and a QP's solution is piecewise affine in x0: while no
   // row changes activity the first-order correction is that solution, up to the barrier's smoothing and the
-  // solves' tolerance (scaled residuals 1e-10, measured 2026-12-24: 3.9e-8 of the change at the step, 1.3e-8 at
-  // half of it). An active-set change or a wrong gain leaves an error of the order of the change itself;
+  // solves' tolerance (scaled residuals 1e-10). An active-set change or a wrong gain leaves an error of the order
+  // of the change itself (twice this step, 0.4 m and 0.1 m/s, changes a row's activity: 7e-3 of the change);
   // 1e-6 of it stands between the two.
   const T err1 = input_distance(tangential_at(x_hat + direction), qp_at(x_hat + direction));
   const T err_half = input_distance(tangential_at(x_hat + 0.5 * direction), qp_at(x_hat + 0.5 * direction));
@@ -136,6 +136,7 @@ TEST(PreparedWithProx, TheFallbackQpSolvesThePreparedProblem) {
   auto s = std::make_unique<Solver>();
   SqpSettings<T> settings;
   settings.rti_input_prox = {T(0), T(1e4)};
+  settings.rti_qp_tolerance = T(1e-6);  // the bound below is two decades from the tolerance's effect
   s->configure(landing_config<T>(), settings);
   const State x0 = ocp(100, 600, 1.04, 0, 0, 0);
   s->cold_start(x0);

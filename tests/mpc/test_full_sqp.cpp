@@ -145,8 +145,8 @@ TEST(FullSqpEarlyDescent, ConvergesFromTheRtiPlanWithTheExactHessian) {
 // One QP per tick tracks the converged solution. While the solution still moves fast (the sample at 10 s, in
 // the descent) the real-time iterate lags it by one Gauss-Newton step per tick:
 // half a percent of the input range is allowed (measured <= 1.6e-3 at 10 s). Once it has settled, the RTI
-// iterate has contracted onto the solution, up to its QP tolerance (1e-6): 100 times that is allowed
-// (measured ~1e-6).
+// iterate has contracted onto the solution, up to its QP tolerance (SqpSettings::rti_qp_tolerance): 100 times
+// that is allowed.
 TEST_F(FullSqp, RealTimeIterationTracksTheConvergedSolution) {
   const OcpConfig<T> cfg = landing_config<T>();
   auto full = std::make_unique<Solver>();
@@ -204,15 +204,15 @@ TEST(FullSqpEnvelope, NoStepIsTakenOnTheMeritsRoundOffAllowanceAlone) {
   EXPECT_EQ(status, SqpStatus::Solved) << "KKT " << full->stats().kkt << " after " << full->stats().sqp_iterations;
 }
 
-// Cold starts (random envelope points seed7_23 and seed7_188 of bench/full_sqp_cold_starts, rounded) that end
+// Cold starts (random envelope points seed7_38 and seed7_82 of bench/full_sqp_cold_starts, rounded) that end
 // in the flat valley of the thrust: the full step along it raises the dynamics' defects (their curvature), the
-// L1 merit rejects it and the line search creeps at steps of 2^-5..2^-10. Measured 2026-12-24: with the
-// line search's second-order corrections 135 and 43 iterations; without, 200 and not within 200 (KKT 5.6e-5).
+// L1 merit rejects it and the line search creeps at small steps. With the line search's second-order corrections
+// 61 and 68 iterations, without 169 and 134 (both printed below).
 // Off (max_second_order_corrections = 0), none is tried.
 TEST(FullSqpEnvelope, SecondOrderCorrectionsTakeTheFullStepsTheMeritRejects) {
   const std::vector<test::EnvelopeStart> starts = {
-      {"seed7_23", test::envelope_state(665.10, 772.28, 0.865, -15.10, 3.21, 0.089)},
-      {"seed7_188", test::envelope_state(509.54, 865.34, -0.028, 19.73, -20.20, 0.095)}};
+      {"seed7_38", test::envelope_state(517.89, 957.75, -0.750, 14.59, -10.78, -0.012)},
+      {"seed7_82", test::envelope_state(393.53, 894.71, -0.604, 12.83, -0.70, -0.152)}};
   auto full = std::make_unique<Solver>();
   for (const test::EnvelopeStart& start : starts) {
     const Solver::State x0 = Solver::Model::augment(start.state, model::Input<T>::Zero());
@@ -230,9 +230,39 @@ TEST(FullSqpEnvelope, SecondOrderCorrectionsTakeTheFullStepsTheMeritRejects) {
     off.max_second_order_corrections = 0;
     full->configure(landing_config<T>(), off);
     full->cold_start(x0);
-    (void)full->solve(x0, 50);
+    const SqpStatus off_status = full->solve(x0, 200);
+    std::printf("%-10s without corrections: %-18s %3d iterations, KKT %.2e\n", start.name.c_str(), to_string(off_status),
+                full->stats().sqp_iterations, static_cast<double>(full->stats().kkt));
     EXPECT_EQ(full->stats().second_order_corrections, 0) << start.name;
   }
+}
+
+// The braking chord (vy >= -(0.0891 y + 20.7), meeting the sink rate at 39.9 m): from the reference start the SQP
+// converges, and at its solution each node's row 0 holds the piece of the node's height (the QP's linearization
+// point is the solution), the nodes above the junction the chord and those below the sink rate.
+TEST(FullSqpDescentRow, EachNodeHoldsThePieceOfItsHeightAtTheSolution) {
+  OcpConfig<T> cfg = landing_config<T>();
+  cfg.braking_gain = T(0.0891);
+  cfg.braking_min = T(20.7);
+  auto sqp = std::make_unique<Solver>();
+  sqp->configure(cfg, SqpSettings<T>{});
+  model::State<T> s;
+  s << 400, 60, 0, 0, -25, 0;  // [m, m, rad, m/s, m/s, rad/s] above the pad; the plan crosses the junction height
+  const Solver::State x0 = Solver::Model::augment(s, model::Input<T>::Zero());
+  sqp->cold_start(x0);
+  ASSERT_EQ(sqp->solve(x0, 200), SqpStatus::Solved);
+  int above = 0, below = 0;
+  for (int k = 1; k <= Dims::horizon; ++k) {
+    const auto sk = static_cast<std::size_t>(k);
+    const T y = sqp->states()[sk][gen::kY];
+    const DescentPiece p = descent_piece_at(cfg, y);
+    (p == DescentPiece::Braking ? above : below) += 1;
+    const DescentRow<T> r = descent_row(cfg, p);
+    EXPECT_EQ(sqp->qp_data().C[sk](0, gen::kY), r.gain) << "node " << k << " y " << y;
+    EXPECT_EQ(sqp->qp_data().lg[sk][0], -r.min) << "node " << k << " y " << y;
+  }
+  EXPECT_GT(above, 0);
+  EXPECT_GT(below, 0);
 }
 
 }  // namespace

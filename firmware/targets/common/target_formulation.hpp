@@ -61,9 +61,8 @@ mpc::OcpConfig<T> target_landing_config() {
 //   1.2 m in its trajectory, and the Cortex-M7 image by 2.4 m from the host build. With these floors the
 //   two host builds agree to 3e-6 m (docs/targets.md, "Agreement"). The N = 100 host formulation keeps
 //   the defaults: there, these floors made an envelope start crash.
-// - the tick bounded for the Cortex-M7: the RTI QP stops at 1e-5 (scaled residuals; the float default,
-//   1e-6 in double) or after 10 IPM iterations (20 by default); the tick's budget B (below) is the tighter
-//   cap in flight.
+// - the tick bounded for the Cortex-M7: the RTI QP stops after 10 IPM iterations (20 by default); the
+//   tick's budget B (below) is the tighter cap in flight.
 // - the far RTI warm start is that re-centring; the near one (the defaults) follows every RTI QP solved
 //   within 7 iterations (any solved within the tick's budget B = 6). With the host's rule (near after at
 //   most 6) the controller, once it had to start far, stayed far (measured at N = 30, B = 7: the reference
@@ -107,7 +106,6 @@ mpc::SqpSettings<T> target_sqp_settings() {
   s.rti_far_start_floor = s.qp.warm_start_floor;
   s.rti_far_start_mu = s.qp.warm_start_mu;
   s.rti_close_start_after = 7;  // the tick's budget B: any RTI QP solved within it
-  s.rti_qp_tolerance = T(1e-5);
   s.rti_qp_max_iterations = 10;
   // No second-order corrections in the pre-flight solve: on this formulation they take it to another
   // minimum of the reference start (28 SQP iterations against 14, 125 M instructions against 73 M), whose
