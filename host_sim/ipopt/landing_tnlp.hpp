@@ -240,20 +240,7 @@ Input OcpTnlp<D>::input_at(const Ipopt::Number* v, int k) const { return Eigen::
 
 template <typename D>
 double OcpTnlp<D>::objective_at(const StateTrajectory& x, const InputTrajectory& u) const {
-  std::vector<double> v(tnlp_detail::idx(N * NZ), 0.0);  // the shooting variables
-  for (int k = 0; k < N; ++k) {
-    Eigen::Map<Input>(v.data() + u_index(k)) = u[tnlp_detail::idx(k)];
-    Eigen::Map<State>(v.data() + x_index(k + 1)) = x[tnlp_detail::idx(k + 1)];
-  }
-  double J = mpc::formulation_cost<double, D>(config_, x, u);
-  for (const ConstraintSide& s : sides_) {  // each soft side at its optimal slack
-    if (!s.soft) continue;
-    double value = 0.0;
-    for (const auto& [var, coef] : s.terms) value += coef * v[tnlp_detail::idx(var)];
-    const double violation = s.lower ? s.bound - value : value - s.bound;
-    if (violation > 0.0) J += qp::slack_penalty(violation, s.l1, s.l2);
-  }
-  return J;
+  return mpc::nlp_objective<double, D>(config_, *data_, x, u);  // both descent-rate pieces, as the sides
 }
 
 template <typename D>
