@@ -5,7 +5,7 @@
 //   stationarity   grad f + J' multipliers, relative to max(1, largest |term| of that sum) (a sum of
 //                  large terms that cancel is only known to the precision of its terms)
 //   equality       max |F(x_k, u_k) - x_{k+1}|, relative to max(1, |x|)
-//   inequality     largest violation of a hard side (soft sides are absorbed by optimal slacks)
+//   inequality     largest violation of a side its slack does not take (soft_side_test_slack)
 //   complementarity largest |lambda * gap| and slack sign condition, relative to max(1, |grad f|, |lambda|)
 
 #include <cmath>
@@ -24,6 +24,17 @@ struct KktResidual {
   T max() const { return std::fmax(std::fmax(stationarity, equality), std::fmax(inequality, complementarity)); }
 };
 
+// The slack a KKT test gives a soft side "value >= bound" violated by v >= 0 at a given primal point, with
+// multiplier lam and penalty weights l1 (linear), l2 (quadratic). Taken up by the slack (s = v, its bound
+// multiplier z + Z v - lam, complementarity (z + Z v - lam) v) or left as a violation of the side (s = 0,
+// violation v): the cheaper of the two, so s = v iff z + Z v - lam <= 1. A side at the kink of its exact
+// penalty (0 <= lam < z) violated at round-off (a plan pressed against the ground floor) has z + Z v - lam
+// ~ z = 1e6: as a slack it would cost 1e6 v, as a violation only v. Both solvers' tests read this rule.
+template <typename T>
+T soft_side_test_slack(T violation, T lam, T l1, T l2) {
+  return l1 + l2 * violation - lam <= T(1) ? violation : T(0);
+}
+
 namespace detail {
 
 // One inequality side "value >= bound" (lower) with multiplier lam; soft sides have slack weights.
@@ -34,7 +45,9 @@ void side_residual(T gap, T lam, bool soft, T z, T Z, T& max_viol, T& max_comp, 
   max_lam = std::fmax(max_lam, std::fabs(lam));
   max_comp = std::fmax(max_comp, std::fmax(T(0), -lam));  // dual feasibility lam >= 0
   if (soft) {
-    const T s = std::fmax(T(0), -gap);                    // optimal slack for this primal point
+    const T violation = std::fmax(T(0), -gap);
+    const T s = soft_side_test_slack(violation, lam, z, Z);  // the slack for this primal point
+    max_viol = std::fmax(max_viol, violation - s);            // what the slack leaves
     // d/ds: z + Z s - lam - nu = 0 with nu >= 0, nu s = 0
     const T nu = z + Z * s - lam;
     max_comp = std::fmax(max_comp, std::fmax(std::fmax(T(0), -nu), std::fabs(nu * s)));

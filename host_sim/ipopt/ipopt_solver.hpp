@@ -102,7 +102,7 @@ class IpoptLandingSolver {
   // Ipopt's termination test (nlp_error.hpp) at the primal point (x, u) with the multipliers m in the
   // firmware QP's convention (qp_solution.hpp; e.g. the SQP's), for the problem instance of the last solve:
   // its x0 (x[0] is not a variable) and the NLP scaling Ipopt computed at its starting point. The soft
-  // sides' slacks are the point's optimal slacks max(0, violation), their bound multipliers
+  // sides' slacks are mpc::soft_side_test_slack of the point's violations, their bound multipliers
   // z + Z s - lambda (the QP's, from the slack's stationarity). Does not change the stored problem.
   NlpError nlp_error_at(const StateTrajectory& x, const InputTrajectory& u,
                         const qp::OcpQpSolution<double, Dims::Qp>& m);

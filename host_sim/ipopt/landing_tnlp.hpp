@@ -22,6 +22,7 @@
 
 #include "firmware/model/rk4_integrator.hpp"
 #include "firmware/model/vehicle_params.hpp"
+#include "firmware/mpc/ocp_kkt.hpp"
 #include "firmware/mpc/ocp_model.hpp"
 #include "firmware/mpc/ocp_qp_builder.hpp"
 #include "firmware/qp/qp_data.hpp"
@@ -83,8 +84,9 @@ class OcpTnlp final : public Ipopt::TNLP {
   // The solution as Ipopt returned it (variables with slacks, z_L, z_U, lambda). Needs has_solution().
   void solution_point(TnlpPoint& p) const;
   // The TNLP point of a primal point (x, u) (x[0] is not a variable) with multipliers m in the QP's
-  // convention: the inverse of solution_multipliers. Soft sides' slacks: the optimal slack
-  // max(0, violation); their bound multipliers: z + Z s - lambda, from the slack's stationarity.
+  // convention: the inverse of solution_multipliers. Soft sides' slacks: mpc::soft_side_test_slack (the
+  // violation, or 0 at the kink of the exact penalty); their bound multipliers: z + Z s - lambda, from the
+  // slack's stationarity.
   void point_from(const StateTrajectory& x, const InputTrajectory& u,
                   const qp::OcpQpSolution<double, typename D::Qp>& m, TnlpPoint& p) const;
   Ipopt::SolverReturn solver_return() const { return solver_return_; }
@@ -578,14 +580,9 @@ void OcpTnlp<D>::point_from(const StateTrajectory& x, const InputTrajectory& u,
     if (!s.soft) continue;
     double value = 0.0;
     for (const auto& [var, coef] : s.terms) value += coef * p.x[tnlp_detail::idx(var)];
-    // The slack that makes this primal point best in Ipopt's test: v = the side's violation, taken up by the
-    // slack (s = v, bound multiplier z = l1 + l2 v - lam, complementarity z v) or left as a constraint
-    // violation (s = 0, violation v). A side at the kink of its exact penalty (0 <= lam < l1) violated at
-    // round-off (v ~ 1e-12, a plan pressed against the ground floor) has z ~ l1 = 1e6: as a slack it would
-    // cost a complementarity of 1e6 v, as a violation only v. So s = v iff z <= 1.
+    // The slack that makes this primal point best in Ipopt's test: the rule of the SQP's own test.
     const double violation = std::fmax(0.0, s.lower ? s.bound - value : value - s.bound);
-    const double z_taken = s.l1 + s.l2 * violation - lam;
-    const double slack = z_taken <= 1.0 ? violation : 0.0;
+    const double slack = mpc::soft_side_test_slack(violation, lam, s.l1, s.l2);
     p.x[tnlp_detail::idx(s.slack)] = slack;
     p.z_l[tnlp_detail::idx(s.slack)] = s.l1 + s.l2 * slack - lam;
   }

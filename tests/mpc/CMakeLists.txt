@@ -9,5 +9,6 @@ endif()
 rocket_add_test(test_full_sqp SOURCES test_full_sqp.cpp LIBS rocket_landing_f64 COST 50)
 rocket_add_test(test_advanced_step SOURCES test_advanced_step.cpp LIBS rocket_landing_f64 COST 5)
 rocket_add_test(test_symmetric_eigen SOURCES test_symmetric_eigen.cpp)
+rocket_add_test(test_ocp_kkt SOURCES test_ocp_kkt.cpp)
 rocket_add_test(test_ocp_qp_builder SOURCES test_ocp_qp_builder.cpp test_ocp_model.cpp)
 
