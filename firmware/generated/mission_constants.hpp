@@ -2,7 +2,7 @@
 // Generated from codegen/missions/reference.toml by codegen/generate.py. DO NOT EDIT.
 // To change it, edit the mission file or codegen/*.py and run
 // `cmake --build <build> --target regenerate` (docs/adding-a-vehicle.md).
-// inputs-sha256: 4e327ca803159b25fc53830a8139ea0518ad2231a6ba87ef8ce22fe71c691491
+// inputs-sha256: 63bc6845ea633203dbd78549dca058c802ab89f5c5d00602d341ab97e1152ea0
 // (SHA-256 over the mission file bytes and the generator sources codegen/*.py)
 #pragma once
 
@@ -135,7 +135,7 @@ inline constexpr FormulationDefaults kLandingFormulation{
     {0.0001, 3.0},                         // R
     {1.0, 1.0, 100.0, 10.0, 10.0, 100.0},  // Qf
     {0.0, 0.0},                            // Rf
-    -80.0,                                 // y_ref
+    -150.0,                                // y_ref
     true,                                  // ground_floor_enabled
     -0.1,                                  // ground_floor
     true,                                  // alpha_bound_enabled
@@ -155,7 +155,7 @@ inline constexpr FormulationDefaults kLandingFormulation{
     1000000.0,                             // soft_l1
     10000.0,                               // soft_l2
     10.0,                                  // thrust_floor
-    {0.0, 100.0},                          // input_rate_weight
+    {0.001, 100.0},                        // input_rate_weight
     0.0,                                   // fuel_weight
 };
 

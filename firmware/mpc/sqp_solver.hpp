@@ -260,6 +260,8 @@ class SqpSolver {
     stats_ = SqpStats<T>{};
     x_[0] = x0;
     last_shift_ = T(0);
+    T qp_tol_factor = T(1);          // the QPs' tolerance relative to the inexact-SQP rule (below)
+    T last_kkt = T(0);
     for (int it = 0;; ++it) {
       bool newton = false;  // this iteration's QP has the unmodified exact Hessian
       if (!linearize(false)) return SqpStatus::NonFinite;
@@ -285,9 +287,18 @@ class SqpSolver {
       stats_.sqp_iterations = it + 1;
 
       const int cap = has_duals_ ? settings_.qp.max_iterations : settings_.cold_qp_max_iterations;
-      // Inexact SQP: the QP needs only a fraction of the current KKT residual in accuracy.
+      // Inexact SQP: the QP needs only a fraction of the current KKT residual in accuracy. The QP measures it in
+      // its own scaling (relative to its largest data, e.g. soft_l1), which can hide a term the SQP's test sees
+      // (a soft side's slack with its multiplier off its penalty: nu s = 2.5e-5, 1e-11 to the QP, 2e-7 to the
+      // SQP's test); then every QP returns the same point. So where the residual stalls (not halved since the
+      // last iteration), the following QPs are solved 100 times tighter each time, down to the QP's precision.
+      if (has_duals_ && it > 0 && stats_.kkt > settings_.kkt_stall_ratio * last_kkt) {
+        qp_tol_factor = std::fmax(qp_tol_factor * T(0.01), settings_.stalled_qp_tolerance / settings_.full_qp_tolerance);
+      }
+      last_kkt = stats_.kkt;
       const T qp_tol = has_duals_ ? std::fmin(settings_.qp.tol_stationarity,
-                                              std::fmax(settings_.full_qp_tolerance, T(0.01) * stats_.kkt))
+                                              std::fmax(settings_.full_qp_tolerance, T(0.01) * stats_.kkt)) *
+                                        qp_tol_factor
                                   : settings_.qp.tol_stationarity;
       qp::QpStatus qs = solve_qp(x0, cap, qp_tol, budget, !newton, newton ? settings_.newton_qp_inertia_shift : T(0));
       if (newton && !(qs == qp::QpStatus::Solved && convex_solution(qs))) {

@@ -375,11 +375,12 @@ TEST(IpoptReference, AgreesWithSqpAlongReferenceLanding) {
   expect_agree(x0, 12.0, "reference t=12");
 }
 
-// Late in the descent (t = 16 s) the last input's thrust is weakly determined: u_{N-1} acts only on the terminal
-// state and the thrust's own weight is R = 1e-4 per N^2, so a KKT residual eps leaves it known to about
-// eps * scale / R. Solved to the verification's 1e-12 (about Ipopt's 1e-10) both agree and pass each other's test;
-// stopped at the flight tolerance 1e-8 (`--sqp-tol 0`) the SQP reaches the same minimum with that thrust
-// 1e-6..1e-5 of the range away, which is why verify runs the SQP tighter than it certifies.
+// Late in the descent (t = 16 s). Solved to the verification's 1e-12 (about Ipopt's 1e-10) both agree and pass
+// each other's test. Stopped at the flight tolerance 1e-8 (`--sqp-tol 0`) the SQP reaches the same minimum, and
+// its inputs still agree: the least determined one, the last thrust u_{N-1} (it acts only on the terminal state),
+// has the curvature of its rate weight, 2 w / h^2 = 0.2 per N^2 (mission input_rate_weight), besides its own
+// 2 R = 2e-4, so a KKT residual eps leaves it known to about eps * scale / 0.2 (with R alone 1000 times less
+// well: 1e-6..1e-5 of the range; verify runs the SQP tighter than it certifies for such inputs).
 TEST(IpoptReference, AgreesWithSqpLateInTheReferenceLanding) {
   VehicleState x0;
   x0 << 100.0, 600.0, 1.04, 0.0, 0.0, 0.0;
@@ -390,8 +391,7 @@ TEST(IpoptReference, AgreesWithSqpLateInTheReferenceLanding) {
   rocket::verify::VerifyOptions flight;
   flight.sqp_kkt_tolerance = 0.0;  // the flight default, 1e-8
   const rocket::verify::SampleResult loose = expect_same_minimum(x0, 16.0, "reference t=16, flight tolerance", flight);
-  EXPECT_GT(loose.du_rel, 1e-6);
-  EXPECT_LE(loose.du_rel, 1e-5);
+  EXPECT_LE(loose.du_rel, 1e-6);
 }
 
 // Inside the envelope both solvers converge, often to different local minima of the non-convex NLP from

@@ -27,29 +27,32 @@ State ocp(T x, T y, T alpha, T vx, T vy, T alpha_rate) {
   return Solver::Model::augment(s, Input::Zero());
 }
 
-// The converged plan at the reference start, shifted one tick and prepared at the plan's own next state.
+// The converged plan at x0, shifted one tick and prepared at the plan's own next state.
+std::unique_ptr<Solver> prepared_at(const State& x0) {
+  auto p = std::make_unique<Solver>();
+  // The prepared and the fallback QPs solved tightly: the comparisons below are between first-order
+  // predictions and QP solutions, not between two solves' tolerances (rti_qp_tolerance = 1e-6 moves the
+  // inputs by ~1e-5 of their ranges, the default 1e-5 by more).
+  SqpSettings<T> settings;
+  settings.rti_qp_tolerance = T(1e-10);
+  p->configure(landing_config<T>(), settings);
+  p->cold_start(x0);
+  EXPECT_EQ(p->solve(x0), SqpStatus::Solved);
+  p->shift(0.02);
+  EXPECT_TRUE(usable(p->prepare(p->states()[0])));
+  return p;
+}
+
+// The plan prepared at the reference start.
 struct Prepared : ::testing::Test {
   static const Solver& prepared() {
-    static const std::unique_ptr<Solver> s = [] {
-      auto p = std::make_unique<Solver>();
-      // The prepared and the fallback QPs solved tightly: the comparisons below are between first-order
-      // predictions and QP solutions, not between two solves' tolerances (rti_qp_tolerance = 1e-6 moves the
-      // inputs by ~1e-5 of their ranges, the default 1e-5 by more).
-      SqpSettings<T> settings;
-      settings.rti_qp_tolerance = T(1e-10);
-      p->configure(landing_config<T>(), settings);
-      const State x0 = ocp(100, 600, 1.04, 0, 0, 0);
-      p->cold_start(x0);
-      EXPECT_EQ(p->solve(x0), SqpStatus::Solved);
-      p->shift(0.02);
-      EXPECT_TRUE(usable(p->prepare(p->states()[0])));
-      return p;
-    }();
+    static const std::unique_ptr<Solver> s = prepared_at(ocp(100, 600, 1.04, 0, 0, 0));
     return *s;
   }
-  // The QP solved at x around the prepared linearization (the fallback path, forced by a zero trust region).
-  static Input qp_at(const State& x) {
-    auto s = std::make_unique<Solver>(prepared());
+  // The QP solved at x around the prepared linearization of base (the fallback path, forced by a zero trust
+  // region).
+  static Input qp_at(const State& x, const Solver& base = prepared()) {
+    auto s = std::make_unique<Solver>(base);
     SqpSettings<T> settings = s->settings();
     settings.feedback_trust.fill(T(0));
     s->set_settings(settings);
@@ -57,11 +60,11 @@ struct Prepared : ::testing::Test {
     EXPECT_TRUE(s->stats().feedback_qp);
     return s->inputs()[0];
   }
-  static Input tangential_at(const State& x) {
-    auto s = std::make_unique<Solver>(prepared());
+  static Input tangential_at(const State& x, const Solver& base = prepared()) {
+    auto s = std::make_unique<Solver>(base);
     EXPECT_TRUE(usable(s->feedback(x)));
     EXPECT_FALSE(s->stats().feedback_qp);
-    EXPECT_EQ(s->stats().qp_iterations, prepared().stats().qp_iterations);  // no QP of its own
+    EXPECT_EQ(s->stats().qp_iterations, base.stats().qp_iterations);  // no QP of its own
     return s->inputs()[0];
   }
   // [N, rad] -> relative to the input ranges
@@ -79,19 +82,28 @@ TEST_F(Prepared, FeedbackAtThePredictedStateIsThePreparedSolutionBitForBit) {
 }
 
 TEST_F(Prepared, FeedbackIsTheQpSolutionToFirstOrder) {
-  const State x_hat = prepared().predicted_state();
-  const State direction = ocp(0.2, -0.15, 0.002, 0.05, -0.05, 0.002);  // [m, m, rad, m/s, m/s, rad/s]
-  const Input u_star = prepared().inputs()[0];
-  const T change = input_distance(qp_at(x_hat + direction), u_star);
+  // Mid descent (the reference landing at t = 10 s, with its command in flight): thrust and nozzle inside their
+  // bounds over the first nodes. At the reference start the plan's thrust approaches its upper bound over a node
+  // (the thrust-rate weight: 599.96 N, then 600 N with a vanishing multiplier), a degenerate vertex where the
+  // solution is not differentiable and any direction's error grows linearly from zero.
+  model::State<T> mid;
+  mid << 342.2235, 292.6400, -0.3049, 17.8067, -46.7733, -0.1073;  // [m, m, rad, m/s, m/s, rad/s]
+  const std::unique_ptr<Solver> base = prepared_at(Solver::Model::augment(mid, Input(443.81, -0.02937)));
+  const State x_hat = base->predicted_state();
+  // Lateral and attitude: a direction that leaves the descent-rate row's activity alone (a vertical one of this
+  // size changes it).
+  const State direction = ocp(0.2, 0.0, 0.002, 0.05, 0.0, 0.002);  // [m, m, rad, m/s, m/s, rad/s]
+  const Input u_star = base->inputs()[0];
+  const T change = input_distance(qp_at(x_hat + direction, *base), u_star);
   // The perturbation moves the QP's solution by far more than two tight solves of one problem disagree.
   ASSERT_GT(change, 1e-4);
   // The fallback QP is the prepared QP at another x0, and a QP's solution is piecewise affine in x0: while no
   // row changes activity the first-order correction is that solution, up to the barrier's smoothing and the
   // solves' tolerance (scaled residuals 1e-10). An active-set change or a wrong gain leaves an error of the order
-  // of the change itself (twice this step, 0.4 m and 0.1 m/s, changes a row's activity: 7e-3 of the change);
-  // 1e-6 of it stands between the two.
-  const T err1 = input_distance(tangential_at(x_hat + direction), qp_at(x_hat + direction));
-  const T err_half = input_distance(tangential_at(x_hat + 0.5 * direction), qp_at(x_hat + 0.5 * direction));
+  // of the change itself (a vertical step of 0.05 m/s: 0.56 of the change); 1e-6 of it stands between the two.
+  const T err1 = input_distance(tangential_at(x_hat + direction, *base), qp_at(x_hat + direction, *base));
+  const T err_half =
+      input_distance(tangential_at(x_hat + 0.5 * direction, *base), qp_at(x_hat + 0.5 * direction, *base));
   EXPECT_LT(err1, 1e-6 * change);
   EXPECT_LT(err_half, 1e-6 * change);
   RecordProperty("relative_change", std::to_string(change));

@@ -204,6 +204,29 @@ TEST(FullSqpEnvelope, NoStepIsTakenOnTheMeritsRoundOffAllowanceAlone) {
   EXPECT_EQ(status, SqpStatus::Solved) << "KKT " << full->stats().kkt << " after " << full->stats().sqp_iterations;
 }
 
+// A cold start (random envelope point seed7_1 of bench/full_sqp_cold_starts, rounded) whose QPs stop, in their own
+// scaling, with a braking-chord slack whose multiplier is off its penalty (nu s = 2.5e-5 against soft_l1 = 1e6):
+// every QP then returns the same point and the SQP's KKT residual stays at 1.8e-7. Solving the QPs tighter once
+// the residual stalls (SqpSettings::kkt_stall_ratio) converges it; with that off it stays (printed below).
+TEST(FullSqpEnvelope, QpsAreSolvedTighterWhereTheKktResidualStalls) {
+  const Solver::State x0 =
+      Solver::Model::augment(test::envelope_state(322.31, 796.62, 1.011, 8.38, -18.97, 0.024), model::Input<T>::Zero());
+  auto full = std::make_unique<Solver>();
+  full->configure(landing_config<T>(), SqpSettings<T>{});
+  full->cold_start(x0);
+  const SqpStatus status = full->solve(x0, 200);
+  EXPECT_EQ(status, SqpStatus::Solved) << "KKT " << full->stats().kkt << " after " << full->stats().sqp_iterations;
+
+  SqpSettings<T> off;
+  off.stalled_qp_tolerance = off.full_qp_tolerance;  // never tighter than the inexact-SQP rule
+  full->configure(landing_config<T>(), off);
+  full->cold_start(x0);
+  const SqpStatus off_status = full->solve(x0, 200);
+  std::printf("without tightening: %s after %d iterations, KKT %.2e\n", to_string(off_status),
+              full->stats().sqp_iterations, static_cast<double>(full->stats().kkt));
+  EXPECT_NE(off_status, SqpStatus::Solved);
+}
+
 // Cold starts (random envelope points seed7_38 and seed7_82 of bench/full_sqp_cold_starts, rounded) that end
 // in the flat valley of the thrust: the full step along it raises the dynamics' defects (their curvature), the
 // L1 merit rejects it and the line search creeps at small steps. With the line search's second-order corrections

@@ -26,9 +26,14 @@ namespace rocket::targets {
 inline constexpr int kTargetHorizon = ROCKET_TARGET_HORIZON;    // N shooting intervals
 inline constexpr int kTargetSubsteps = ROCKET_TARGET_SUBSTEPS;  // M RK4 substeps per interval
 
-// The previous nozzle command only (NR = 1, the input the mission weighs): on a scalar FPU each state costs,
-// the host's second (SIMD layout, mpc/ocp_dims.hpp) would not pay.
+// The previous nozzle command only (NR = 1): on a scalar FPU each state costs, the host's second (SIMD layout,
+// mpc/ocp_dims.hpp) would not pay. So the mission's thrust-rate weight is not flown here (target_landing_config).
 inline constexpr int kTargetRateStates = 1;
+
+// [m] height reference. The mission's (-150 m) pulls harder to win back the fuel its thrust-rate weight costs;
+// without that weight, at -150 m this formulation's RTI QP ran 665 of the reference landing's 1 237 ticks to the
+// tick's budget (the Cortex-M7 image), at -80 m none.
+inline constexpr double kTargetHeightReference = -80.0;
 
 using TargetLandingDims =
     mpc::OcpDims<kTargetHorizon, kTargetSubsteps, mpc::kLandingStateBounds, mpc::kLandingGeneralRows,
@@ -37,7 +42,8 @@ using TargetLandingDims =
 // The mission's landing configuration with h = (N_mission h_mission) / N: same horizon length (or
 // ROCKET_TARGET_HORIZON_S); the stage
 // weights Q, R and the input-rate weights scale with h so that the summed stage cost approximates the same
-// integral.
+// integral. The inputs without a previous-input state (the thrust, kTargetRateStates) have no rate weight; the
+// height reference is kTargetHeightReference.
 template <typename T>
 mpc::OcpConfig<T> target_landing_config() {
   mpc::OcpConfig<T> c = mpc::landing_config<T>();
@@ -49,6 +55,8 @@ mpc::OcpConfig<T> target_landing_config() {
   c.state_weight *= scale;
   c.input_weight *= scale;
   c.input_rate_weight *= scale;
+  for (int i = 0; i < gen::ModelDims::nu - kTargetRateStates; ++i) c.input_rate_weight[i] = T(0);
+  c.state_reference[gen::kY] = static_cast<T>(kTargetHeightReference);
   return c;
 }
 
