@@ -27,9 +27,10 @@ struct KktResidual {
 // The slack a KKT test gives a soft side "value >= bound" violated by v >= 0 at a given primal point, with
 // multiplier lam and penalty weights l1 (linear), l2 (quadratic). Taken up by the slack (s = v, its bound
 // multiplier z + Z v - lam, complementarity (z + Z v - lam) v) or left as a violation of the side (s = 0,
-// violation v): the cheaper of the two, so s = v iff z + Z v - lam <= 1. A side at the kink of its exact
-// penalty (0 <= lam < z) violated at round-off (a plan pressed against the ground floor) has z + Z v - lam
-// ~ z = 1e6: as a slack it would cost 1e6 v, as a violation only v. Both solvers' tests read this rule.
+// violation v): s = v iff z + Z v - lam <= 1, the cheaper of the two in Ipopt's measure (complementarity
+// against violation). A side at the kink of its exact penalty (0 <= lam < z) violated at round-off (a plan
+// pressed against the ground floor) has z + Z v - lam ~ z = 1e6: as a slack it would cost 1e6 v, as a
+// violation v (and, in the SQP's test, lam v). Both solvers' tests read this rule.
 template <typename T>
 T soft_side_test_slack(T violation, T lam, T l1, T l2) {
   return l1 + l2 * violation - lam <= T(1) ? violation : T(0);

@@ -52,8 +52,9 @@ struct SqpSettings {
                                                         // ... the unmodified exact-Hessian QP (qp::OcpQpSettings)
   T full_qp_tolerance = is_double ? T(1e-10) : T(1e-5); // full mode: all four QP tolerances
   T kkt_stall_ratio = T(0.5);                           // full mode: a KKT residual above this times the last one
-  T stalled_qp_tolerance = is_double ? T(1e-14) : T(1e-5);  // ... tightens the next QPs, down to this (float: off,
-                                                        // ... full_qp_tolerance is near its precision already)
+  T stalled_qp_tolerance = is_double ? T(1e-14) : T(1e-5);  // ... tightens the next QPs, the factor stopping at
+                                                        // ... this / full_qp_tolerance (float: off, full_qp_tolerance
+                                                        // ... is near its precision already)
   int max_second_order_corrections = 4;                 // full mode without a budget (pre-flight): where the full
                                                         // ... step is rejected and raises the defects, at most this
                                                         // ... many corrections (0: off; SqpSolver::line_search),

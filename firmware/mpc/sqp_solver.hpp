@@ -291,7 +291,8 @@ class SqpSolver {
       // its own scaling (relative to its largest data, e.g. soft_l1), which can hide a term the SQP's test sees
       // (a soft side's slack with its multiplier off its penalty: nu s = 2.5e-5, 1e-11 to the QP, 2e-7 to the
       // SQP's test); then every QP returns the same point. So where the residual stalls (not halved since the
-      // last iteration), the following QPs are solved 100 times tighter each time, down to the QP's precision.
+      // last iteration), the following QPs are solved 100 times tighter each time, the factor down to
+      // stalled_qp_tolerance / full_qp_tolerance.
       if (has_duals_ && it > 0 && stats_.kkt > settings_.kkt_stall_ratio * last_kkt) {
         qp_tol_factor = std::fmax(qp_tol_factor * T(0.01), settings_.stalled_qp_tolerance / settings_.full_qp_tolerance);
       }

@@ -32,7 +32,7 @@ std::unique_ptr<Solver> prepared_at(const State& x0) {
   auto p = std::make_unique<Solver>();
   // The prepared and the fallback QPs solved tightly: the comparisons below are between first-order
   // predictions and QP solutions, not between two solves' tolerances (rti_qp_tolerance = 1e-6 moves the
-  // inputs by ~1e-5 of their ranges, the default 1e-5 by more).
+  // inputs by ~1e-5 of their ranges, the default 3e-5 by more).
   SqpSettings<T> settings;
   settings.rti_qp_tolerance = T(1e-10);
   p->configure(landing_config<T>(), settings);
