@@ -63,6 +63,8 @@ template <typename T>
 struct PrepareReport {
   mpc::SqpStatus sqp_status = mpc::SqpStatus::NotPrepared;  // prepared QP, or the re-initialization's solve
   int qp_iterations = 0;            // IPM iterations of the preparation
+  int refinements = 0;              // RTI refinement iterations kept (mpc::SqpSettings::rti_refine_*)
+  int refinements_discarded = 0;    // ... and not kept
   std::uint64_t prepare_ns = 0;     // [ns]
   bool reinitializing = false;      // still re-initializing after this preparation
   bool overrun = false;             // feedback + preparation took longer than the tick period
@@ -176,6 +178,8 @@ class FlightController {
     } else if (initialized_) {
       if (settings_.mode == SolverMode::RealTimeIteration && have_prediction_) {
         r.sqp_status = solver_.prepare(ocp_state(prediction_), budget_);
+        r.refinements = solver_.stats().refinements;
+        r.refinements_discarded = solver_.stats().refinements_discarded;
       }
     } else if (have_prediction_) {
       r.sqp_status = reinitialize_step();

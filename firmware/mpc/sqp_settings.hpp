@@ -85,6 +85,19 @@ struct SqpSettings {
   // RTI: proximal (Levenberg-Marquardt) weights on the inputs [1/N^2, 1/rad^2]: each RTI QP also costs
   // rho_i (u_k,i - ubar_k,i)^2, ubar the plan it is linearized at (0: off, the default; docs/design.md).
   std::array<T, 2> rti_input_prox = {T(0), T(0)};
+  // RTI refinement (a multi-iteration RTI, advanced step only): after the preparation's QP, up to
+  // rti_refine_iterations more Gauss-Newton iterations (linearize at the new plan, QP at the same x_pred),
+  // each while the last QP moved some input of the plan's first rti_refine_horizon_fraction of nodes by more
+  // than rti_refine_step of its range (the far plan changes every tick as the horizon extends into flight
+  // not planned before, and hardly moves the command). A refinement is kept only when all the preparation's
+  // QPs together converge within rti_refine_qp_iterations IPM iterations; else the plan, the duals and
+  // the factorization of the iteration before it are restored (the budget's iterations stay spent).
+  // One iteration per tick lags the converged solution where the plan changes fast (the first seconds of
+  // the reference descent): 1.05 m from Ipopt every tick, the converged full SQP 0.02 m (docs/verification.md).
+  int rti_refine_iterations = 1;
+  T rti_refine_step = T(0.02);                          // [fraction of the input's range]
+  T rti_refine_horizon_fraction = T(0.5);               // [fraction of N] nodes whose inputs trigger it
+  int rti_refine_qp_iterations = 12;                    // [IPM iterations] of all the preparation's QPs
   int cold_qp_max_iterations = 200;                     // cap of a cold-started QP (within the budget)
   // Advanced-step feedback: the first-order correction is trusted while every |x_i - x_predicted_i| is
   // within this [m, m, rad, m/s, m/s, rad/s]; beyond, feedback solves the QP at x (a fallback).

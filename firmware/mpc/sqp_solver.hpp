@@ -51,6 +51,8 @@ struct SqpStats {
   int second_order_corrections = 0;  // full mode: corrections tried (line search, rejected full steps)
   int second_order_accepted = 0;     // ... and accepted
   bool feedback_qp = false;  // advanced-step RTI: this feedback solved a QP (a fallback from the first-order correction)
+  int refinements = 0;            // RTI preparation: refinement iterations kept (SqpSettings::rti_refine_*)
+  int refinements_discarded = 0;  // ... and not kept (their QP did not converge within the allowance)
   qp::QpStatus qp_status = qp::QpStatus::InvalidInput;  // status of the last QP
 };
 
@@ -169,8 +171,9 @@ class SqpSolver {
       return SqpStatus::Solved;
     }
     stats_.sqp_iterations = 1;
-    const SqpStatus st = rti_qp(x_predicted, budget);
+    SqpStatus st = rti_qp(x_predicted, budget);
     if (!usable(st)) return st;
+    if (st == SqpStatus::Solved) st = refine(x_predicted, budget);
     x_predicted_ = x_predicted;
     prepared_ = true;
     prepared_status_ = st;
@@ -401,25 +404,100 @@ class SqpSolver {
 
   // One RTI QP at x0 around the current linearization, warm-started when there are duals, within the
   // budget; a full step.
-  SqpStatus rti_qp(const State& x0, WorkBudget& budget) {
-    const int cap = has_duals_ ? settings_.rti_qp_max_iterations : settings_.cold_qp_max_iterations;
-    const bool close = last_rti_qp_solved_ && last_rti_qp_iterations_ <= settings_.rti_close_start_after;
+  // refinement_cap >= 0: the QP of a refinement (refine()), capped at it, from the near warm start whatever
+  // the last QP took (the last QP's active set is the best guess of this one's), without a cold retry (a
+  // refinement that fails is discarded).
+  SqpStatus rti_qp(const State& x0, WorkBudget& budget, int refinement_cap = -1) {
+    const bool refinement = refinement_cap >= 0;
+    int cap = has_duals_ ? settings_.rti_qp_max_iterations : settings_.cold_qp_max_iterations;
+    if (refinement && refinement_cap < cap) cap = refinement_cap;
+    const bool close =
+        refinement || (last_rti_qp_solved_ && last_rti_qp_iterations_ <= settings_.rti_close_start_after);
     qp::OcpQpSettings<T> warm = settings_.qp;
     warm.warm_start_floor = close ? settings_.rti_close_start_floor : settings_.rti_far_start_floor;
     warm.warm_start_mu = close ? settings_.rti_close_start_mu : settings_.rti_far_start_mu;
     const int before = stats_.qp_iterations;
     add_rti_prox();
-    const qp::QpStatus qs = solve_qp(x0, cap, settings_.rti_qp_tolerance, budget, true, T(0), &warm);
+    const qp::QpStatus qs = solve_qp(x0, cap, settings_.rti_qp_tolerance, budget, !refinement, T(0), &warm);
     last_rti_qp_solved_ = qs == qp::QpStatus::Solved && stats_.qp_iterations - before == qp_sol_.iterations;
     last_rti_qp_iterations_ = qp_sol_.iterations;
     stats_.step = T(1);
     if (!qp_usable(qs)) return SqpStatus::QpFailed;
+    last_rti_input_step_ = plan_input_step();
     for (std::size_t k = 0; k <= Ns; ++k) x_[k] = qp_sol_.x[k];
     for (std::size_t k = 0; k < Ns; ++k) u_[k] = qp_sol_.u[k];
     stats_.objective = nlp_objective(x_, u_);
     if (qs == qp::QpStatus::Solved) return SqpStatus::Solved;
     return qs == qp::QpStatus::BudgetExhausted ? SqpStatus::BudgetExhausted : SqpStatus::QpMaxIterations;
   }
+
+  // [fraction of the range] largest |u_qp - u| of the QP's solution against the iterate over the plan's
+  // first rti_refine_horizon_fraction of nodes (at least one).
+  T plan_input_step() const {
+    const T range[2] = {config_.vehicle.thrust_max - config_.vehicle.thrust_min, T(2) * config_.vehicle.nozzle_max};
+    const T nodes = std::ceil(settings_.rti_refine_horizon_fraction * static_cast<T>(N));
+    const std::size_t n = nodes < T(1) ? 1 : (nodes > static_cast<T>(N) ? Ns : static_cast<std::size_t>(nodes));
+    T step = T(0);
+    for (std::size_t k = 0; k < n; ++k) {
+      for (int i = 0; i < NU; ++i) {
+        step = std::fmax(step, std::fabs(qp_sol_.u[k][i] - u_[k][i]) / range[i]);
+      }
+    }
+    return step;
+  }
+
+  // The RTI refinement (SqpSettings::rti_refine_*) after a solved preparation QP at x_predicted: further
+  // Gauss-Newton iterations while the last one moved the plan's near inputs by more than rti_refine_step,
+  // each kept only when its linearization is finite and its QP converges within what is left of
+  // rti_refine_qp_iterations and of the budget; else the solver is restored to the state before it (plan,
+  // QP data, duals, factorization: bit for bit the preparation without it; the budget's iterations stay
+  // spent). Returns Solved, the prepared QP's status either way.
+  SqpStatus refine(const State& x_predicted, WorkBudget& budget) {
+    for (int r = 0; r < settings_.rti_refine_iterations; ++r) {
+      if (!(last_rti_input_step_ > settings_.rti_refine_step)) break;
+      const int allowance = settings_.rti_refine_qp_iterations - stats_.qp_iterations;
+      if (allowance < kMinRefineQpIterations || budget.qp_cap(allowance) < kMinRefineQpIterations ||
+          budget.deadline.expired())
+        break;
+      refine_backup_.x = x_;
+      refine_backup_.u = u_;
+      refine_backup_.data = data_;
+      refine_backup_.sol = qp_sol_;
+      refine_backup_.qp = qp_;
+      refine_backup_.input_step = last_rti_input_step_;
+      refine_backup_.last_iterations = last_rti_qp_iterations_;
+      refine_backup_.max_defect = stats_.max_defect;
+      refine_backup_.prox_center = prox_center_;
+      refine_backup_.exact_in_data = exact_in_data_;
+      refine_backup_.prox_in_data = prox_in_data_;
+      const bool kept = linearize(settings_.rti_hessian == HessianMode::Exact && has_duals_) &&
+                        rti_qp(x_predicted, budget, allowance) == SqpStatus::Solved;
+      if (!kept) {
+        x_ = refine_backup_.x;
+        u_ = refine_backup_.u;
+        data_ = refine_backup_.data;
+        qp_sol_ = refine_backup_.sol;
+        qp_ = refine_backup_.qp;
+        has_duals_ = true;
+        last_rti_qp_solved_ = true;
+        last_rti_qp_iterations_ = refine_backup_.last_iterations;
+        last_rti_input_step_ = refine_backup_.input_step;
+        stats_.max_defect = refine_backup_.max_defect;
+        prox_center_ = refine_backup_.prox_center;
+        exact_in_data_ = refine_backup_.exact_in_data;
+        prox_in_data_ = refine_backup_.prox_in_data;
+        stats_.objective = nlp_objective(x_, u_);
+        stats_.qp_status = qp::QpStatus::Solved;
+        ++stats_.refinements_discarded;
+        break;
+      }
+      ++stats_.sqp_iterations;
+      ++stats_.refinements;
+    }
+    return SqpStatus::Solved;
+  }
+  // [IPM iterations] a refinement QP needs at the least (a warm-started RTI QP converges in 3 at best).
+  static constexpr int kMinRefineQpIterations = 3;
 
   // settings.rti_input_prox's rho_i (u_k,i - ubar_k,i)^2 in the QP's stage costs, ubar = the inputs of the
   // linearization (u_ when it is added). It stays until the next linearization, so that a feedback QP at
@@ -727,6 +805,21 @@ class SqpSolver {
   bool has_duals_ = false;    // qp_sol_ holds multipliers usable as a warm start
   bool last_rti_qp_solved_ = false;  // the last RTI QP converged from its warm start (no cold retry)
   int last_rti_qp_iterations_ = 0;   // its IPM iterations (settings.rti_close_start_after)
+  T last_rti_input_step_ = T(0);     // plan_input_step() of the last RTI QP
+  struct RefineBackup {              // refine(): the iterate before a refinement, restored when it is not kept
+    StateTrajectory x{};
+    InputTrajectory u{};
+    QpData data{};
+    QpSolution sol{};
+    qp::OcpQpIpm<T, QpDims> qp{};
+    T input_step = T(0);
+    T max_defect = T(0);
+    InputTrajectory prox_center{};
+    bool exact_in_data = false;
+    bool prox_in_data = false;
+    int last_iterations = 0;
+  };
+  RefineBackup refine_backup_{};
   bool prepared_ = false;     // prepare() ran since the last iterate change
   SqpStatus prepared_status_ = SqpStatus::NotPrepared;  // what the prepared QP returned
   State x_predicted_ = State::Zero();  // [state units] advanced step: x0 of the prepared QP

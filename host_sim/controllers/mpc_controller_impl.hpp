@@ -67,6 +67,8 @@ class MpcController final : public Controller {
   bool prepare(double /*t*/, ControllerOutput& out) override {
     const app::PrepareReport<T> r = fc_->prepare();
     out.iterations += r.qp_iterations;
+    out.refinements = r.refinements;
+    out.refinements_discarded = r.refinements_discarded;
     out.qp_at_cap = out.qp_at_cap || stopped_at_cap(r.sqp_status);
     if (r.predicted) {
       out.predicted_next = r.predicted_next.template cast<double>();

@@ -38,6 +38,8 @@ struct ControllerOutput {
   bool overrun = false;  // the controller's own clock says the tick took longer than its period
   bool feedback_fallback = false;  // advanced-step RTI: the command needed a QP at the measurement
   bool qp_at_cap = false;  // a QP of this tick (feedback or preparation) stopped at its iteration cap or budget
+  int refinements = 0;            // RTI refinement iterations of the preparation kept
+  int refinements_discarded = 0;  // ... and not kept (their QP did not converge within the allowance)
   std::optional<EstimatorTelemetry> estimator;  // empty: no navigation filter
 };
 

@@ -77,6 +77,8 @@ nlohmann::ordered_json to_json(const SimulationReport& r) {
   j["feedback_us"] = stats_json(r.feedback_us);
   j["prepare_us"] = stats_json(r.prepare_us);
   j["feedback_fallbacks"] = r.feedback_fallbacks;
+  j["rti_refinements"] = r.rti_refinements;
+  j["rti_refinements_discarded"] = r.rti_refinements_discarded;
   j["iterations"] = stats_json(r.iterations);
   j["status_counts"] = nlohmann::ordered_json::object();
   for (const auto& [status, count] : r.status_counts) {

@@ -82,6 +82,8 @@ struct SimulationReport {
   SampleStats feedback_us;                   // [us] wall time of Controller::step (measurement -> command)
   SampleStats prepare_us;                    // [us] wall time of Controller::prepare (after the command)
   std::int64_t feedback_fallbacks = 0;       // ticks whose command needed a QP at the measurement
+  std::int64_t rti_refinements = 0;          // RTI refinement iterations kept, over all preparations
+  std::int64_t rti_refinements_discarded = 0;  // ... and not kept
   SampleStats iterations;                    // solver iterations per tick
   std::map<std::string, std::int64_t> status_counts;
   double t_end = 0.0;                        // [s] simulated time at the end (touchdown time if any)

@@ -153,6 +153,8 @@ SimulationResult simulate(const Scenario& scenario, Controller& controller, Plan
     held = sane;
     nozzle_smoothness.add(sane(gen::kNozzle));
     rep.qp_cap_ticks += out.qp_at_cap ? 1 : 0;
+    rep.rti_refinements += out.refinements;
+    rep.rti_refinements_discarded += out.refinements_discarded;
     pipeline.push_back(sane);
     Vec2 actuator = pipeline.front();
     pipeline.pop_front();

@@ -115,6 +115,7 @@ mpc::SqpSettings<T> target_sqp_settings() {
   s.rti_far_start_mu = s.qp.warm_start_mu;
   s.rti_close_start_after = 7;  // the tick's budget B: any RTI QP solved within it
   s.rti_qp_max_iterations = 10;
+  s.rti_refine_iterations = 0;  // no RTI refinement: a tick's B = 6 IPM iterations leave none for it
   // No second-order corrections in the pre-flight solve: on this formulation they take it to another
   // minimum of the reference start (28 SQP iterations against 14, 125 M instructions against 73 M), whose
   // landing is 1.4 s longer with 587 budget-capped ticks against 237 (PIL, Cortex-M7).
