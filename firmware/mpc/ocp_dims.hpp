@@ -9,9 +9,11 @@ namespace rocket::mpc {
 
 // N intervals of M RK4 substeps each; NBX bounded state components; NG general rows per stage; NR
 // previous-input states (mpc/ocp_model.hpp: the last NR inputs' values of the previous interval, whose
-// rates the cost penalises).
-template <int N, int M, int NBX, int NG, int NR = 0>
+// rates the cost penalises). RTI_REFINEMENT: the SQP holds the storage of the RTI refinement (a copy of its
+// plan, duals and Riccati gains: SqpSettings::rti_refine_*); without it the preparation never refines.
+template <int N, int M, int NBX, int NG, int NR = 0, bool RTI_REFINEMENT = true>
 struct OcpDims {
+  static constexpr bool rti_refinement = RTI_REFINEMENT;
   static constexpr int nr = NR;                       // previous-input states
   static constexpr int nx = gen::ModelDims::nx + NR;  // OCP state size: vehicle state + previous inputs
   static constexpr int nu = gen::ModelDims::nu;       // input size

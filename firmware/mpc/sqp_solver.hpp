@@ -22,6 +22,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "firmware/common/clock.hpp"
 #include "firmware/common/fault_hook.hpp"
@@ -449,43 +450,49 @@ class SqpSolver {
   // The RTI refinement (SqpSettings::rti_refine_*) after a solved preparation QP at x_predicted: further
   // Gauss-Newton iterations while the last one moved the plan's near inputs by more than rti_refine_step,
   // each kept only when its linearization is finite and its QP converges within what is left of
-  // rti_refine_qp_iterations and of the budget; else the solver is restored to the state before it (plan,
-  // QP data, duals, factorization: bit for bit the preparation without it; the budget's iterations stay
-  // spent). Returns Solved, the prepared QP's status either way.
+  // rti_refine_qp_iterations and of the budget; else the plan, the duals and the gains of the iteration
+  // before it are restored (the command and the plan's correction are then those of the preparation without
+  // it, bit for bit; the QP data stay the linearization at that plan, which the fallback QP solves around;
+  // the budget's iterations stay spent). Returns Solved, the prepared QP's status either way.
   SqpStatus refine(const State& x_predicted, WorkBudget& budget) {
+    if constexpr (!Dims::rti_refinement) {  // no storage for it (OcpDims)
+      static_cast<void>(x_predicted);
+      static_cast<void>(budget);
+      return SqpStatus::Solved;
+    } else {
+      return refine_with_backup<>(x_predicted, budget);
+    }
+  }
+  // A member template: an explicit instantiation of the solver without the storage does not instantiate it.
+  template <bool kWithStorage = Dims::rti_refinement>
+  SqpStatus refine_with_backup(const State& x_predicted, WorkBudget& budget) {
+    static_assert(kWithStorage, "the RTI refinement needs its storage (OcpDims' RTI_REFINEMENT)");
     for (int r = 0; r < settings_.rti_refine_iterations; ++r) {
       if (!(last_rti_input_step_ > settings_.rti_refine_step)) break;
       const int allowance = settings_.rti_refine_qp_iterations - stats_.qp_iterations;
       if (allowance < kMinRefineQpIterations || budget.qp_cap(allowance) < kMinRefineQpIterations ||
           budget.deadline.expired())
         break;
-      refine_backup_.x = x_;
-      refine_backup_.u = u_;
-      refine_backup_.data = data_;
-      refine_backup_.sol = qp_sol_;
-      refine_backup_.qp = qp_;
-      refine_backup_.input_step = last_rti_input_step_;
-      refine_backup_.last_iterations = last_rti_qp_iterations_;
-      refine_backup_.max_defect = stats_.max_defect;
-      refine_backup_.prox_center = prox_center_;
-      refine_backup_.exact_in_data = exact_in_data_;
-      refine_backup_.prox_in_data = prox_in_data_;
+      RefineBackup& b = refine_backup_;
+      b.x = x_;
+      b.u = u_;
+      b.sol = qp_sol_;
+      qp_.save_gains(b.gains);
+      b.input_step = last_rti_input_step_;
+      b.last_iterations = last_rti_qp_iterations_;
+      b.max_defect = stats_.max_defect;
       const bool kept = linearize(settings_.rti_hessian == HessianMode::Exact && has_duals_) &&
                         rti_qp(x_predicted, budget, allowance) == SqpStatus::Solved;
       if (!kept) {
-        x_ = refine_backup_.x;
-        u_ = refine_backup_.u;
-        data_ = refine_backup_.data;
-        qp_sol_ = refine_backup_.sol;
-        qp_ = refine_backup_.qp;
+        x_ = b.x;
+        u_ = b.u;
+        qp_sol_ = b.sol;
+        qp_.restore_gains(b.gains);
         has_duals_ = true;
         last_rti_qp_solved_ = true;
-        last_rti_qp_iterations_ = refine_backup_.last_iterations;
-        last_rti_input_step_ = refine_backup_.input_step;
-        stats_.max_defect = refine_backup_.max_defect;
-        prox_center_ = refine_backup_.prox_center;
-        exact_in_data_ = refine_backup_.exact_in_data;
-        prox_in_data_ = refine_backup_.prox_in_data;
+        last_rti_qp_iterations_ = b.last_iterations;
+        last_rti_input_step_ = b.input_step;
+        stats_.max_defect = b.max_defect;
         stats_.objective = nlp_objective(x_, u_);
         stats_.qp_status = qp::QpStatus::Solved;
         ++stats_.refinements_discarded;
@@ -809,17 +816,14 @@ class SqpSolver {
   struct RefineBackup {              // refine(): the iterate before a refinement, restored when it is not kept
     StateTrajectory x{};
     InputTrajectory u{};
-    QpData data{};
     QpSolution sol{};
-    qp::OcpQpIpm<T, QpDims> qp{};
+    typename qp::OcpQpIpm<T, QpDims>::Gains gains{};
     T input_step = T(0);
     T max_defect = T(0);
-    InputTrajectory prox_center{};
-    bool exact_in_data = false;
-    bool prox_in_data = false;
     int last_iterations = 0;
   };
-  RefineBackup refine_backup_{};
+  struct NoRefineBackup {};
+  std::conditional_t<Dims::rti_refinement, RefineBackup, NoRefineBackup> refine_backup_{};
   bool prepared_ = false;     // prepare() ran since the last iterate change
   SqpStatus prepared_status_ = SqpStatus::NotPrepared;  // what the prepared QP returned
   State x_predicted_ = State::Zero();  // [state units] advanced step: x0 of the prepared QP

@@ -138,6 +138,26 @@ class OcpQpIpm {
   // K_0 of the last factorization (u_0 ~ u_0* + K_0 (x0 - x0*)); zero before the first solve.
   const Eigen::Matrix<T, NU, NX>& feedback_gain0() const { return rws_.K[0]; }
 
+  // The gains of the last factorization, all that feedback_gain0() and x0_sensitivity() read: saved before a
+  // solve whose result may be discarded and put back after it (SqpSolver's RTI refinement). The rest of the
+  // factorization is not put back, so offset_sensitivity() needs a new solve after restore_gains().
+  struct Gains {
+    std::array<Eigen::Matrix<T, NU, NX>, Ns> K;   // nu x nx feedback gains
+    std::array<Eigen::Matrix<T, NX, NZ>, Ns> BA;  // nx x nz dynamics [B A] of the rollout
+    int last_fallbacks = 0;
+  };
+  void save_gains(Gains& g) const {
+    g.K = rws_.K;
+    g.BA = rws_.BA;
+    g.last_fallbacks = last_fallbacks_;
+  }
+  void restore_gains(const Gains& g) {
+    rws_.K = g.K;
+    rws_.BA = g.BA;
+    last_fallbacks_ = g.last_fallbacks;
+    have_factorization_ = false;
+  }
+
   // Diagnostics.
   bool has_factorization() const { return have_factorization_; }
   int pivot_fallbacks() const { return total_fallbacks_; }

@@ -1,8 +1,9 @@
 // RTI refinement (SqpSettings::rti_refine_*): after the advanced step's preparation QP, a further
 // Gauss-Newton iteration at the same predicted state where the QP moved the plan's near inputs by more than
 // rti_refine_step. Kept, it takes the plan towards the converged solution; not kept (its QP does not converge
-// within the allowance, fails, or meets non-finite data), the solver is the one-iteration preparation bit for
-// bit; either way the preparation stays within the tick's budget.
+// within the allowance, fails, or meets non-finite data), the plan, the duals, the command and the plan's
+// correction are the one-iteration preparation's bit for bit; either way the preparation stays within the
+// tick's budget.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -139,9 +140,6 @@ void expect_same_preparation(const Solver& a, const Solver& b) {
     if (k < Solver::Ns) {
       ASSERT_EQ(a.inputs()[k], b.inputs()[k]) << "node " << k;
       ASSERT_EQ(a.qp_solution().pi[k], b.qp_solution().pi[k]) << "node " << k;
-      ASSERT_EQ(a.qp_data().A[k], b.qp_data().A[k]) << "node " << k;
-      ASSERT_EQ(a.qp_data().b[k], b.qp_data().b[k]) << "node " << k;
-      ASSERT_EQ(a.qp_data().r[k], b.qp_data().r[k]) << "node " << k;
     }
   }
 }
@@ -150,7 +148,6 @@ TEST(RtiRefinement, ARefinementNotKeptLeavesTheOneIterationPreparationBitForBit)
   const State xp = off_plan_prediction();
   auto once = solver_with(settings_with_refinements(0));
   ASSERT_EQ(once->prepare(xp), SqpStatus::Solved);
-  const int first_qp = once->stats().qp_iterations;
   const State measured = State(xp + ocp(0.3, -0.2, 0.003, 0.05, -0.05, 0.003));
   auto once_fed = std::make_unique<Solver>(*once);
   ASSERT_TRUE(usable(once_fed->feedback(measured)));
@@ -205,6 +202,26 @@ TEST(RtiRefinement, TheRefinementStaysWithinTheTicksBudget) {
       EXPECT_EQ(s->stats().refinements + s->stats().refinements_discarded, 1);
     }
   }
+}
+
+// The flight targets' layout: the same OCP without the refinement's storage (OcpDims' RTI_REFINEMENT).
+using DimsWithoutRefinement = OcpDims<Dims::horizon, Dims::substeps, Dims::nbx, Dims::ng, Dims::nr, false>;
+
+TEST(RtiRefinement, WithoutItsStorageThePreparationNeverRefines) {
+  static_assert(sizeof(SqpSolver<T, DimsWithoutRefinement>) + sizeof(qp::OcpQpIpm<T, Dims::Qp>::Gains) <=
+                    sizeof(Solver),
+                "the refinement's storage holds the gains (and the plan and the duals)");
+  auto s = std::make_unique<SqpSolver<T, DimsWithoutRefinement>>();
+  s->configure(landing_config<T>(), settings_with_refinements(1));
+  const State x0 = ocp(100, 600, 1.04, 0, 0, 0);
+  s->cold_start(x0);
+  ASSERT_EQ(s->solve(x0), SqpStatus::Solved);
+  s->shift(0.02);
+  ASSERT_EQ(s->prepare(off_plan_prediction()), SqpStatus::Solved);
+  EXPECT_EQ(s->stats().refinements + s->stats().refinements_discarded, 0);
+  auto once = solver_with(settings_with_refinements(0));
+  ASSERT_EQ(once->prepare(off_plan_prediction()), SqpStatus::Solved);
+  for (std::size_t k = 0; k < Solver::Ns; ++k) ASSERT_EQ(s->inputs()[k], once->inputs()[k]) << "node " << k;
 }
 
 }  // namespace

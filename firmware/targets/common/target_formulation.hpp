@@ -35,9 +35,13 @@ inline constexpr int kTargetRateStates = 1;
 // tick's budget (the Cortex-M7 image), at -80 m none.
 inline constexpr double kTargetHeightReference = -80.0;
 
+// No RTI refinement: a tick's B = 6 IPM iterations leave no room for it, so its storage (a copy of the plan,
+// the duals and the Riccati gains) is left out.
+inline constexpr bool kTargetRtiRefinement = false;
+
 using TargetLandingDims =
     mpc::OcpDims<kTargetHorizon, kTargetSubsteps, mpc::kLandingStateBounds, mpc::kLandingGeneralRows,
-                 kTargetRateStates>;
+                 kTargetRateStates, kTargetRtiRefinement>;
 
 // The mission's landing configuration with h = (N_mission h_mission) / N: same horizon length (or
 // ROCKET_TARGET_HORIZON_S); the stage
@@ -115,7 +119,6 @@ mpc::SqpSettings<T> target_sqp_settings() {
   s.rti_far_start_mu = s.qp.warm_start_mu;
   s.rti_close_start_after = 7;  // the tick's budget B: any RTI QP solved within it
   s.rti_qp_max_iterations = 10;
-  s.rti_refine_iterations = 0;  // no RTI refinement: a tick's B = 6 IPM iterations leave none for it
   // No second-order corrections in the pre-flight solve: on this formulation they take it to another
   // minimum of the reference start (28 SQP iterations against 14, 125 M instructions against 73 M), whose
   // landing is 1.4 s longer with 587 budget-capped ticks against 237 (PIL, Cortex-M7).
