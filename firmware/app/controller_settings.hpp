@@ -9,7 +9,7 @@
 namespace rocket::app {
 
 enum class SolverMode : std::uint8_t {
-  RealTimeIteration,  // one QP per tick: feedback(x0), then shift + prepare for the next tick
+  RealTimeIteration,  // feedback(x0), then shift + prepare for the next tick (one QP; a refinement where the plan moves)
   FullSqp,            // SQP to convergence every tick, within the iteration cap and time budget
 };
 

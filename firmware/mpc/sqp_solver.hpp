@@ -4,7 +4,9 @@
 // Real-time iteration, advanced-step scheme (RtiScheme::AdvancedStep, the default):
 //   feedback(x) [measurement -> command: u_0 = u_0* + K_0 (x - x_pred), clamped; no QP]
 //   -> shift(dt) [also applies the first-order correction to the rest of the plan]
-//   -> prepare(x_pred) [linearize, then the warm-started QP at the predicted next state x_pred].
+//   -> prepare(x_pred) [linearize, then the warm-started QP at the predicted next state x_pred; where that
+//      QP moved the plan's near inputs, a refinement: linearize and solve again, kept if its QP converges
+//      within SqpSettings::rti_refine_qp_iterations (refine())].
 //   feedback(x) solves the QP at x instead (a fallback) when x - x_pred is outside settings.feedback_trust
 //   or nothing is prepared.
 // Real-time iteration, standard scheme: prepare() linearizes only; feedback(x) solves the QP at x.
@@ -42,7 +44,7 @@ namespace rocket::mpc {
 
 template <typename T>
 struct SqpStats {
-  int sqp_iterations = 0;    // SQP iterations of the last call (RTI: 1)
+  int sqp_iterations = 0;    // SQP iterations of the last call (RTI: 1; 2 with a kept refinement)
   int qp_iterations = 0;     // IPM iterations summed over the last call
   T kkt = T(0);              // scaled NLP KKT residual (full mode: at return; RTI: before the step)
   T objective = T(0);        // NLP objective of the returned iterate

@@ -142,7 +142,7 @@ TEST(FullSqpEarlyDescent, ConvergesFromTheRtiPlanWithTheExactHessian) {
   }
 }
 
-// One QP per tick tracks the converged solution. While the solution still moves fast (the sample at 10 s, in
+// The real-time iteration tracks the converged solution. While the solution still moves fast (the sample at 10 s, in
 // the descent) the real-time iterate lags it by one Gauss-Newton step per tick:
 // half a percent of the input range is allowed (measured <= 1.6e-3 at 10 s). Once it has settled, the RTI
 // iterate has contracted onto the solution, up to its QP tolerance (SqpSettings::rti_qp_tolerance): 100 times
