@@ -91,7 +91,7 @@ struct SqpSettings {
   // than rti_refine_step of its range (the far plan changes every tick as the horizon extends into flight
   // not planned before, and hardly moves the command). A refinement is kept only when all the preparation's
   // QPs together converge within rti_refine_qp_iterations IPM iterations; else the plan, the duals and
-  // the factorization of the iteration before it are restored (the budget's iterations stay spent).
+  // the Riccati gains of the iteration before it are restored (the budget's iterations stay spent).
   // One iteration per tick lags the converged solution where the plan changes fast (the first seconds of
   // the reference descent): 1.05 m from Ipopt every tick, the converged full SQP 0.02 m (docs/verification.md).
   int rti_refine_iterations = 1;

@@ -426,7 +426,7 @@ class SqpSolver {
     last_rti_qp_iterations_ = qp_sol_.iterations;
     stats_.step = T(1);
     if (!qp_usable(qs)) return SqpStatus::QpFailed;
-    last_rti_input_step_ = plan_input_step();
+    if constexpr (Dims::rti_refinement) last_rti_input_step_ = plan_input_step();  // refine()'s trigger
     for (std::size_t k = 0; k <= Ns; ++k) x_[k] = qp_sol_.x[k];
     for (std::size_t k = 0; k < Ns; ++k) u_[k] = qp_sol_.u[k];
     stats_.objective = nlp_objective(x_, u_);
@@ -455,55 +455,54 @@ class SqpSolver {
   // rti_refine_qp_iterations and of the budget; else the plan, the duals and the gains of the iteration
   // before it are restored (the command and the plan's correction are then those of the preparation without
   // it, bit for bit; the QP data stay the linearization at that plan, which the fallback QP solves around;
-  // the budget's iterations stay spent). Returns Solved, the prepared QP's status either way.
+  // the budget's iterations stay spent). Returns Solved, the prepared QP's status either way. Without the
+  // storage (OcpDims' RTI_REFINEMENT) it does nothing; a member template, so that an explicit instantiation
+  // of such a solver does not compile its body.
+  template <bool kWithStorage = Dims::rti_refinement>
   SqpStatus refine(const State& x_predicted, WorkBudget& budget) {
-    if constexpr (!Dims::rti_refinement) {  // no storage for it (OcpDims)
+    if constexpr (!kWithStorage) {
       static_cast<void>(x_predicted);
       static_cast<void>(budget);
       return SqpStatus::Solved;
     } else {
-      return refine_with_backup<>(x_predicted, budget);
-    }
-  }
-  // A member template: an explicit instantiation of the solver without the storage does not instantiate it.
-  template <bool kWithStorage = Dims::rti_refinement>
-  SqpStatus refine_with_backup(const State& x_predicted, WorkBudget& budget) {
-    static_assert(kWithStorage, "the RTI refinement needs its storage (OcpDims' RTI_REFINEMENT)");
-    for (int r = 0; r < settings_.rti_refine_iterations; ++r) {
-      if (!(last_rti_input_step_ > settings_.rti_refine_step)) break;
-      const int allowance = settings_.rti_refine_qp_iterations - stats_.qp_iterations;
-      if (allowance < kMinRefineQpIterations || budget.qp_cap(allowance) < kMinRefineQpIterations ||
-          budget.deadline.expired())
-        break;
-      RefineBackup& b = refine_backup_;
-      b.x = x_;
-      b.u = u_;
-      b.sol = qp_sol_;
-      qp_.save_gains(b.gains);
-      b.input_step = last_rti_input_step_;
-      b.last_iterations = last_rti_qp_iterations_;
-      b.max_defect = stats_.max_defect;
-      const bool kept = linearize(settings_.rti_hessian == HessianMode::Exact && has_duals_) &&
-                        rti_qp(x_predicted, budget, allowance) == SqpStatus::Solved;
-      if (!kept) {
-        x_ = b.x;
-        u_ = b.u;
-        qp_sol_ = b.sol;
-        qp_.restore_gains(b.gains);
-        has_duals_ = true;
-        last_rti_qp_solved_ = true;
-        last_rti_qp_iterations_ = b.last_iterations;
-        last_rti_input_step_ = b.input_step;
-        stats_.max_defect = b.max_defect;
-        stats_.objective = nlp_objective(x_, u_);
-        stats_.qp_status = qp::QpStatus::Solved;
-        ++stats_.refinements_discarded;
-        break;
+      for (int r = 0; r < settings_.rti_refine_iterations; ++r) {
+        if (!(last_rti_input_step_ > settings_.rti_refine_step)) break;
+        const int allowance = settings_.rti_refine_qp_iterations - stats_.qp_iterations;
+        if (allowance < kMinRefineQpIterations || budget.qp_cap(allowance) < kMinRefineQpIterations ||
+            budget.deadline.expired())
+          break;
+        RefineBackup& b = refine_backup_;
+        b.x = x_;
+        b.u = u_;
+        b.sol = qp_sol_;
+        qp_.save_gains(b.gains);
+        b.input_step = last_rti_input_step_;
+        b.last_solved = last_rti_qp_solved_;
+        b.last_iterations = last_rti_qp_iterations_;
+        b.max_defect = stats_.max_defect;
+        b.objective = stats_.objective;
+        const bool kept = linearize(settings_.rti_hessian == HessianMode::Exact && has_duals_) &&
+                          rti_qp(x_predicted, budget, allowance) == SqpStatus::Solved;
+        if (!kept) {
+          x_ = b.x;
+          u_ = b.u;
+          qp_sol_ = b.sol;
+          qp_.restore_gains(b.gains);
+          has_duals_ = true;
+          last_rti_qp_solved_ = b.last_solved;
+          last_rti_qp_iterations_ = b.last_iterations;
+          last_rti_input_step_ = b.input_step;
+          stats_.max_defect = b.max_defect;
+          stats_.objective = b.objective;
+          stats_.qp_status = qp::QpStatus::Solved;
+          ++stats_.refinements_discarded;
+          break;
+        }
+        ++stats_.sqp_iterations;
+        ++stats_.refinements;
       }
-      ++stats_.sqp_iterations;
-      ++stats_.refinements;
+      return SqpStatus::Solved;
     }
-    return SqpStatus::Solved;
   }
   // [IPM iterations] a refinement QP needs at the least (a warm-started RTI QP converges in 3 at best).
   static constexpr int kMinRefineQpIterations = 3;
@@ -822,6 +821,8 @@ class SqpSolver {
     typename qp::OcpQpIpm<T, QpDims>::Gains gains{};
     T input_step = T(0);
     T max_defect = T(0);
+    T objective = T(0);
+    bool last_solved = false;
     int last_iterations = 0;
   };
   struct NoRefineBackup {};

@@ -10,6 +10,7 @@
 #include "firmware/mpc/ocp_dims.hpp"
 #include "firmware/mpc/sqp_solver.hpp"
 #include "host_sim/instances/landing_f64.hpp"
+#include "tests/support/landing_solver.hpp"
 
 namespace rocket::mpc {
 namespace {
@@ -20,12 +21,7 @@ using Solver = SqpSolver<T, Dims>;
 using State = Solver::State;  // OCP state: the vehicle's state and the command in flight (mpc/ocp_model.hpp)
 using Input = model::Input<T>;
 
-// The OCP state (or state difference) of a vehicle state (difference), with no command (change) in flight.
-State ocp(T x, T y, T alpha, T vx, T vy, T alpha_rate) {
-  model::State<T> s;
-  s << x, y, alpha, vx, vy, alpha_rate;
-  return Solver::Model::augment(s, Input::Zero());
-}
+constexpr auto ocp = test::landing_ocp_state;  // the OCP state of a vehicle state, no command in flight
 
 // The converged plan at x0, shifted one tick and prepared at the plan's own next state.
 std::unique_ptr<Solver> prepared_at(const State& x0) {
@@ -68,10 +64,7 @@ struct Prepared : ::testing::Test {
     return s->inputs()[0];
   }
   // [N, rad] -> relative to the input ranges
-  static T input_distance(const Input& a, const Input& b) {
-    const auto& v = landing_config<T>().vehicle;
-    return std::fmax(std::fabs(a[0] - b[0]) / (v.thrust_max - v.thrust_min), std::fabs(a[1] - b[1]) / (2 * v.nozzle_max));
-  }
+  static T input_distance(const Input& a, const Input& b) { return test::input_distance(a, b); }
 };
 
 TEST_F(Prepared, FeedbackAtThePredictedStateIsThePreparedSolutionBitForBit) {

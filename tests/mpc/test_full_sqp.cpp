@@ -14,6 +14,7 @@
 #include "firmware/mpc/sqp_solver.hpp"
 #include "host_sim/instances/landing_f64.hpp"
 #include "tests/support/envelope_starts.hpp"
+#include "tests/support/landing_solver.hpp"
 
 namespace rocket::mpc {
 namespace {
@@ -64,9 +65,7 @@ std::vector<Sample> reference_descent(const std::vector<T>& times) {
 }
 
 T input_difference(const model::Input<T>& a, const model::Input<T>& b, const OcpConfig<T>& c) {
-  const T thrust_range = c.vehicle.thrust_max - c.vehicle.thrust_min;
-  const T nozzle_range = 2 * c.vehicle.nozzle_max;
-  return std::max(std::fabs(a[0] - b[0]) / thrust_range, std::fabs(a[1] - b[1]) / nozzle_range);
+  return test::input_distance(a, b, c.vehicle);
 }
 
 class FullSqp : public ::testing::Test {

@@ -13,6 +13,7 @@
 #include "firmware/mpc/ocp_dims.hpp"
 #include "firmware/mpc/sqp_solver.hpp"
 #include "host_sim/instances/landing_f64.hpp"
+#include "tests/support/landing_solver.hpp"
 
 namespace rocket::mpc {
 namespace {
@@ -23,11 +24,8 @@ using Solver = SqpSolver<T, Dims>;
 using State = Solver::State;  // OCP state: the vehicle's state and the command in flight (mpc/ocp_model.hpp)
 using Input = model::Input<T>;
 
-State ocp(T x, T y, T alpha, T vx, T vy, T alpha_rate) {
-  model::State<T> s;
-  s << x, y, alpha, vx, vy, alpha_rate;
-  return Solver::Model::augment(s, Input::Zero());
-}
+constexpr auto ocp = test::landing_ocp_state;  // the OCP state of a vehicle state, no command in flight
+using test::input_distance;
 
 SqpSettings<T> settings_with_refinements(int refinements) {
   SqpSettings<T> s;
@@ -57,12 +55,6 @@ std::unique_ptr<Solver> solver_with(const SqpSettings<T>& settings) {
   auto s = std::make_unique<Solver>(shifted_plan());
   s->set_settings(settings);
   return s;
-}
-
-// [fraction of the input ranges] the larger of the two inputs' differences
-T input_distance(const Input& a, const Input& b) {
-  const auto& v = landing_config<T>().vehicle;
-  return std::fmax(std::fabs(a[0] - b[0]) / (v.thrust_max - v.thrust_min), std::fabs(a[1] - b[1]) / (2 * v.nozzle_max));
 }
 
 // [state units] largest difference of the vehicle's states over the plan
