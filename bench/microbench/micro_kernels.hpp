@@ -22,23 +22,23 @@ namespace rocket::microbench {
 // Flops of one riccati_factorize() (firmware/qp/riccati.hpp), counted from its loop with nz = nx + nu, per
 // stage k = N-1..0:
 //   PBA = P_{k+1} BA_k              nx nz (2 nx - 1)
-//   M = H_k + BA_k' PBA             nz nz (2 nx)                  (full product, then the addition)
+//   M_x. = H_x. + A_k' PBA          nx nz (2 nx)                  (x-rows, all columns; with the addition)
+//   M_uu = R_k + B_k' PBA_u         nu nu (2 nx)
 //   Cholesky of M_uu (nu x nu)      sum_j [2j + 2 + (nu-1-j)(2j+1)]  (incl. nu sqrt and nu divisions)
 //   L21 = M_xu L^-T, K' = -L21 L^-1 2 [nx nu (nu-1) + nu (nx + 1)]   (sign flips not counted)
-//   P_k = M_xx - L21 L21'           nx nx (2 nu)                  (k > 0 only)
-//   P_k = (P_k + P_k') / 2          2 nx nx                       (k > 0 only)
-// nx = 6, nu = 2: 528 + 768 + 7 + 52 + 144 + 72 = 1571 per stage; N = 100: 100 * 1571 - 216 = 156884.
+//   P_k = M_xx - L21 L21'           nx nx (2 nu)                  (k > 0 only; mirroring its lower triangle: 0)
+// nx = 6, nu = 2: 528 + 576 + 48 + 7 + 52 + 144 = 1355 per stage; N = 100: 100 * 1355 - 144 = 135356.
 constexpr long riccati_factorize_flops(int nx, int nu, int horizon) {
   const long nz = nx + nu;
   long chol = 0;
   for (int j = 0; j < nu; ++j) chol += 2L * j + 2 + static_cast<long>(nu - 1 - j) * (2L * j + 1);
   const long tri = 2L * (static_cast<long>(nx) * nu * (nu - 1) + static_cast<long>(nu) * (nx + 1));
-  const long stage_common = static_cast<long>(nx) * nz * (2L * nx - 1) + nz * nz * (2L * nx) + chol + tri;
-  const long stage_p = static_cast<long>(nx) * nx * (2L * nu) + 2L * nx * nx;
+  const long stage_common = static_cast<long>(nx) * nz * (2L * nx - 1) + (nx * nz + nu * nu) * (2L * nx) + chol + tri;
+  const long stage_p = static_cast<long>(nx) * nx * (2L * nu);
   return horizon * stage_common + (horizon - 1) * stage_p;
 }
-static_assert(riccati_factorize_flops(6, 2, 1) == 1571 - 216, "per-stage count of the comment");
-static_assert(riccati_factorize_flops(6, 2, 100) == 156884, "N = 100 count of the comment");
+static_assert(riccati_factorize_flops(6, 2, 1) == 1355 - 144, "per-stage count of the comment");
+static_assert(riccati_factorize_flops(6, 2, 100) == 135356, "N = 100 count of the comment");
 
 template <typename T, typename Dims>
 struct KernelData {

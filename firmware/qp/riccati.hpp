@@ -13,7 +13,8 @@
 //   M_k = H_k + BA_k' P_{k+1} BA_k                    nz x nz
 //   L_k L_k' = M_k,uu                                 nu x nu Cholesky (pivot fallback)
 //   L21_k = M_k,xu L_k^{-T}   K_k = -(L21_k L_k^{-1})'   P_k = M_k,xx - L21_k L21_k'
-// Only the lower triangles of M_k and P_k are computed (P_k is then mirrored, so exactly symmetric).
+// Only what the lower triangle of M_k needs is formed (M_uu and the x-rows M_xu, M_xx, as column-vectorized
+// products); P_k is the lower triangle of its product mirrored, so exactly symmetric.
 // Cost O(N (nx+nu)^3); no dense KKT matrix is ever formed.
 
 #include <array>
@@ -112,13 +113,13 @@ ROCKET_QP_INLINE int riccati_factor_step(RiccatiWorkspace<T, Dims>& ws, std::siz
   Eigen::Matrix<T, NX, NZ> PBA;
   Eigen::Matrix<T, NZ, NZ> M;
   PBA.noalias() = ws.P[kk + 1].lazyProduct(ws.BA[kk]);
-  // Lower triangle of M = H + BA' P BA (everything below reads only the lower triangle).
-  for (int j = 0; j < NZ; ++j)
-    for (int i = j; i < NZ; ++i) {
-      T acc = ws.H[kk](i, j);
-      for (int l = 0; l < NX; ++l) acc += ws.BAt[kk](i, l) * PBA(l, j);
-      M(i, j) = acc;
-    }
+  // M = H + BA' P BA; everything below reads only its lower triangle, so the u-rows are formed for
+  // the u-columns only (M_uu) and the x-rows in full (M_xu, M_xx), as column-vectorized products.
+  M.template bottomRows<NX>() = ws.H[kk].template bottomRows<NX>();
+  M.template bottomRows<NX>().noalias() += ws.BAt[kk].template bottomRows<NX>().lazyProduct(PBA);
+  M.template topLeftCorner<NU, NU>() = ws.H[kk].template topLeftCorner<NU, NU>();
+  M.template topLeftCorner<NU, NU>().noalias() +=
+      ws.BAt[kk].template topRows<NU>().lazyProduct(PBA.template leftCols<NU>());
   const int fallbacks = small_cholesky<T, NU>(M.template topLeftCorner<NU, NU>(), ws.L[kk], pivot_min);
   Eigen::Matrix<T, NX, NU>& L21 = ws.L21[kk];
   L21 = M.template bottomLeftCorner<NX, NU>();
@@ -129,14 +130,11 @@ ROCKET_QP_INLINE int riccati_factor_step(RiccatiWorkspace<T, Dims>& ws, std::siz
   ws.K[kk] = Kt.transpose();
   if (kk > 0) {
     Eigen::Matrix<T, NX, NX>& P = ws.P[kk];
-    // P = M_xx - L21 L21' from the lower triangle, mirrored: exactly symmetric.
+    // P = M_xx - L21 L21', its lower triangle mirrored: exactly symmetric.
+    P = M.template bottomRightCorner<NX, NX>();
+    P.noalias() -= L21.lazyProduct(L21.transpose());
     for (int j = 0; j < NX; ++j)
-      for (int i = j; i < NX; ++i) {
-        T acc = M(NU + i, NU + j);
-        for (int l = 0; l < NU; ++l) acc -= L21(i, l) * L21(j, l);
-        P(i, j) = acc;
-        P(j, i) = acc;
-      }
+      for (int i = j + 1; i < NX; ++i) P(j, i) = P(i, j);
   }
   return fallbacks;
 }
