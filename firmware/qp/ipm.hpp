@@ -52,6 +52,7 @@ class OcpQpIpm {
   [[nodiscard]] ROCKET_NOINLINE QpStatus solve(const Data& d, const Settings& s, Solution& sol,
                                                const Deadline& deadline = Deadline{}) {
     sol.iterations = 0;
+    pending_alpha_ = T(0);
     inertia_shift_ = T(0);
     last_inertia_shift_ = T(0);
     have_factorization_ = false;
@@ -192,6 +193,7 @@ class OcpQpIpm {
   T inertia_shift_ = T(0);       // delta of the previous iteration, if it made its factorization pivot-free
   T last_inertia_shift_ = T(0);  // delta of the last iteration's factorization
   bool have_factorization_ = false;
+  T pending_alpha_ = T(0);       // step length of the last iteration, not yet applied (evaluate_iterate() applies it)
 
   static bool present_lower(T v) { return v > -kBoundInfinity<T>; }
   static bool present_upper(T v) { return v < kBoundInfinity<T>; }
@@ -372,7 +374,9 @@ class OcpQpIpm {
 
   // ---------------------------------------------------------------- residuals
   // One sweep over the stages at the current iterate: all residuals (stored in the workspace) and
-  // their scaled inf-norms, accumulated element-wise and reduced once at the end. The Newton terms
+  // their scaled inf-norms, accumulated element-wise and reduced once at the end. The last
+  // iteration's step (pending_alpha_) is applied in the same sweep, stage k just before its
+  // residuals (the dynamics residual of interval k-1 is formed at stage k, after both ends moved). The Newton terms
   // (stage_barrier, stage_rhs) are formed later, inside the factorization sweep of iterate(), so a
   // converged iterate costs nothing more.
   ROCKET_QP_NOINLINE Residuals evaluate_iterate() {
@@ -386,7 +390,10 @@ class OcpQpIpm {
     Vec<NX> rb_acc = Vec<NX>::Zero(), sb_acc = w.scale_b;          // dynamics
     Vec<NX> pi_acc = Vec<NX>::Zero();
     T mu_sum = T(0);
+    const T alpha = pending_alpha_;  // the last iteration's step, applied stage by stage in this sweep
+    pending_alpha_ = T(0);
     for (std::size_t k = 0; k <= Ns; ++k) {
+      if (alpha != T(0)) apply_step(k, alpha);
       const Vec<NZ>& z = w.z[k];
       const Vars& v = w.v[k];
       Vec<NZ>& rz = w.rz[k];
@@ -439,12 +446,12 @@ class OcpQpIpm {
       comp_acc = comp_acc.max(cl).max(cu).max(nl).max(nu);
       mu_sum += (cl + cu + nl + nu).sum();
 
-      // dynamics
-      if (k < Ns) {
-        const Vec<NX> Az = rws_.BA[k].lazyProduct(z);
-        w.rb[k] = Az + w.bdata[k] - w.z[k + 1].template tail<NX>();
-        rb_acc = rb_acc.cwiseMax(w.rb[k].cwiseAbs());
-        sb_acc = sb_acc.cwiseMax(Az.cwiseAbs()).cwiseMax(w.z[k + 1].template tail<NX>().cwiseAbs());
+      // dynamics of the interval ending here (stage k's step is applied, stage k-1's was before)
+      if (k > 0) {
+        const Vec<NX> Az = rws_.BA[k - 1].lazyProduct(w.z[k - 1]);
+        w.rb[k - 1] = Az + w.bdata[k - 1] - z.template tail<NX>();
+        rb_acc = rb_acc.cwiseMax(w.rb[k - 1].cwiseAbs());
+        sb_acc = sb_acc.cwiseMax(Az.cwiseAbs()).cwiseMax(z.template tail<NX>().cwiseAbs());
       }
 
     }
@@ -722,8 +729,9 @@ class OcpQpIpm {
   // One Mehrotra predictor-corrector iteration; evaluate_iterate() has formed the residuals. Three
   // sweeps per Newton solve are fused: barrier terms, factorization and the predictor's backward
   // pass (stage by stage); forward pass with the recovery of the
-  // inequality steps and their step bound; the corrector's gradient is formed inside its backward
-  // pass. Returns Solved when a step was taken. The centring target never drops below mu_floor (a
+  // inequality steps, their step bound and (predictor) the sums of mu_aff; the corrector's gradient is
+  // formed inside its backward pass. Returns Solved when a step was found; it is taken by the next
+  // evaluate_iterate() (pending_alpha_). The centring target never drops below mu_floor (a
   // tenth of the complementarity tolerance): driving the products further to zero only makes
   // lam/t, and the Newton matrix, needlessly ill-conditioned.
   ROCKET_QP_NOINLINE QpStatus iterate(const Settings& s, T mu, T mu_floor) {
@@ -757,23 +765,24 @@ class OcpQpIpm {
     factor_shift_ = T(0);
     have_factorization_ = true;
     // predictor (affine scaling): complementarity target 0
+    // The complementarity after an affine step a is a quadratic in a, sum (lam + a dlam)(t + a dt) =
+    // n mu + a c1 + a^2 c2 over all pairs: c1 and c2 are summed in the predictor's forward sweep, so
+    // mu_aff needs no sweep of its own.
     StepBound pred;
-    riccati_forward(rws_, w.rb, zero_x0, w.dz, w.dpi,
-                    [&](std::size_t k) { stage_recover(k, w.dv_aff[k], pred); });
+    Arr c1_acc = Arr::Zero(), c2_acc = Arr::Zero();
+    riccati_forward(rws_, w.rb, zero_x0, w.dz, w.dpi, [&](std::size_t k) {
+      Vars& d = w.dv_aff[k];
+      stage_recover(k, d, pred);
+      const Vars& v = w.v[k];
+      c1_acc += v.lam_l * d.t_l + v.t_l * d.lam_l + v.lam_u * d.t_u + v.t_u * d.lam_u + v.nu_l * d.s_l +
+                v.s_l * d.nu_l + v.nu_u * d.s_u + v.s_u * d.nu_u;
+      c2_acc += d.lam_l * d.t_l + d.lam_u * d.t_u + d.nu_l * d.s_l + d.nu_u * d.s_u;
+    });
     const T alpha_aff = pred.alpha();
     if (std::isnan(alpha_aff)) return QpStatus::NonFinite;
     T sigma = T(0);
     if (w.num_pairs > 0 && mu > T(0)) {
-      T mu_aff = T(0);
-      for (std::size_t k = 0; k <= Ns; ++k) {
-        const Vars& v = w.v[k];
-        const Vars& d = w.dv_aff[k];
-        mu_aff += ((v.lam_l + alpha_aff * d.lam_l) * (v.t_l + alpha_aff * d.t_l)).sum() +
-                  ((v.lam_u + alpha_aff * d.lam_u) * (v.t_u + alpha_aff * d.t_u)).sum() +
-                  ((v.nu_l + alpha_aff * d.nu_l) * (v.s_l + alpha_aff * d.s_l)).sum() +
-                  ((v.nu_u + alpha_aff * d.nu_u) * (v.s_u + alpha_aff * d.s_u)).sum();
-      }
-      mu_aff /= static_cast<T>(w.num_pairs);
+      const T mu_aff = mu + alpha_aff * (c1_acc.sum() + alpha_aff * c2_acc.sum()) / static_cast<T>(w.num_pairs);
       const T ratio = std::min(std::max(mu_aff / mu, T(0)), T(1));
       sigma = ratio * ratio * ratio;
     }
@@ -787,21 +796,25 @@ class OcpQpIpm {
     if (std::isnan(alpha_max)) return QpStatus::NonFinite;
     const T alpha = std::min(T(1), s.fraction_to_boundary * alpha_max);
     if (alpha < s.min_step) return QpStatus::MinStep;
-    for (std::size_t k = 0; k <= Ns; ++k) {
-      w.z[k] += alpha * w.dz[k];
-      if (k < Ns) w.pi[k] += alpha * w.dpi[k];
-      Vars& v = w.v[k];
-      const Vars& d = w.dv[k];
-      v.t_l += alpha * d.t_l;
-      v.t_u += alpha * d.t_u;
-      v.lam_l += alpha * d.lam_l;
-      v.lam_u += alpha * d.lam_u;
-      v.s_l += alpha * d.s_l;
-      v.s_u += alpha * d.s_u;
-      v.nu_l += alpha * d.nu_l;
-      v.nu_u += alpha * d.nu_u;
-    }
+    pending_alpha_ = alpha;  // taken by the next evaluate_iterate(), stage by stage
     return QpStatus::Solved;
+  }
+
+  // Stage k's part of the step alpha (dz, dpi, dv of the last iteration).
+  ROCKET_QP_INLINE void apply_step(std::size_t k, T alpha) {
+    auto& w = ws_;
+    w.z[k] += alpha * w.dz[k];
+    if (k < Ns) w.pi[k] += alpha * w.dpi[k];
+    Vars& v = w.v[k];
+    const Vars& d = w.dv[k];
+    v.t_l += alpha * d.t_l;
+    v.t_u += alpha * d.t_u;
+    v.lam_l += alpha * d.lam_l;
+    v.lam_u += alpha * d.lam_u;
+    v.s_l += alpha * d.s_l;
+    v.s_u += alpha * d.s_u;
+    v.nu_l += alpha * d.nu_l;
+    v.nu_u += alpha * d.nu_u;
   }
 
   // ---------------------------------------------------------------- output
