@@ -376,9 +376,9 @@ class OcpQpIpm {
   // One sweep over the stages at the current iterate: all residuals (stored in the workspace) and
   // their scaled inf-norms, accumulated element-wise and reduced once at the end. The last
   // iteration's step (pending_alpha_) is applied in the same sweep, stage k just before its
-  // residuals (the dynamics residual of interval k-1 is formed at stage k, after both ends moved). The Newton terms
-  // (stage_barrier, stage_rhs) are formed later, inside the factorization sweep of iterate(), so a
-  // converged iterate costs nothing more.
+  // residuals (the dynamics residual of interval k-1 is formed at stage k, after both ends moved).
+  // The Newton terms (stage_barrier, stage_rhs) are formed later, inside the factorization sweep of
+  // iterate(), so a converged iterate costs nothing more.
   ROCKET_QP_NOINLINE Residuals evaluate_iterate() {
     auto& w = ws_;
     Residuals res;

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <cstdio>
 #include <memory>
 
 #include "host_sim/qp_condensing/full_condensing.hpp"
