@@ -153,6 +153,7 @@ struct RiccatiCase {
     auto ipm = std::make_unique<qp::OcpQpIpm<T, QpDims>>();
     (void)ipm->solve(q.data, q.settings, q.warm);
     ws = ipm->riccati_workspace();
+    ipm->barrier_hessians(q.settings, ws.H);
     auto tmp = std::make_unique<qp::RiccatiWorkspace<T, QpDims>>();
     qp::riccati_load(q.data, *tmp, g, c);
     x0 = s.x_next;

@@ -168,6 +168,12 @@ class OcpQpIpm {
   // Diagonal scaling delta of the last iteration's factorization (settings.inertia_shift; 0: unmodified).
   T last_inertia_shift() const { return last_inertia_shift_; }
   const RiccatiWorkspace<T, Dims>& riccati_workspace() const { return rws_; }
+  // The barrier-augmented stage Hessians (nz x nz) at the current iterate, what a next iteration would factorize
+  // (an iteration forms them one stage at a time and keeps none): for measurement programs. Overwrites the
+  // iteration's scratch only.
+  ROCKET_NOINLINE void barrier_hessians(const Settings& s, std::array<Eigen::Matrix<T, NZ, NZ>, Ns + 1>& H) {
+    for (std::size_t k = 0; k <= Ns; ++k) stage_barrier(k, s, H[k]);
+  }
 
   OcpQpIpm() {
     for (auto& Kk : rws_.K) Kk.setZero();
@@ -328,10 +334,6 @@ class OcpQpIpm {
       for (int i = 0; i < NG; ++i)
         set_row(OG + i, d.lg[k](i), d.ug[k](i), d.soft_g[static_cast<std::size_t>(i)], d.Zl_g[k](i), d.Zu_g[k](i),
                 d.zl_g[k](i), d.zu_g[k](i));
-      w.nml[k] = T(1) - ml;
-      w.nmu[k] = T(1) - mu;
-      w.nmsl[k] = T(1) - msl;
-      w.nmsu[k] = T(1) - msu;
       pairs += static_cast<int>(ml.sum() + mu.sum() + msl.sum() + msu.sum());
       w.scale_g = w.scale_g.cwiseMax(g.cwiseAbs());
       if (k < Ns) w.scale_b = w.scale_b.cwiseMax(w.bdata[k].cwiseAbs());
@@ -434,7 +436,7 @@ class OcpQpIpm {
       // primal inequality residuals
       const Arr& ml = w.ml[k];
       const Arr& mu = w.mu[k];
-      Arr& row = w.row[k];
+      Arr row;
       rows(k, z, row);
       w.rpl[k] = ml * (row - w.lb[k] + v.s_l - v.t_l);
       w.rpu[k] = mu * (w.ub[k] - row + v.s_u - v.t_u);
@@ -484,7 +486,7 @@ class OcpQpIpm {
       const Arr& mu = w.mu[k];
       const Arr& msl = w.msl[k];
       const Arr& msu = w.msu[k];
-      Arr& row = w.row[k];
+      Arr row;
       rows(k, w.z[k], row);
       if (!keep_dual) {
         // soft: slack absorbs the violation
@@ -615,27 +617,28 @@ class OcpQpIpm {
 
   // ---------------------------------------------------------------- Newton step
   // Barrier terms of stage k at the current iterate: reciprocals, lam/t, the soft-row condensation
-  // 1/gam, and the barrier-augmented Hessian rws_.H[k] = H_k + reg + rows' diag(sig_eff) rows.
-  ROCKET_QP_INLINE void stage_barrier(std::size_t k, const Settings& s) {
+  // 1/gam, and the barrier-augmented Hessian H = H_k + reg + rows' diag(sig_eff) rows (nz x nz, the
+  // factorization's per-stage temporary).
+  ROCKET_QP_INLINE void stage_barrier(std::size_t k, const Settings& s, Eigen::Matrix<T, NZ, NZ>& H) {
     auto& w = ws_;
     const Vars& v = w.v[k];
     const Arr& msl = w.msl[k];
     const Arr& msu = w.msu[k];
+    const Arr nmsl = T(1) - msl, nmsu = T(1) - msu;  // complements of the masks (exact)
     w.inv_t_l[k] = v.t_l.inverse();
     w.inv_t_u[k] = v.t_u.inverse();
-    w.inv_s_l[k] = masked_inverse(msl, w.nmsl[k], v.s_l);
-    w.inv_s_u[k] = masked_inverse(msu, w.nmsu[k], v.s_u);
-    w.inv_lam_l[k] = masked_inverse(w.ml[k], w.nml[k], v.lam_l);
-    w.inv_lam_u[k] = masked_inverse(w.mu[k], w.nmu[k], v.lam_u);
-    w.inv_nu_l[k] = masked_inverse(msl, w.nmsl[k], v.nu_l);
-    w.inv_nu_u[k] = masked_inverse(msu, w.nmsu[k], v.nu_u);
+    w.inv_s_l[k] = masked_inverse(msl, nmsl, v.s_l);
+    w.inv_s_u[k] = masked_inverse(msu, nmsu, v.s_u);
+    w.inv_lam_l[k] = masked_inverse(w.ml[k], T(1) - w.ml[k], v.lam_l);
+    w.inv_lam_u[k] = masked_inverse(w.mu[k], T(1) - w.mu[k], v.lam_u);
+    w.inv_nu_l[k] = masked_inverse(msl, nmsl, v.nu_l);
+    w.inv_nu_u[k] = masked_inverse(msu, nmsu, v.nu_u);
     w.sig_l[k] = v.lam_l * w.inv_t_l[k];
     w.sig_u[k] = v.lam_u * w.inv_t_u[k];
-    w.inv_gam_l[k] = (msl * (w.Zl[k] + w.sig_l[k] + v.nu_l * w.inv_s_l[k]) + w.nmsl[k]).inverse();
-    w.inv_gam_u[k] = (msu * (w.Zu[k] + w.sig_u[k] + v.nu_u * w.inv_s_u[k]) + w.nmsu[k]).inverse();
+    w.inv_gam_l[k] = (msl * (w.Zl[k] + w.sig_l[k] + v.nu_l * w.inv_s_l[k]) + nmsl).inverse();
+    w.inv_gam_u[k] = (msu * (w.Zu[k] + w.sig_u[k] + v.nu_u * w.inv_s_u[k]) + nmsu).inverse();
     const Arr sig_eff = w.sig_l[k] * (T(1) - msl * w.sig_l[k] * w.inv_gam_l[k]) +
                         w.sig_u[k] * (T(1) - msu * w.sig_u[k] * w.inv_gam_u[k]);
-    auto& H = rws_.H[k];
     H = w.Hdata[k];
     if (k < Ns)
       for (int i = 0; i < NU; ++i) H(i, i) += s.regularization;
@@ -659,11 +662,10 @@ class OcpQpIpm {
       rnl = v.nu_l * v.s_l;
       rnu = v.nu_u * v.s_u;
     } else {
-      const Vars& d = w.dv_aff[k];
-      rcl = w.ml[k] * (v.lam_l * v.t_l + d.lam_l * d.t_l - smu);
-      rcu = w.mu[k] * (v.lam_u * v.t_u + d.lam_u * d.t_u - smu);
-      rnl = w.msl[k] * (v.nu_l * v.s_l + d.nu_l * d.s_l - smu);
-      rnu = w.msu[k] * (v.nu_u * v.s_u + d.nu_u * d.s_u - smu);
+      rcl = w.ml[k] * (v.lam_l * v.t_l + w.aff_cl[k] - smu);
+      rcu = w.mu[k] * (v.lam_u * v.t_u + w.aff_cu[k] - smu);
+      rnl = w.msl[k] * (v.nu_l * v.s_l + w.aff_nl[k] - smu);
+      rnu = w.msu[k] * (v.nu_u * v.s_u + w.aff_nu[k] - smu);
     }
   }
 
@@ -709,7 +711,7 @@ class OcpQpIpm {
     const Arr& rcu = w.rcu[k];
     const Arr& rnl = w.rnl[k];
     const Arr& rnu = w.rnu[k];
-    Arr& dr = w.drow[k];
+    Arr dr;  // rows of the step
     rows(k, w.dz[k], dr);
     d.s_l = -w.msl[k] * (w.w_l[k] + w.sig_l[k] * dr) * w.inv_gam_l[k];
     d.s_u = -w.msu[k] * (w.w_u[k] - w.sig_u[k] * dr) * w.inv_gam_u[k];
@@ -739,8 +741,9 @@ class OcpQpIpm {
     const Vec<NX> zero_x0 = Vec<NX>::Zero();
     // barrier terms and predictor gradient of each stage formed inside the factorization sweep
     const auto factor = [&]() {
-      return riccati_factorize_backward_staged(rws_, w.rb, s.regularization, [&](std::size_t k, Vec<NZ>& gk) {
-        stage_barrier(k, s);
+      return riccati_factorize_backward_staged(rws_, w.rb, s.regularization,
+                                               [&](std::size_t k, Eigen::Matrix<T, NZ, NZ>& Hk, Vec<NZ>& gk) {
+        stage_barrier(k, s, Hk);
         stage_rhs<false>(k, T(0), gk);
       });
     };
@@ -771,12 +774,16 @@ class OcpQpIpm {
     StepBound pred;
     Arr c1_acc = Arr::Zero(), c2_acc = Arr::Zero();
     riccati_forward(rws_, w.rb, zero_x0, w.dz, w.dpi, [&](std::size_t k) {
-      Vars& d = w.dv_aff[k];
+      Vars d;  // the stage's affine step: only its complementarity products are kept
       stage_recover(k, d, pred);
       const Vars& v = w.v[k];
       c1_acc += v.lam_l * d.t_l + v.t_l * d.lam_l + v.lam_u * d.t_u + v.t_u * d.lam_u + v.nu_l * d.s_l +
                 v.s_l * d.nu_l + v.nu_u * d.s_u + v.s_u * d.nu_u;
-      c2_acc += d.lam_l * d.t_l + d.lam_u * d.t_u + d.nu_l * d.s_l + d.nu_u * d.s_u;
+      w.aff_cl[k] = d.lam_l * d.t_l;
+      w.aff_cu[k] = d.lam_u * d.t_u;
+      w.aff_nl[k] = d.nu_l * d.s_l;
+      w.aff_nu[k] = d.nu_u * d.s_u;
+      c2_acc += w.aff_cl[k] + w.aff_cu[k] + w.aff_nl[k] + w.aff_nu[k];
     });
     const T alpha_aff = pred.alpha();
     if (std::isnan(alpha_aff)) return QpStatus::NonFinite;

@@ -73,7 +73,6 @@ struct IpmWorkspace {
   std::array<Arr, Ns + 1> lb, ub;                      // row bounds (0 where absent)
   std::array<Arr, Ns + 1> ml, mu;                      // 1 where the lower / upper side is present
   std::array<Arr, Ns + 1> msl, msu;                    // 1 where that side is present and soft
-  std::array<Arr, Ns + 1> nml, nmu, nmsl, nmsu;        // 1 - the masks above
   std::array<Arr, Ns + 1> Zl, Zu, zl, zu;              // slack weights per row (0 on hard rows)
   int num_pairs = 0;                                   // number of complementarity pairs
   // Element-wise maxima over the stages of the data's terms in the residual scales: |g|, |b|,
@@ -90,7 +89,6 @@ struct IpmWorkspace {
   // Residuals.
   std::array<Eigen::Matrix<T, NZ, 1>, Ns + 1> rz;      // stationarity in z
   std::array<Eigen::Matrix<T, NX, 1>, Ns> rb;          // dynamics  A x + B u + b - x+
-  std::array<Arr, Ns + 1> row;                         // row values [u; x[idxbx]; C x + D u]
   std::array<Arr, Ns + 1> rpl, rpu, rsl, rsu;          // primal (slack) and soft-stationarity residuals
 
   // Newton system (barrier terms eliminated into the stage Hessians / gradients).
@@ -105,9 +103,10 @@ struct IpmWorkspace {
   std::array<Eigen::Matrix<T, NZ, 1>, Ns + 1> grad;    // Riccati gradient of the cold start's least-squares solve
   std::array<Eigen::Matrix<T, NZ, 1>, Ns + 1> dz;      // Newton step
   std::array<Eigen::Matrix<T, NX, 1>, Ns> dpi;
-  std::array<Arr, Ns + 1> drow;
   std::array<Vars, Ns + 1> dv;                         // step of the inequality variables
-  std::array<Vars, Ns + 1> dv_aff;                     // affine (predictor) step
+  // Complementarity products of the affine (predictor) step, dlam dt and dnu ds per side: all the corrector
+  // needs of that step.
+  std::array<Arr, Ns + 1> aff_cl, aff_cu, aff_nl, aff_nu;
 };
 
 }  // namespace rocket::qp

@@ -106,18 +106,20 @@ ROCKET_QP_INLINE void solve_lt(const Eigen::Matrix<T, NU, NU>& L, Eigen::Matrix<
   }
 }
 
-// Factorization step of stage kk (needs P_{kk+1}); returns the number of replaced pivots.
+// Factorization step of stage kk with its Hessian H (nz x nz; needs P_{kk+1}); returns the number of
+// replaced pivots.
 template <typename T, typename Dims>
-ROCKET_QP_INLINE int riccati_factor_step(RiccatiWorkspace<T, Dims>& ws, std::size_t kk, T pivot_min) {
+ROCKET_QP_INLINE int riccati_factor_step(RiccatiWorkspace<T, Dims>& ws, std::size_t kk,
+                                         const Eigen::Matrix<T, Dims::nz, Dims::nz>& H, T pivot_min) {
   constexpr int NX = Dims::nx, NU = Dims::nu, NZ = Dims::nz;
   Eigen::Matrix<T, NX, NZ> PBA;
   Eigen::Matrix<T, NZ, NZ> M;
   PBA.noalias() = ws.P[kk + 1].lazyProduct(ws.BA[kk]);
   // M = H + BA' P BA; everything below reads only its lower triangle, so the u-rows are formed for
   // the u-columns only (M_uu) and the x-rows in full (M_xu, M_xx), as column-vectorized products.
-  M.template bottomRows<NX>() = ws.H[kk].template bottomRows<NX>();
+  M.template bottomRows<NX>() = H.template bottomRows<NX>();
   M.template bottomRows<NX>().noalias() += ws.BAt[kk].template bottomRows<NX>().lazyProduct(PBA);
-  M.template topLeftCorner<NU, NU>() = ws.H[kk].template topLeftCorner<NU, NU>();
+  M.template topLeftCorner<NU, NU>() = H.template topLeftCorner<NU, NU>();
   M.template topLeftCorner<NU, NU>().noalias() +=
       ws.BAt[kk].template topRows<NU>().lazyProduct(PBA.template leftCols<NU>());
   const int fallbacks = small_cholesky<T, NU>(M.template topLeftCorner<NU, NU>(), ws.L[kk], pivot_min);
@@ -175,16 +177,18 @@ ROCKET_QP_NOINLINE int riccati_factorize(RiccatiWorkspace<T, Dims>& ws, T pivot_
   constexpr std::size_t Ns = static_cast<std::size_t>(Dims::horizon);
   int fallbacks = 0;
   ws.P[Ns] = ws.H[Ns].template bottomRightCorner<NX, NX>();
-  for (std::size_t kk = Ns; kk-- > 0;) fallbacks += detail::riccati_factor_step(ws, kk, pivot_min);
+  for (std::size_t kk = Ns; kk-- > 0;) fallbacks += detail::riccati_factor_step(ws, kk, ws.H[kk], pivot_min);
   ws.num_pivot_fallbacks = fallbacks;
   return fallbacks;
 }
 
 // Factorization and backward vector pass in one sweep (the same result as riccati_factorize()
 // followed by the first half of riccati_solve(); finish with riccati_forward()), with stage k's
-// Hessian ws.H[k] and gradient produced on demand by stage(k, g_k) just before stage k is factored
-// (k = N, N-1, ..., 0; g_0's x part and g_N's u part are ignored), so a caller can form both inside
-// the sweep. Returns the number of replaced pivots.
+// Hessian and gradient produced on demand by stage(k, H_k, g_k) just before stage k is factored
+// (k = N, N-1, ..., 0; g_0's x part and g_N's u part are ignored; at k = N only H_N's Q block is read),
+// so a caller can form both inside the sweep. H_k is a per-stage temporary: ws.H is neither read nor
+// written, and the sweep's working set is one Hessian smaller per stage. Returns the number of
+// replaced pivots.
 template <typename T, typename Dims, typename StageFn>
 ROCKET_QP_INLINE int riccati_factorize_backward_staged(
     RiccatiWorkspace<T, Dims>& ws, const std::array<Eigen::Matrix<T, Dims::nx, 1>, static_cast<std::size_t>(Dims::horizon)>& c,
@@ -192,13 +196,14 @@ ROCKET_QP_INLINE int riccati_factorize_backward_staged(
   constexpr int NX = Dims::nx, NZ = Dims::nz;
   constexpr std::size_t Ns = static_cast<std::size_t>(Dims::horizon);
   int fallbacks = 0;
+  Eigen::Matrix<T, NZ, NZ> Hk;
   Eigen::Matrix<T, NZ, 1> gk;
-  stage(Ns, gk);
-  ws.P[Ns] = ws.H[Ns].template bottomRightCorner<NX, NX>();
+  stage(Ns, Hk, gk);
+  ws.P[Ns] = Hk.template bottomRightCorner<NX, NX>();
   ws.p[Ns] = gk.template tail<NX>();
   for (std::size_t kk = Ns; kk-- > 0;) {
-    stage(kk, gk);
-    fallbacks += detail::riccati_factor_step(ws, kk, pivot_min);
+    stage(kk, Hk, gk);
+    fallbacks += detail::riccati_factor_step(ws, kk, Hk, pivot_min);
     detail::riccati_vector_step(ws, kk, gk, c[kk]);
   }
   ws.num_pivot_fallbacks = fallbacks;
