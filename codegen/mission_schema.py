@@ -178,6 +178,8 @@ FORMULATION_CONSTRAINT_KEYS = (
     "lateral_speed_onset",
     "braking_gain",
     "braking_min",
+    "braking_upper_gain",
+    "braking_upper_min",
     "braking_soft_l1",
     "braking_soft_l2",
     "soft_l1",
@@ -208,6 +210,8 @@ FORMULATION = Table(
         "lateral_speed_onset": NONNEG,  # [s]
         "braking_gain": NONNEG,  # [1/s]
         "braking_min": NONNEG,  # [m/s]
+        "braking_upper_gain": NONNEG,  # [1/s]
+        "braking_upper_min": NONNEG,  # [m/s]
         "braking_soft_l1": NONNEG,
         "braking_soft_l2": NONNEG,
         "soft_l1": NONNEG,
@@ -274,6 +278,8 @@ def _formulation_defaults(form):
     out["lateral_speed_onset"] = form.get("lateral_speed_onset", 0.0)
     out["braking_gain"] = form.get("braking_gain", 0.0)
     out["braking_min"] = form.get("braking_min", 0.0)
+    out["braking_upper_gain"] = form.get("braking_upper_gain", 0.0)
+    out["braking_upper_min"] = form.get("braking_upper_min", 0.0)
     out["soft_l1"] = form.get("soft_l1", DEFAULT_SOFT_WEIGHT)
     out["soft_l2"] = form.get("soft_l2", DEFAULT_SOFT_WEIGHT)
     out["thrust_floor"] = form.get("thrust_floor", 0.0)

@@ -2,7 +2,7 @@
 // Generated from codegen/missions/reference.toml by codegen/generate.py. DO NOT EDIT.
 // To change it, edit the mission file or codegen/*.py and run
 // `cmake --build <build> --target regenerate` (docs/adding-a-vehicle.md).
-// inputs-sha256: 63bc6845ea633203dbd78549dca058c802ab89f5c5d00602d341ab97e1152ea0
+// inputs-sha256: e918b211f3ca1c5254eaece28bae22c08cd2b6089fe16fe8c088d6e4ca264e7b
 // (SHA-256 over the mission file bytes and the generator sources codegen/*.py)
 #pragma once
 
@@ -58,6 +58,8 @@ struct FormulationDefaults {
   double lateral_speed_onset;   // [s] the lateral-speed rows act at the nodes with k h >= onset (and k >= 1)
   double braking_gain;          // [1/s] soft row vy >= -(braking_gain * y + braking_min), if > 0
   double braking_min;           // [m/s]
+  double braking_upper_gain;    // [1/s] soft row vy >= -(braking_upper_gain * y + braking_upper_min), if > 0
+  double braking_upper_min;     // [m/s]
   double braking_soft_l1;       // L1 penalty on the braking row's slack
   double braking_soft_l2;       // L2 penalty on the braking row's slack
   double soft_l1;               // L1 penalty on constraint slacks
@@ -120,6 +122,8 @@ inline constexpr FormulationDefaults kPaperFormulation{
     0.0,                                                   // lateral_speed_onset
     0.0,                                                   // braking_gain
     0.0,                                                   // braking_min
+    0.0,                                                   // braking_upper_gain
+    0.0,                                                   // braking_upper_min
     1000.0,                                                // braking_soft_l1
     1000.0,                                                // braking_soft_l2
     1000.0,                                                // soft_l1
@@ -150,6 +154,8 @@ inline constexpr FormulationDefaults kLandingFormulation{
     0.5,                                   // lateral_speed_onset
     0.0891,                                // braking_gain
     20.7,                                  // braking_min
+    0.0,                                   // braking_upper_gain
+    0.0,                                   // braking_upper_min
     1000.0,                                // braking_soft_l1
     100.0,                                 // braking_soft_l2
     1000000.0,                             // soft_l1

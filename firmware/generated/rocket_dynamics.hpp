@@ -2,7 +2,7 @@
 // Generated from codegen/missions/reference.toml by codegen/generate.py. DO NOT EDIT.
 // To change it, edit the mission file or codegen/*.py and run
 // `cmake --build <build> --target regenerate` (docs/adding-a-vehicle.md).
-// inputs-sha256: 63bc6845ea633203dbd78549dca058c802ab89f5c5d00602d341ab97e1152ea0
+// inputs-sha256: e918b211f3ca1c5254eaece28bae22c08cd2b6089fe16fe8c088d6e4ca264e7b
 // (SHA-256 over the mission file bytes and the generator sources codegen/*.py)
 #pragma once
 

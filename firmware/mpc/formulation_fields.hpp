@@ -52,6 +52,8 @@ void for_each_ocp_config_field(A& a, B& b, F&& f) {
   f(a.lateral_speed_onset, b.lateral_speed_onset);  // [s]
   f(a.braking_gain, b.braking_gain);              // [1/s]
   f(a.braking_min, b.braking_min);                // [m/s]
+  f(a.braking_upper_gain, b.braking_upper_gain);  // [1/s]
+  f(a.braking_upper_min, b.braking_upper_min);    // [m/s]
   f(a.braking_soft_l1, b.braking_soft_l1);
   f(a.braking_soft_l2, b.braking_soft_l2);
   f(a.soft_l1, b.soft_l1);

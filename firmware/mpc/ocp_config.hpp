@@ -40,6 +40,8 @@ struct OcpConfig {
   T lateral_speed_onset;               // [s] the lateral-speed rows act at the nodes k >= 1 with k h >= onset
   T braking_gain;                      // [1/s] soft chord vy >= -(braking_gain * y + braking_min), if > 0 (set_descent_row)
   T braking_min;                       // [m/s]
+  T braking_upper_gain;                // [1/s] the upper chord vy >= -(braking_upper_gain * y + braking_upper_min), if > 0
+  T braking_upper_min;                 // [m/s]
   T braking_soft_l1;                   // L1 penalty on the braking row's slack (a preference: below soft_l1)
   T braking_soft_l2;                   // L2 penalty on the braking row's slack
   T soft_l1;                           // L1 weight on every constraint slack
@@ -53,6 +55,7 @@ struct OcpConfig {
   bool glide_slope_enabled() const { return glide_slope > T(0); }
   bool lateral_speed_enabled() const { return lateral_speed_gain > T(0); }
   bool braking_enabled() const { return braking_gain > T(0); }
+  bool braking_upper_enabled() const { return braking_upper_gain > T(0); }
   T hover_thrust() const { return vehicle.mass * vehicle.gravity; }  // [N]
 };
 

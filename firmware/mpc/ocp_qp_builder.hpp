@@ -52,13 +52,16 @@ void set_stage_cost(int k, const OcpConfig<T>& c, qp::OcpQpData<T, typename Dims
   }
 }
 
-// Row 0 of the landing layout, the descent-rate row vy + gain y >= -min: of its two pieces, the sink-rate
-// limit (sink_rate_gain, sink_rate_min; the exact-penalty weights soft_l1, soft_l2) and the braking chord
-// (braking_gain, braking_min; its own, lower weights: a preference, not a safety bound), the one with the lower
-// speed limit at the node's height, chosen per node at the linearization point (set_descent_row). Together they
-// bound vy >= -min(sink_rate_gain y + sink_rate_min, braking_gain y + braking_min): the intersection of the two
-// half-planes, so a solution whose nodes keep off the junction height also solves the NLP with both rows.
-enum class DescentPiece : unsigned char { SinkRate, Braking };
+// Row 0 of the landing layout, the descent-rate row vy + gain y >= -min: of its pieces, the sink-rate limit
+// (sink_rate_gain, sink_rate_min; the exact-penalty weights soft_l1, soft_l2) and the two braking chords
+// (braking_gain, braking_min near the ground, braking_upper_gain, braking_upper_min above; their own, lower
+// weights: a preference, not a safety bound), the one with the lowest speed limit at the node's height, chosen
+// per node at the linearization point (set_descent_row). Together they bound vy >= -min over the enabled pieces
+// of (gain y + min): the intersection of the half-planes, a concave speed cap (a piecewise-linear braking
+// curve), so a solution whose nodes keep off the junction heights also solves the NLP with every piece a row.
+enum class DescentPiece : unsigned char { SinkRate, Braking, BrakingUpper };
+inline constexpr DescentPiece kDescentPieces[] = {DescentPiece::SinkRate, DescentPiece::Braking,
+                                                  DescentPiece::BrakingUpper};
 
 template <typename T>
 struct DescentRow {
@@ -72,18 +75,29 @@ struct DescentRow {
 template <typename T>
 DescentRow<T> descent_row(const OcpConfig<T>& c, DescentPiece p) {
   if (p == DescentPiece::SinkRate) return {c.sink_rate_enabled, c.sink_rate_gain, c.sink_rate_min, c.soft_l1, c.soft_l2};
+  if (p == DescentPiece::BrakingUpper)
+    return {c.braking_upper_enabled(), c.braking_upper_gain, c.braking_upper_min, c.braking_soft_l1, c.braking_soft_l2};
   return {c.braking_enabled(), c.braking_gain, c.braking_min, c.braking_soft_l1, c.braking_soft_l2};
 }
 
-// The piece that holds row 0 at height y [m]: the enabled one with the lower speed limit (the sink rate when
-// both are off or at equal limits).
+// The piece that holds row 0 at height y [m]: the enabled one with the lowest speed limit (the first in
+// kDescentPieces at equal limits; the sink rate when all are off).
 template <typename T>
 DescentPiece descent_piece_at(const OcpConfig<T>& c, T y) {
-  const DescentRow<T> sink = descent_row(c, DescentPiece::SinkRate);
-  const DescentRow<T> brake = descent_row(c, DescentPiece::Braking);
-  if (!brake.enabled) return DescentPiece::SinkRate;
-  if (!sink.enabled) return DescentPiece::Braking;
-  return brake.gain * y + brake.min < sink.gain * y + sink.min ? DescentPiece::Braking : DescentPiece::SinkRate;
+  DescentPiece best = DescentPiece::SinkRate;
+  bool found = false;
+  T best_limit = T(0);  // [m/s]
+  for (const DescentPiece p : kDescentPieces) {
+    const DescentRow<T> r = descent_row(c, p);
+    if (!r.enabled) continue;
+    const T limit = r.gain * y + r.min;  // [m/s]
+    if (!found || limit < best_limit) {
+      best = p;
+      best_limit = limit;
+      found = true;
+    }
+  }
+  return best;
 }
 
 // Row 0 of stage k (k >= 1) with the piece that holds at height y [m].
@@ -264,14 +278,14 @@ T formulation_cost(const OcpConfig<T>& c, const XArray& x, const UArray& u) {
 }
 
 // The NLP objective: the formulation's cost plus the soft penalties at their optimal slacks, independent of
-// the Hessian in the QP data and of the descent-rate row's pieces in it: the NLP holds both pieces at every
+// the Hessian in the QP data and of the descent-rate row's pieces in it: the NLP holds every piece at every
 // node k >= 1 (the QP the one of the linearization point's height, set_descent_row).
 template <typename T, typename Dims, typename XArray, typename UArray>
 T nlp_objective(const OcpConfig<T>& c, const qp::OcpQpData<T, typename Dims::Qp>& d, const XArray& x,
                 const UArray& u) {
   if constexpr (Dims::ng >= 3) {
     T J = formulation_cost<T, Dims>(c, x, u) + qp::ocp_qp_optimal_slack_penalties(d, x, u, 0);
-    for (const DescentPiece p : {DescentPiece::SinkRate, DescentPiece::Braking}) {
+    for (const DescentPiece p : kDescentPieces) {
       const DescentRow<T> r = descent_row(c, p);
       if (!r.enabled) continue;
       for (int k = 1; k <= Dims::horizon; ++k) {

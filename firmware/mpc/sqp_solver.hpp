@@ -581,7 +581,7 @@ class SqpSolver {
     }
     stats_.max_defect = max_defect;
     if constexpr (Dims::ng >= 3) {
-      if (config_.braking_enabled()) {  // the descent-rate row's piece of each node at its height
+      if (config_.braking_enabled() || config_.braking_upper_enabled()) {  // each node's descent piece at its height
         for (int k = 1; k <= N; ++k) {
           set_descent_row<T, Dims>(k, config_, x_[static_cast<std::size_t>(k)][gen::kY], data_);
         }

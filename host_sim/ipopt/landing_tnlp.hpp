@@ -170,8 +170,8 @@ OcpTnlp<D>::OcpTnlp(const mpc::OcpConfig<double>& config)
     }
     for (int i = 0; i < D::ng; ++i) {
       const std::size_t si = tnlp_detail::idx(i);
-      if (D::ng >= 3 && i == 0) {  // the descent-rate row: both pieces, each a linear side of its own
-        for (const mpc::DescentPiece p : {mpc::DescentPiece::SinkRate, mpc::DescentPiece::Braking}) {
+      if (D::ng >= 3 && i == 0) {  // the descent-rate row: every enabled piece, each a linear side of its own
+        for (const mpc::DescentPiece p : mpc::kDescentPieces) {
           const mpc::DescentRow<double> r = mpc::descent_row(config_, p);
           if (!r.enabled) continue;
           std::vector<std::pair<int, double>> terms{{x_index(k) + gen::kVy, 1.0}};

@@ -194,7 +194,7 @@ void check_rate_weights(const std::string& section, const FormulationConfig& f, 
   }
 }
 
-// The lateral-speed rows exist in a formulation compiled with 5 general rows, the braking chord (a piece of the
+// The lateral-speed rows exist in a formulation compiled with 5 general rows, the braking chords (pieces of the
 // descent-rate row) with 3 or more (mpc/ocp_dims.hpp).
 void check_lateral_rows(const std::string& section, const FormulationConfig& f, int rows) {
   if (f.lateral_speed_gain > 0.0 && rows < 5) {
@@ -206,6 +206,11 @@ void check_lateral_rows(const std::string& section, const FormulationConfig& f, 
     fail(ScenarioErrorKind::OutOfRange, section + ".braking_gain",
          section + ".braking_gain must be 0: this formulation is compiled with " + std::to_string(rows) +
              " general rows, without the descent-rate row (got " + format_double(f.braking_gain) + ")");
+  }
+  if (f.braking_upper_gain > 0.0 && rows < 3) {
+    fail(ScenarioErrorKind::OutOfRange, section + ".braking_upper_gain",
+         section + ".braking_upper_gain must be 0: this formulation is compiled with " + std::to_string(rows) +
+             " general rows, without the descent-rate row (got " + format_double(f.braking_upper_gain) + ")");
   }
 }
 

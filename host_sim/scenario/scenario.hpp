@@ -71,6 +71,8 @@ struct FormulationConfig {
   double lateral_speed_onset = 0.0;   // [s] the rows act at the nodes k >= 1 with k h >= onset
   double braking_gain = 0.0;          // [1/s] soft row (active if > 0) vy >= -(braking_gain * y + braking_min)
   double braking_min = 0.0;           // [m/s]
+  double braking_upper_gain = 0.0;    // [1/s] soft row (active if > 0) vy >= -(braking_upper_gain * y + braking_upper_min)
+  double braking_upper_min = 0.0;     // [m/s]
   double braking_soft_l1 = 0.0;       // L1 penalty on the braking row's slack
   double braking_soft_l2 = 0.0;       // L2 penalty on the braking row's slack
   double soft_l1 = 0.0;               // L1 penalty on constraint slacks

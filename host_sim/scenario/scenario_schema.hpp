@@ -124,6 +124,8 @@ void visit_fields(Self& c, V&& v) {
   v("lateral_speed_onset", c.lateral_speed_onset, at_least(0.0));
   v("braking_gain", c.braking_gain, at_least(0.0));
   v("braking_min", c.braking_min, at_least(0.0));
+  v("braking_upper_gain", c.braking_upper_gain, at_least(0.0));
+  v("braking_upper_min", c.braking_upper_min, at_least(0.0));
   v("braking_soft_l1", c.braking_soft_l1, at_least(0.0));
   v("braking_soft_l2", c.braking_soft_l2, at_least(0.0));
   v("soft_l1", c.soft_l1, at_least(0.0));

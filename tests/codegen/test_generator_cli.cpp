@@ -257,8 +257,9 @@ TEST_F(CodegenCli, AbsentOptionalConstraintKeysMeanDisabled) {
     bool optional = false;
     for (const char* key : {"y_ref", "ground_floor", "alpha_max", "sink_rate_gain", "sink_rate_min",
                             "glide_slope", "glide_offset", "lateral_speed_gain", "lateral_speed_min",
-                            "lateral_speed_onset", "braking_gain", "braking_min", "braking_soft_l1",
-                            "braking_soft_l2", "soft_l1", "soft_l2", "thrust_floor"}) {
+                            "lateral_speed_onset", "braking_gain", "braking_min", "braking_upper_gain",
+                            "braking_upper_min", "braking_soft_l1", "braking_soft_l2", "soft_l1", "soft_l2",
+                            "thrust_floor"}) {
       optional = optional || line.rfind(std::string(key) + " ", 0) == 0;
     }
     if (!optional) text += line + "\n";
@@ -275,6 +276,7 @@ TEST_F(CodegenCli, AbsentOptionalConstraintKeysMeanDisabled) {
   EXPECT_TRUE(has_field(block, "1000.0", "soft_l1")) << block;
   EXPECT_TRUE(has_field(block, "1000.0", "soft_l2")) << block;
   EXPECT_TRUE(has_field(block, "0.0", "thrust_floor")) << block;
+  EXPECT_TRUE(has_field(block, "0.0", "braking_upper_gain")) << block;
 }
 
 TEST_F(CodegenCli, GlideSlopeIsEmittedAsGiven) {

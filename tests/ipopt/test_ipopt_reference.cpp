@@ -190,10 +190,10 @@ TEST(IpoptReference, ProblemSize) {
   constexpr int N = rocket::ipopt::kHorizon;
   constexpr int NX = rocket::ipopt::Dims::nx, NU = rocket::ipopt::Dims::nu;
   // Soft sides per stage 1..N: y lower, alpha lower + upper, the descent-rate row's two pieces (the sink rate and
-  // the braking chord, each a lower side), two cone uppers = 7, and the two lateral-speed uppers at the stages
-  // from lateral_speed_onset on (the mission: 0.5 s, stage 5 of h 0.1 s).
+  // the braking chord, each a lower side; the mission has no upper chord), two cone uppers = 7, and the two
+  // lateral-speed uppers at the stages from lateral_speed_onset on (the mission: 0.5 s, stage 5 of h 0.1 s).
   ASSERT_TRUE(c.glide_slope_enabled() && c.sink_rate_enabled && c.ground_floor_enabled && c.alpha_bound_enabled);
-  ASSERT_TRUE(c.lateral_speed_enabled() && c.braking_enabled());
+  ASSERT_TRUE(c.lateral_speed_enabled() && c.braking_enabled() && !c.braking_upper_enabled());
   ASSERT_EQ(c.interval, 0.1);
   ASSERT_EQ(c.lateral_speed_onset, 0.5);
   const int sides = 7 * N + 2 * (N - 4);
@@ -201,18 +201,26 @@ TEST(IpoptReference, ProblemSize) {
   EXPECT_EQ(solver.variable_count(), N * (NX + NU) + sides);
 }
 
-// Without the braking chord (a piece of the descent-rate row, mpc::set_descent_row) one soft side per stage less.
-TEST(IpoptReference, ProblemSizeWithoutTheBrakingChord) {
-  rocket::sim::Scenario s = rocket::sim::reference_scenario();
-  s.formulation.landing.braking_gain = 0.0;
-  const auto c = rocket::sim::ocp_config_from_scenario<double>(s, true);
-  ASSERT_FALSE(c.braking_enabled());
-  rocket::ipopt::IpoptLandingSolver solver(c);
-  constexpr int N = rocket::ipopt::kHorizon;
-  constexpr int NX = rocket::ipopt::Dims::nx, NU = rocket::ipopt::Dims::nu;
-  const int sides = 6 * N + 2 * (N - 4);
-  EXPECT_EQ(solver.constraint_count(), N * NX + sides);
-  EXPECT_EQ(solver.variable_count(), N * (NX + NU) + sides);
+// Each braking chord (a piece of the descent-rate row, mpc::set_descent_row) is one soft side per stage: without
+// the chord one less, with the upper chord too one more.
+TEST(IpoptReference, ProblemSizeFollowsTheBrakingChords) {
+  for (const int chords : {0, 2}) {
+    rocket::sim::Scenario s = rocket::sim::reference_scenario();
+    if (chords == 0) s.formulation.landing.braking_gain = 0.0;
+    if (chords == 2) {
+      s.formulation.landing.braking_upper_gain = 0.07;
+      s.formulation.landing.braking_upper_min = 39.8;
+    }
+    const auto c = rocket::sim::ocp_config_from_scenario<double>(s, true);
+    ASSERT_EQ(c.braking_enabled(), chords == 2);
+    ASSERT_EQ(c.braking_upper_enabled(), chords == 2);
+    rocket::ipopt::IpoptLandingSolver solver(c);
+    constexpr int N = rocket::ipopt::kHorizon;
+    constexpr int NX = rocket::ipopt::Dims::nx, NU = rocket::ipopt::Dims::nu;
+    const int sides = (6 + chords) * N + 2 * (N - 4);
+    EXPECT_EQ(solver.constraint_count(), N * NX + sides) << chords << " chords";
+    EXPECT_EQ(solver.variable_count(), N * (NX + NU) + sides) << chords << " chords";
+  }
 }
 
 TEST(IpoptReference, ObjectiveIsTheNlpObjective) {

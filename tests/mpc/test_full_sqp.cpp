@@ -259,13 +259,15 @@ TEST(FullSqpEnvelope, SecondOrderCorrectionsTakeTheFullStepsTheMeritRejects) {
   }
 }
 
-// The braking chord (vy >= -(0.0891 y + 20.7), meeting the sink rate at 39.9 m): from the reference start the SQP
+// The braking chord (vy >= -(0.0891 y + 20.7), meeting the sink rate 0.6 y + 0.3 at 39.9 m; no upper chord): the SQP
 // converges, and at its solution each node's row 0 holds the piece of the node's height (the QP's linearization
 // point is the solution), the nodes above the junction the chord and those below the sink rate.
 TEST(FullSqpDescentRow, EachNodeHoldsThePieceOfItsHeightAtTheSolution) {
   OcpConfig<T> cfg = landing_config<T>();
+  cfg.sink_rate_gain = T(0.6);
   cfg.braking_gain = T(0.0891);
   cfg.braking_min = T(20.7);
+  cfg.braking_upper_gain = T(0);
   auto sqp = std::make_unique<Solver>();
   sqp->configure(cfg, SqpSettings<T>{});
   model::State<T> s;

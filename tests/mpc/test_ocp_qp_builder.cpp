@@ -111,16 +111,94 @@ TEST(OcpQpBuilder, LateralSpeedRowsActFromTheirOnset) {
   }
 }
 
-// The descent-rate row (row 0) with the braking chord vy >= -(0.13 y + 16): the two pieces meet at
-// y* = (16 - sink_rate_min) / (sink_rate_gain - 0.13); the row holds the sink-rate piece below y*, the braking
-// chord above, each with its own penalties.
+using Plan = std::array<Eigen::Matrix<double, Dims::nx, 1>, Dims::horizon + 1>;  // states of nodes 0..N
+using Inputs = std::array<Eigen::Matrix<double, Dims::nu, 1>, Dims::horizon>;
+
+// Every node above the pad at height y [m], falling at vy [m/s], upright, on 300 N.
+void level_plan(const OcpConfig<double>& c, double y, double vy, Plan& x, Inputs& u) {
+  for (int k = 0; k <= Dims::horizon; ++k) {
+    auto& xk = x[static_cast<std::size_t>(k)];
+    xk.setZero();
+    xk[gen::kX] = c.pad_x();
+    xk[gen::kY] = y;
+    xk[gen::kVy] = vy;
+    if (k < Dims::horizon) u[static_cast<std::size_t>(k)] << 300.0, 0.0;
+  }
+}
+
+// What moving node k's vy from the plan's to vy [m/s] adds to the NLP objective beyond the formulation cost (x is
+// put back).
+double added_descent_penalty(const OcpConfig<double>& c, const QpData& d, Plan& x, const Inputs& u, int k, double vy) {
+  const auto sk = static_cast<std::size_t>(k);
+  const double vy0 = x[sk][gen::kVy];
+  const double J0 = nlp_objective<double, Dims>(c, d, x, u), cost0 = formulation_cost<double, Dims>(c, x, u);
+  x[sk][gen::kVy] = vy;
+  const double J1 = nlp_objective<double, Dims>(c, d, x, u), cost1 = formulation_cost<double, Dims>(c, x, u);
+  x[sk][gen::kVy] = vy0;
+  return J1 - J0 - (cost1 - cost0);
+}
+
+// The descent-rate row (row 0) with the braking chord vy >= -(0.13 y + 16) and no upper chord: the two pieces
+// meet at y* = (16 - sink_rate_min) / (sink_rate_gain - 0.13); the row holds the sink-rate piece below y*, the
+// braking chord above, each with its own penalties.
 OcpConfig<double> braking_config() {
   OcpConfig<double> c = landing_config<double>();
+  c.sink_rate_gain = 0.6;
+  c.sink_rate_min = 0.3;
   c.braking_gain = 0.13;
   c.braking_min = 16.0;
+  c.braking_upper_gain = 0.0;
+  c.braking_upper_min = 0.0;
   c.braking_soft_l1 = 1e3;
   c.braking_soft_l2 = 1e2;
   return c;
+}
+
+// Three pieces: the sink rate 0.8 y + 0.3, the chord 0.2 y + 13.8 and the upper chord 0.07 y + 39.8, meeting at
+// 22.5 m and 200 m: a concave speed cap, each height held by the lowest.
+OcpConfig<double> upper_chord_config() {
+  OcpConfig<double> c = braking_config();
+  c.sink_rate_gain = 0.8;
+  c.braking_gain = 0.2;
+  c.braking_min = 13.8;
+  c.braking_upper_gain = 0.07;
+  c.braking_upper_min = 39.8;
+  return c;
+}
+
+TEST(OcpQpBuilder, DescentRowHoldsTheLowestOfThreePieces) {
+  const OcpConfig<double> c = upper_chord_config();
+  const double y_low = (c.braking_min - c.sink_rate_min) / (c.sink_rate_gain - c.braking_gain);  // [m] 22.5
+  const double y_high = (c.braking_upper_min - c.braking_min) / (c.braking_gain - c.braking_upper_gain);  // 200
+  EXPECT_EQ(descent_piece_at(c, y_low - 1e-6), DescentPiece::SinkRate);
+  EXPECT_EQ(descent_piece_at(c, y_low + 1e-6), DescentPiece::Braking);
+  EXPECT_EQ(descent_piece_at(c, y_high - 1e-6), DescentPiece::Braking);
+  EXPECT_EQ(descent_piece_at(c, y_high + 1e-6), DescentPiece::BrakingUpper);
+  EXPECT_EQ(descent_piece_at(c, 1000.0), DescentPiece::BrakingUpper);
+  static QpData d;
+  set_constant_terms<double, Dims>(c, d);
+  set_descent_row<double, Dims>(5, c, 600.0, d);  // at 600 m: vy >= -(0.07 * 600 + 39.8) = -81.8 m/s
+  EXPECT_EQ(d.C[5](0, gen::kY), c.braking_upper_gain);
+  EXPECT_EQ(d.lg[5][0], -c.braking_upper_min);
+  EXPECT_EQ(d.zl_g[5][0], c.braking_soft_l1) << "the chords' penalties";
+  EXPECT_EQ(d.Zl_g[5][0], c.braking_soft_l2);
+  OcpConfig<double> lower_off = c;
+  lower_off.braking_gain = 0.0;
+  EXPECT_EQ(descent_piece_at(lower_off, 30.0), DescentPiece::SinkRate) << "24.3 < 41.9 m/s";
+  EXPECT_EQ(descent_piece_at(lower_off, 100.0), DescentPiece::BrakingUpper) << "46.8 < 80.3 m/s: the upper chord alone";
+}
+
+// The NLP objective penalizes the upper chord at a node whose QP row holds another piece.
+TEST(OcpQpBuilder, NlpObjectivePenalizesTheUpperChordAtEveryNode) {
+  const OcpConfig<double> c = upper_chord_config();
+  static QpData d;
+  set_constant_terms<double, Dims>(c, d);
+  static Plan x;
+  static Inputs u;
+  level_plan(c, 600.0, -80.0, x, u);  // every piece holds at 600 m (-480.3, -133.8, -81.8 m/s)
+  const double expected = qp::slack_penalty(1.0, c.braking_soft_l1, c.braking_soft_l2);
+  // the upper chord violated by 1 m/s at node 6, the QP data holding the sink rate there
+  EXPECT_NEAR(added_descent_penalty(c, d, x, u, 6, -82.8), expected, 1e-9 * expected);
 }
 
 TEST(OcpQpBuilder, DescentRowHoldsTheTighterPieceAtTheNodesHeight) {
@@ -161,28 +239,14 @@ TEST(OcpQpBuilder, NlpObjectivePenalizesBothDescentPiecesIndependentlyOfTheData)
   const OcpConfig<double> c = braking_config();
   static QpData d;
   set_constant_terms<double, Dims>(c, d);
-  static std::array<Eigen::Matrix<double, Dims::nx, 1>, Dims::horizon + 1> x;
-  static std::array<Eigen::Matrix<double, Dims::nu, 1>, Dims::horizon> u;
-  for (int k = 0; k <= Dims::horizon; ++k) {
-    auto& xk = x[static_cast<std::size_t>(k)];
-    xk.setZero();
-    xk[gen::kX] = c.pad_x();
-    xk[gen::kY] = 100.0;
-    xk[gen::kVy] = -28.0;  // both pieces hold at 100 m (-29 and -60.3 m/s)
-    if (k < Dims::horizon) u[static_cast<std::size_t>(k)] << 300.0, 0.0;
-  }
-  const double J0 = nlp_objective<double, Dims>(c, d, x, u);
-  x[4][gen::kVy] = -30.0;  // the braking chord violated by 1 m/s at node 4
-  const double J1 = nlp_objective<double, Dims>(c, d, x, u);
-  const double dJ_cost = formulation_cost<double, Dims>(c, x, u);
-  x[4][gen::kVy] = -28.0;
+  static Plan x;
+  static Inputs u;
+  level_plan(c, 100.0, -28.0, x, u);  // both pieces hold at 100 m (-29 and -60.3 m/s)
   const double expected = qp::slack_penalty(1.0, c.braking_soft_l1, c.braking_soft_l2);
-  EXPECT_NEAR(J1 - J0 - (dJ_cost - formulation_cost<double, Dims>(c, x, u)), expected,
-              1e-12 * std::fabs(J0) + 1e-9 * expected);
+  const double added = added_descent_penalty(c, d, x, u, 4, -30.0);  // the braking chord violated by 1 m/s
+  EXPECT_NEAR(added, expected, 1e-9 * expected);
   set_descent_row<double, Dims>(4, c, 100.0, d);  // the data's piece does not change it
-  x[4][gen::kVy] = -30.0;
-  const double J2 = nlp_objective<double, Dims>(c, d, x, u);
-  EXPECT_DOUBLE_EQ(J2, J1);
+  EXPECT_DOUBLE_EQ(added_descent_penalty(c, d, x, u, 4, -30.0), added);
 }
 
 TEST(OcpQpBuilder, PaperFormulationHasNoThrustFloor) {
